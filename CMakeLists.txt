@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.25)
+project(VizNav VERSION 0.1.0 DESCRIPTION "Vision-based drone navigation with off-policy deep RL"
+        LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)   # SDK libraries are linked into plugin .so files
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+# Binaries run where they are built; a portable package turns this off.
+option(VN_NATIVE "Tune for this machine's CPU (-march=native)" ON)
+option(VN_BUILD_TESTS "Build the test suite" ON)
+option(VN_BUILD_BENCH "Build the benchmarks" ON)
+
+find_program(CCACHE ccache)
+if(CCACHE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE})
+endif()
+
+# Every dependency is a Debian package (scripts/install-deps.sh holds the list).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Bullet REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl glesv2)
+find_package(Boost 1.74 REQUIRED COMPONENTS filesystem)
+find_package(yaml-cpp REQUIRED)
+find_package(fmt REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# The build tree is laid out like the install tree, so vnhost finds the shipped
+# plugins the same way in both: <bin>/../lib/viznav/plugins.
+include(GNUInstallDirs)
+set(VN_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/viznav/plugins)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_BINDIR})
+set(VN_PLUGIN_OUTPUT_DIR ${PROJECT_BINARY_DIR}/${VN_PLUGIN_INSTALL_DIR})
+
+include(cmake/VizNavPlugin.cmake)
+
+add_subdirectory(plugin_api)
+add_subdirectory(host)
+add_subdirectory(plugins)
+
+if(VN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(VN_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,168 @@
+#include "plugin_loader.hpp"
+
+#include <dlfcn.h>
+
+#include <boost/dll/import.hpp>
+#include <boost/dll/runtime_symbol_info.hpp>
+#include <cstdlib>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+
+namespace vn::host {
+namespace fs = std::filesystem;
+namespace {
+
+std::string path_list(const std::vector<fs::path>& paths) {
+  std::string s;
+  for (const auto& p : paths) s += (s.empty() ? "" : ", ") + p.string();
+  return s.empty() ? "(no folders)" : s;
+}
+
+// "an env", "an agent", "a buffer", "a reward"
+std::string a_kind(Kind kind) {
+  return std::string(kind == Kind::buffer || kind == Kind::reward ? "a " : "an ") + to_string(kind);
+}
+
+std::string file_name(Kind kind, const std::string& name) { return std::string(to_string(kind)) + "_" + name + ".so"; }
+
+}  // namespace
+
+bool is_plugin_path(const std::string& name) {
+  return name.find('/') != std::string::npos || name.ends_with(".so");
+}
+
+const LoadedPlugin& load_plugin(const fs::path& file) {
+  static std::mutex mutex;
+  static std::map<fs::path, std::unique_ptr<LoadedPlugin>> loaded;
+  std::lock_guard lock(mutex);
+
+  std::error_code fs_error;
+  const fs::path canonical = fs::canonical(file, fs_error);
+  if (fs_error) throw Error("plugin file " + file.string() + " does not exist");
+  if (auto it = loaded.find(canonical); it != loaded.end()) return *it->second;
+
+  auto plugin = std::make_unique<LoadedPlugin>();
+  plugin->file = canonical;
+  boost::dll::fs::error_code ec;
+  dlerror();
+  plugin->library.load(canonical.string(), ec, boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
+  if (ec) {
+    const char* why = dlerror();
+    throw Error(file.string() + " is not a loadable shared library (" + (why ? why : ec.message()) +
+                "); a plugin is a .so built with vn_add_plugin()");
+  }
+  if (!plugin->library.has("vn_plugin_abi_version") || !plugin->library.has("vn_plugin_descriptor")) {
+    throw Error(file.string() +
+                " is a shared library but not a VizNav plugin: it exports no plugin descriptor (a plugin "
+                "exports itself with VN_PLUGIN(...) from <vn/plugin.hpp>)");
+  }
+  const int abi = *boost::dll::import_alias<const int>(plugin->library, "vn_plugin_abi_version");
+  if (abi != VN_PLUGIN_ABI_VERSION) {
+    throw Error(file.string() + " was built against plugin API " + std::to_string(abi) + ", but this vnhost uses " +
+                "plugin API " + std::to_string(VN_PLUGIN_ABI_VERSION) + ": rebuild the plugin against plugin API " +
+                std::to_string(VN_PLUGIN_ABI_VERSION) + " (the SDK installed with this vnhost)");
+  }
+  // import_alias gives a boost::shared_ptr in Boost 1.74 and a std::shared_ptr later; both
+  // keep the library loaded, and the std::shared_ptr here keeps that one alive.
+  auto imported = boost::dll::import_alias<const Descriptor>(plugin->library, "vn_plugin_descriptor");
+  plugin->descriptor = std::shared_ptr<const Descriptor>(imported.get(), [imported](const Descriptor*) {});
+  const Descriptor& d = *plugin->descriptor;
+  if (d.eigen_max_align_bytes != EIGEN_MAX_ALIGN_BYTES) {
+    throw Error(file.string() + " was built with Eigen alignment " + std::to_string(d.eigen_max_align_bytes) +
+                " bytes, this vnhost with " + std::to_string(EIGEN_MAX_ALIGN_BYTES) +
+                ": build the plugin with the SDK's compile options (vn_add_plugin, or the same -march)");
+  }
+  try {
+    plugin->schema = d.schema();
+  } catch (const std::exception& e) {
+    throw Error(file.string() + ": the schema of plugin '" + d.name + "' is invalid: " + e.what());
+  }
+  return *loaded.emplace(canonical, std::move(plugin)).first->second;
+}
+
+PluginFinder::PluginFinder(std::vector<fs::path> search_path) : search_path_(std::move(search_path)) {}
+
+PluginFinder PluginFinder::standard(const std::vector<fs::path>& extra) {
+  std::vector<fs::path> path = extra;
+  if (const char* env = std::getenv("VN_PLUGIN_PATH")) {
+    std::stringstream folders(env);
+    for (std::string folder; std::getline(folders, folder, ':');) {
+      if (!folder.empty()) path.emplace_back(folder);
+    }
+  }
+  const fs::path exe = boost::dll::program_location().string();
+  path.push_back((exe.parent_path().parent_path() / "lib" / "viznav" / "plugins").lexically_normal());
+  return PluginFinder(std::move(path));
+}
+
+const LoadedPlugin& PluginFinder::find(Kind kind, const std::string& name, const fs::path& base_dir) const {
+  const std::string kind_text = to_string(kind);
+  const LoadedPlugin* found = nullptr;
+  if (is_plugin_path(name)) {
+    fs::path file = name;
+    if (file.is_relative() && !base_dir.empty()) file = base_dir / file;
+    found = &load_plugin(file);
+  } else {
+    for (const auto& folder : search_path_) {
+      const fs::path file = folder / file_name(kind, name);
+      if (fs::exists(file)) {
+        found = &load_plugin(file);
+        break;
+      }
+    }
+  }
+  if (!found) {
+    // Named as the wrong kind?
+    for (Kind other : {Kind::env, Kind::agent, Kind::buffer, Kind::reward}) {
+      for (const auto& folder : search_path_) {
+        const fs::path file = folder / file_name(other, name);
+        if (other != kind && fs::exists(file)) {
+          throw Error("'" + name + "' is " + a_kind(other) + " plugin (" + file.string() + "), not " +
+                      a_kind(kind) + ": name " + a_kind(kind) + " plugin here (vnhost plugins lists them)");
+        }
+      }
+    }
+    std::vector<std::string> names;
+    for (const LoadedPlugin* p : discover()) {
+      if (p->descriptor->kind == kind) names.push_back(p->descriptor->name);
+    }
+    const std::string close = closest_match(name, names);
+    throw Error("no " + kind_text + " plugin named '" + name + "': looked for " + file_name(kind, name) + " in " +
+                path_list(search_path_) +
+                (close.empty() ? "" : "; did you mean '" + close + "'?") +
+                " (add folders with plugin_path in the config or VN_PLUGIN_PATH)");
+  }
+  const Descriptor& d = *found->descriptor;
+  if (d.kind != kind) {
+    throw Error(found->file.string() + " holds " + a_kind(d.kind) + " plugin ('" + d.name + "'), not " +
+                a_kind(kind) + ": name " + a_kind(kind) + " plugin here");
+  }
+  return *found;
+}
+
+std::vector<const LoadedPlugin*> PluginFinder::discover(std::vector<std::string>* problems) const {
+  std::vector<const LoadedPlugin*> plugins;
+  std::set<std::pair<Kind, std::string>> seen;
+  for (const auto& folder : search_path_) {
+    std::error_code ec;
+    if (!fs::is_directory(folder, ec)) continue;
+    std::vector<fs::path> files;
+    for (const auto& entry : fs::directory_iterator(folder, ec)) {
+      if (entry.path().extension() == ".so") files.push_back(entry.path());
+    }
+    std::sort(files.begin(), files.end());
+    for (const auto& file : files) {
+      try {
+        const LoadedPlugin& p = load_plugin(file);
+        if (seen.insert({p.descriptor->kind, p.descriptor->name}).second) plugins.push_back(&p);
+      } catch (const Error& e) {
+        if (problems) problems->push_back(e.what());
+      }
+    }
+  }
+  return plugins;
+}
+
+}  // namespace vn::host

@@ -1,0 +1,86 @@
+#include "run_files.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <fstream>
+#include <vn/error.hpp>
+
+namespace vn::host {
+namespace fs = std::filesystem;
+
+void make_run_folder(const fs::path& folder, bool overwrite) {
+  std::error_code ec;
+  const bool holds_run = fs::exists(folder / "config.yaml", ec) || fs::exists(folder / "episodes.csv", ec);
+  if (holds_run) {
+    if (!overwrite) {
+      throw Error("run folder " + folder.string() +
+                  " already holds a run: pass --overwrite to replace it, or --out DIR for a new folder");
+    }
+    fs::remove_all(folder, ec);
+  }
+  fs::create_directories(folder, ec);
+  if (ec) throw Error("cannot create run folder " + folder.string() + ": " + ec.message());
+}
+
+void write_config(const fs::path& file, const YAML::Node& resolved) {
+  YAML::Emitter out;
+  out << resolved;
+  std::ofstream stream(file);
+  stream << "# The resolved config of this run: every value, defaults included. vnhost run FILE repeats it.\n"
+         << out.c_str() << "\n";
+  if (!stream) throw Error("cannot write " + file.string());
+}
+
+EpisodeCsv::EpisodeCsv(const fs::path& file, const std::vector<std::string>& term_names)
+    : file_(std::fopen(file.c_str(), "w")) {
+  if (!file_) throw Error("cannot write " + file.string());
+  std::string header = "episode,steps,return,discounted_return,success,collided,epsilon,wall_time_s";
+  for (const auto& name : term_names) header += ",r_" + name;
+  fmt::print(file_, "{}\n", header);
+  std::fflush(file_);
+}
+
+EpisodeCsv::~EpisodeCsv() { std::fclose(file_); }
+
+void EpisodeCsv::write(const EpisodeResult& e) {
+  // {:.9g}: enough digits to tell rewards apart, short enough to read.
+  fmt::print(file_, "{},{},{:.9g},{:.9g},{},{},{:.6g},{:.6g}", e.episode, e.steps, e.total_return,
+             e.discounted_return, int(e.success), int(e.collided), e.epsilon, e.wall_time_s);
+  for (double term : e.terms) fmt::print(file_, ",{:.9g}", term);
+  std::fputc('\n', file_);
+  std::fflush(file_);
+}
+
+JsonObject& JsonObject::number(const std::string& key, double value) {
+  entries_.emplace_back(key, std::isfinite(value) ? fmt::format("{:.9g}", value) : "null");
+  return *this;
+}
+
+JsonObject& JsonObject::integer(const std::string& key, std::int64_t value) {
+  entries_.emplace_back(key, std::to_string(value));
+  return *this;
+}
+
+JsonObject& JsonObject::string(const std::string& key, const std::string& value) {
+  std::string quoted = "\"";
+  for (char c : value) {
+    if (c == '"' || c == '\\') quoted += '\\';
+    if (static_cast<unsigned char>(c) < 0x20) quoted += fmt::format("\\u{:04x}", c);
+    else quoted += c;
+  }
+  entries_.emplace_back(key, quoted + "\"");
+  return *this;
+}
+
+void JsonObject::write(const fs::path& file) const {
+  std::ofstream out(file);
+  out << "{\n";
+  for (std::size_t i = 0; i < entries_.size(); ++i) {
+    out << "  \"" << entries_[i].first << "\": " << entries_[i].second << (i + 1 < entries_.size() ? ",\n" : "\n");
+  }
+  out << "}\n";
+  if (!out) throw Error("cannot write " + file.string());
+}
+
+}  // namespace vn::host

@@ -1,0 +1,289 @@
+#include "settings.hpp"
+
+#include <limits>
+#include <algorithm>
+#include <cmath>
+#include <vn/error.hpp>
+
+namespace vn::host {
+namespace {
+
+std::string kind_name(const YAML::Node& node) {
+  if (node.IsMap()) return "a map";
+  if (node.IsSequence()) return "a list";
+  if (node.IsNull()) return "empty";
+  return "'" + node.Scalar() + "'";
+}
+
+// One YAML value as `type`, or an explanation of why it is not one.
+template <class T>
+bool scalar_as(const YAML::Node& node, T& out) {
+  if (!node.IsScalar()) return false;
+  try {
+    out = node.as<T>();
+    return true;
+  } catch (const YAML::Exception&) {
+    return false;
+  }
+}
+
+bool parse_value(const YAML::Node& node, ParamType type, ParamValue& out) {
+  switch (type) {
+    case ParamType::boolean: {
+      bool b;
+      // yaml-cpp also reads y/n/on/off as booleans; only true/false are unambiguous.
+      if (!scalar_as(node, b) || (node.Scalar() != "true" && node.Scalar() != "false")) return false;
+      out = b;
+      return true;
+    }
+    case ParamType::integer: {
+      std::int64_t i;
+      if (!scalar_as(node, i)) return false;
+      out = i;
+      return true;
+    }
+    case ParamType::number: {
+      double d;
+      if (!scalar_as(node, d)) return false;
+      out = d;
+      return true;
+    }
+    case ParamType::string:
+      if (!node.IsScalar()) return false;
+      out = node.Scalar();
+      return true;
+    case ParamType::integer_list:
+    case ParamType::number_list: {
+      if (!node.IsSequence()) return false;
+      IntList ints;
+      NumberList numbers;
+      for (const auto& item : node) {
+        ParamValue v;
+        if (!parse_value(item, type == ParamType::integer_list ? ParamType::integer : ParamType::number, v)) {
+          return false;
+        }
+        if (type == ParamType::integer_list) ints.push_back(std::get<std::int64_t>(v));
+        else numbers.push_back(std::get<double>(v));
+      }
+      if (type == ParamType::integer_list) out = std::move(ints);
+      else out = std::move(numbers);
+      return true;
+    }
+    case ParamType::integer_table: {
+      if (!node.IsSequence()) return false;
+      IntTable table;
+      for (const auto& row : node) {
+        ParamValue v;
+        if (!parse_value(row, ParamType::integer_list, v)) return false;
+        table.push_back(std::get<IntList>(v));
+      }
+      out = std::move(table);
+      return true;
+    }
+  }
+  return false;
+}
+
+YAML::Node lookup(const Config& config, const std::string& key_path) {
+  YAML::Node node = config.root();  // a handle: reset() rebinds it and never writes the tree
+  std::string rest = key_path;
+  while (!rest.empty()) {
+    const auto dot = rest.find('.');
+    const std::string key = rest.substr(0, dot);
+    rest = dot == std::string::npos ? "" : rest.substr(dot + 1);
+    const YAML::Node& parent = node;
+    const bool index = parent.IsSequence() && !key.empty() && key.find_first_not_of("0123456789") == std::string::npos;
+    if (!parent.IsMap() && !index) return YAML::Node(YAML::NodeType::Undefined);
+    const YAML::Node child = index ? parent[std::stoul(key)] : parent[key];
+    if (!child.IsDefined()) return YAML::Node(YAML::NodeType::Undefined);
+    node.reset(child);
+  }
+  return node;
+}
+
+std::string did_you_mean(const std::string& key, const std::vector<std::string>& allowed) {
+  const std::string close = closest_match(key, allowed);
+  if (!close.empty()) return "; did you mean '" + close + "'?";
+  std::string all;
+  for (const auto& a : allowed) all += (all.empty() ? "" : ", ") + a;
+  return all.empty() ? "; it takes no keys" : "; the keys are: " + all;
+}
+
+}  // namespace
+
+void check_keys(const Config& config, const std::string& key_path, const std::vector<std::string>& allowed) {
+  const YAML::Node node = lookup(config, key_path);
+  if (!node || node.IsNull()) return;
+  if (!node.IsMap()) {
+    throw Error(config.where(key_path) + ": " + key_path + " must be a map of keys, not " + kind_name(node));
+  }
+  for (const auto& entry : node) {
+    const std::string key = entry.first.Scalar();
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+      const std::string path = join_path(key_path, key);
+      throw Error(config.where(path) + ": unknown key '" + path + "'" + did_you_mean(key, allowed));
+    }
+  }
+}
+
+Params read_params(const Config& config, const std::string& key_path, const Schema& schema,
+                   const std::string& owner, const std::string& help, const std::vector<std::string>& sections) {
+  Params params = schema.defaults();
+  const YAML::Node node = lookup(config, key_path);
+  if (!node || node.IsNull()) return params;
+  if (!node.IsMap()) {
+    throw Error(config.where(key_path) + ": " + key_path + " must be a map of parameters for " + owner +
+                ", not " + kind_name(node));
+  }
+  for (const auto& entry : node) {
+    const std::string key = entry.first.Scalar();
+    const std::string path = join_path(key_path, key);
+    if (std::find(sections.begin(), sections.end(), key) != sections.end()) continue;
+    const ParamSpec* spec = schema.find(key);
+    if (!spec) {
+      std::vector<std::string> known = schema.names();
+      known.insert(known.end(), sections.begin(), sections.end());
+      const char* what = key_path.ends_with("params") ? "parameter" : "key";
+      throw Error(config.where(path) + ": unknown " + what + " '" + key + "' at " + path + " for " + owner +
+                  did_you_mean(key, known) + " (" + help + ")");
+    }
+    ParamValue value;
+    if (!parse_value(entry.second, spec->type, value)) {
+      throw Error(config.where(path) + ": " + path + " must be of type " + std::string(to_string(spec->type)) +
+                  ", not " + kind_name(entry.second) + " (" + spec->doc + ")");
+    }
+    if (auto problem = spec->check(value)) {
+      throw Error(config.where(path) + ": " + path + " = " + to_string(value) + " " + *problem + " (" +
+                  spec->doc + ")");
+    }
+    params.set(key, std::move(value));
+  }
+  return params;
+}
+
+const Schema& run_schema() {
+  static const Schema schema =
+      Schema{}
+          .string("name", "", "run folder name under output; empty: the config file's name")
+          .string("output", "runs", "folder that holds the run folders")
+          .integer("seed", 1, "seed of everything random in the run", {.min = 0})
+          .integer("episodes", 100, "training episodes; 0: no limit (then total_steps must be set)", {.min = 0})
+          .integer("total_steps", 0, "training steps; 0: no limit; the run stops on whichever limit comes first",
+                   {.min = 0})
+          .integer("max_steps", 1000, "steps per episode before it is truncated (the paper's tau)", {.min = 1})
+          .integer("learn_start", 256, "transitions in the buffer before agent.learn() is called", {.min = 1})
+          .integer("eval_episodes", 0, "deterministic episodes after training, reported in summary.json",
+                   {.min = 0})
+          .number("discount", 0.99, "gamma of the discounted_return column (Eq. 1)", {.min = 0, .max = 1});
+  return schema;
+}
+
+const Schema& exploration_schema() {
+  static const Schema schema = Schema{}.number(
+      "noise_sigma", 0.1, "std of the Gaussian noise added to every action, as a fraction of half the action range",
+      {.min = 0});
+  return schema;
+}
+
+const Schema& epsilon_schema() {
+  static const Schema schema =
+      Schema{}
+          .number("start", 1.0, "probability of a random action in the first episode", {.min = 0, .max = 1})
+          .number("end", 0.05, "probability of a random action once decayed", {.min = 0, .max = 1})
+          .integer("decay_episodes", 1500, "episodes over which epsilon goes from start to end", {.min = 0})
+          .string("schedule", "linear",
+                  "linear, exponential (geometric, reaching end at decay_episodes), step (start until "
+                  "decay_episodes, then end) or constant (always start)",
+                  {"linear", "exponential", "step", "constant"});
+  return schema;
+}
+
+void check_top_level(const Config& config) {
+  check_keys(config, "", {"plugin_path", "run", "exploration", "env", "agent", "buffer", "rewards"});
+  for (const char* section : {"env", "agent", "buffer", "rewards"}) {
+    if (!config.root()[section]) {
+      throw Error(config.file().string() + ": the config has no '" + section + "' section (" +
+                  (std::string(section) == "rewards" ? "a list of reward terms, e.g. - {plugin: env_reward}"
+                                                     : "e.g. " + std::string(section) + ": {plugin: NAME}") +
+                  ")");
+    }
+  }
+}
+
+RunSettings read_run(const Config& config) {
+  const Params p = read_params(config, "run", run_schema(), "the run", "see docs/config.md");
+  RunSettings run{
+      .name = p.string("name"),
+      .output = p.string("output"),
+      .seed = static_cast<std::uint64_t>(p.integer("seed")),
+      .episodes = p.integer("episodes"),
+      .total_steps = p.integer("total_steps"),
+      .max_steps = p.integer("max_steps"),
+      .learn_start = p.integer("learn_start"),
+      .eval_episodes = p.integer("eval_episodes"),
+      .discount = p.number("discount"),
+  };
+  if (run.name.empty()) run.name = config.file().stem().string();
+  if (run.episodes == 0 && run.total_steps == 0) {
+    throw Error(config.where("run") + ": run.episodes and run.total_steps are both 0: set one of them");
+  }
+  return run;
+}
+
+ExplorationSettings read_exploration(const Config& config) {
+  const Params eps = read_params(config, "exploration.epsilon", epsilon_schema(), "the epsilon-greedy schedule",
+                                 "see docs/config.md");
+  const Params other =
+      read_params(config, "exploration", exploration_schema(), "exploration", "see docs/config.md", {"epsilon"});
+  ExplorationSettings settings{
+      .epsilon_start = eps.number("start"),
+      .epsilon_end = eps.number("end"),
+      .epsilon_decay_episodes = eps.integer("decay_episodes"),
+      .epsilon_schedule = eps.string("schedule"),
+      .noise_sigma = other.number("noise_sigma"),
+  };
+  if (settings.epsilon_schedule == "exponential" && (settings.epsilon_end <= 0 || settings.epsilon_start <= 0)) {
+    throw Error(config.where("exploration.epsilon") +
+                ": an exponential epsilon schedule needs start and end above 0 (use linear to reach 0)");
+  }
+  return settings;
+}
+
+ComponentConfig read_component(const Config& config, const std::string& section) {
+  check_keys(config, section, {"plugin", "params"});
+  const YAML::Node node = lookup(config, section);
+  if (!node.IsMap() || !node["plugin"] || !node["plugin"].IsScalar() || node["plugin"].Scalar().empty()) {
+    throw Error(config.where(section) + ": " + section + " must name its plugin: " + section +
+                ": {plugin: NAME, params: {...}}");
+  }
+  return {section, node["plugin"].Scalar()};
+}
+
+std::vector<RewardConfig> read_rewards(const Config& config) {
+  const YAML::Node list = config.root()["rewards"];
+  if (!list.IsSequence() || list.size() == 0) {
+    throw Error(config.where("rewards") +
+                ": rewards must be a list of reward terms, e.g. rewards: [{plugin: env_reward, weight: 1}]");
+  }
+  std::vector<RewardConfig> rewards;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string path = "rewards." + std::to_string(i);
+    check_keys(config, path, {"plugin", "params", "weight", "name"});
+    const YAML::Node entry = list[i];
+    if (!entry.IsMap() || !entry["plugin"] || !entry["plugin"].IsScalar()) {
+      throw Error(config.where(path) + ": " + path + " must name its plugin: - {plugin: NAME, weight: 1.0}");
+    }
+    RewardConfig reward{{path, entry["plugin"].Scalar()}, "", 1.0};
+    if (entry["weight"]) {
+      if (!scalar_as(entry["weight"], reward.weight) || !std::isfinite(reward.weight)) {
+        throw Error(config.where(path + ".weight") + ": " + path + ".weight must be a number, not " +
+                    kind_name(entry["weight"]));
+      }
+    }
+    if (entry["name"]) reward.name = entry["name"].Scalar();
+    rewards.push_back(std::move(reward));
+  }
+  return rewards;
+}
+
+}  // namespace vn::host

@@ -1,0 +1,124 @@
+#include "trainer.hpp"
+
+#include <algorithm>
+#include <utility>
+
+namespace vn::host {
+namespace {
+
+// Seed streams of a run (see vn::derive_seed); 1-4 are the plugins' (experiment.cpp).
+constexpr std::uint64_t kTrainEpisodes = 5, kEvalEpisodes = 6, kExplore = 7, kLearn = 8;
+
+std::ptrdiff_t position(const std::vector<std::string>& names, const std::string& name) {
+  auto it = std::find(names.begin(), names.end(), name);
+  return it == names.end() ? -1 : it - names.begin();
+}
+
+}  // namespace
+
+Trainer::Trainer(Experiment& experiment)
+    : ex_(experiment),
+      exploration_(experiment.exploration, experiment.env->action_spec()),
+      explore_rng_(derive_seed(experiment.run.seed, kExplore)),
+      learn_rng_(derive_seed(experiment.run.seed, kLearn)),
+      action_(experiment.env->action_spec().size()),
+      stats_(experiment.agent->stat_names().size()),
+      reached_signal_(position(experiment.env->signal_names(), "reached")),
+      collided_signal_(position(experiment.env->signal_names(), "collided")) {
+  for (EnvStep& step : steps_) experiment.env->prepare_step(step);
+}
+
+double Trainer::elapsed() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+double Trainer::reward(const Signals& now, const Signals& before, std::vector<double>& term_sums) {
+  double r = 0;
+  for (std::size_t i = 0; i < ex_.rewards.size(); ++i) {
+    const WeightedTerm& w = ex_.rewards[i];
+    const double term = w.term->compute(now, before);
+    term_sums[i] += term;
+    r += w.weight * term;  // Eq. (12)
+  }
+  return r;
+}
+
+EpisodeResult Trainer::run_episode(std::uint64_t seed, double epsilon, Mode mode, std::int64_t step_budget) {
+  Environment& env = *ex_.env;
+  Agent& agent = *ex_.agent;
+  const bool training = mode == Mode::train;
+  EpisodeResult result;
+  result.epsilon = epsilon;
+  result.terms.assign(ex_.rewards.size(), 0.0);
+
+  EnvStep* now = &steps_[0];
+  EnvStep* next = &steps_[1];
+  env.reset(seed, *now);  // lines 10-12
+  for (auto& w : ex_.rewards) w.term->reset();
+
+  const std::int64_t limit = std::min(ex_.run.max_steps, step_budget);
+  double discount = 1;
+  for (std::int64_t t = 1;; ++t) {
+    // Lines 14-16: ε-greedy choice, noise, clipping.
+    if (training && exploration_.explores(epsilon, explore_rng_)) exploration_.random_action(action_, explore_rng_);
+    else agent.policy(now->obs, action_);
+    if (training) exploration_.add_noise_and_clip(action_, explore_rng_);
+
+    env.step(action_, *next);                                   // lines 17-18
+    const double r = reward(next->signals, now->signals, result.terms);  // line 19
+    result.total_return += r;
+    result.discounted_return += discount * r;
+    discount *= ex_.run.discount;
+
+    const bool terminated = next->terminated;
+    const bool truncated = !terminated && t >= limit;
+    if (training) {
+      ex_.buffer->add({now->obs, action_, static_cast<float>(r), next->obs, terminated, truncated});  // line 20
+      ++totals_.steps;
+      if (ex_.buffer->size() >= static_cast<std::size_t>(ex_.run.learn_start)) {  // line 22
+        agent.learn(*ex_.buffer, learn_rng_, stats_);
+        ++totals_.learn_calls;
+      }
+    }
+    std::swap(now, next);  // line 21
+    if (terminated || truncated) {
+      result.steps = t;
+      break;
+    }
+  }
+  if (reached_signal_ >= 0) result.success = now->signals[static_cast<std::size_t>(reached_signal_)] != 0;
+  if (collided_signal_ >= 0) result.collided = now->signals[static_cast<std::size_t>(collided_signal_)] != 0;
+  result.wall_time_s = elapsed();
+  return result;
+}
+
+TrainingTotals Trainer::train(const EpisodeCallback& on_episode) {
+  start_ = std::chrono::steady_clock::now();
+  const RunSettings& run = ex_.run;
+  auto more_episodes = [&] { return run.episodes == 0 || totals_.episodes < run.episodes; };
+  auto more_steps = [&] { return run.total_steps == 0 || totals_.steps < run.total_steps; };
+  while (more_episodes() && more_steps()) {  // line 9
+    const std::int64_t budget = run.total_steps == 0 ? run.max_steps : run.total_steps - totals_.steps;
+    EpisodeResult result = run_episode(derive_seed(run.seed, kTrainEpisodes, static_cast<std::uint64_t>(totals_.episodes)),
+                                       exploration_.epsilon(totals_.episodes), Mode::train, budget);
+    result.episode = ++totals_.episodes;
+    if (on_episode) on_episode(result);
+  }
+  totals_.wall_time_s = elapsed();
+  return totals_;
+}
+
+std::vector<EpisodeResult> Trainer::evaluate(std::int64_t episodes, const EpisodeCallback& on_episode) {
+  start_ = std::chrono::steady_clock::now();
+  std::vector<EpisodeResult> results;
+  for (std::int64_t i = 0; i < episodes; ++i) {
+    EpisodeResult result = run_episode(derive_seed(ex_.run.seed, kEvalEpisodes, static_cast<std::uint64_t>(i)), 0,
+                                       Mode::evaluate, ex_.run.max_steps);
+    result.episode = i + 1;
+    if (on_episode) on_episode(result);
+    results.push_back(std::move(result));
+  }
+  return results;
+}
+
+}  // namespace vn::host

@@ -1,0 +1,68 @@
+// The training loop, Algorithm 1 of the paper, and the deterministic evaluation after it.
+#pragma once
+
+#include <Eigen/Core>
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <vector>
+#include <vn/plugin.hpp>
+
+#include "experiment.hpp"
+#include "exploration.hpp"
+
+namespace vn::host {
+
+struct EpisodeResult {
+  std::int64_t episode = 0;  // 1-based
+  std::int64_t steps = 0;
+  double total_return = 0;       // Σ r_t, with r_t = Σ_i w_i · term_i (Eq. 12)
+  double discounted_return = 0;  // Σ γ^t r_t (Eq. 1), γ = run.discount
+  bool success = false;          // the env's `reached` signal at the last step, if it has one
+  bool collided = false;         // the env's `collided` signal at the last step, if it has one
+  double epsilon = 0;
+  double wall_time_s = 0;        // since training started
+  std::vector<double> terms;     // Σ_t term_i, unweighted, in the config's order
+};
+
+struct TrainingTotals {
+  std::int64_t episodes = 0;
+  std::int64_t steps = 0;
+  std::int64_t learn_calls = 0;
+  double wall_time_s = 0;
+};
+
+class Trainer {
+ public:
+  using EpisodeCallback = std::function<void(const EpisodeResult&)>;
+
+  explicit Trainer(Experiment& experiment);
+
+  // Algorithm 1: episodes of ε-greedy, noisy actions, every transition stored, and
+  // agent.learn() after every step once the buffer holds run.learn_start transitions.
+  TrainingTotals train(const EpisodeCallback& on_episode);
+
+  // Deterministic episodes: the policy's own actions, no noise, no storing, no learning,
+  // on episode seeds apart from training's.
+  std::vector<EpisodeResult> evaluate(std::int64_t episodes, const EpisodeCallback& on_episode);
+
+ private:
+  enum class Mode { train, evaluate };
+  EpisodeResult run_episode(std::uint64_t seed, double epsilon, Mode mode, std::int64_t step_budget);
+  double reward(const Signals& now, const Signals& before, std::vector<double>& term_sums);
+  double elapsed() const;
+
+  Experiment& ex_;
+  Exploration exploration_;
+  Rng explore_rng_;
+  Rng learn_rng_;
+  EnvStep steps_[2];
+  Eigen::VectorXf action_;
+  std::vector<double> stats_;
+  std::ptrdiff_t reached_signal_ = -1;
+  std::ptrdiff_t collided_signal_ = -1;
+  TrainingTotals totals_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace vn::host

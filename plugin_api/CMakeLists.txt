@@ -1,0 +1,12 @@
+# The SDK: the public headers every plugin includes and a small support library.
+add_library(vn_plugin_api STATIC src/params.cpp)
+add_library(VizNav::plugin_api ALIAS vn_plugin_api)
+target_include_directories(vn_plugin_api PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(vn_plugin_api PUBLIC Eigen3::Eigen Boost::headers)
+target_compile_features(vn_plugin_api PUBLIC cxx_std_20)
+if(VN_NATIVE)
+  # Part of the interface: host and plugins must agree on Eigen's alignment (see Descriptor).
+  target_compile_options(vn_plugin_api PUBLIC -march=native)
+endif()

@@ -1,0 +1,35 @@
+// vn::Agent: picks actions and learns from replay batches (Algorithm 1 line 14 and
+// line 22, which runs Algorithm 2).
+#pragma once
+
+#include <Eigen/Core>
+#include <iosfwd>
+#include <span>
+#include <string>
+#include <vector>
+#include <vn/plugin_base.hpp>
+#include <vn/replay_buffer.hpp>
+#include <vn/rng.hpp>
+#include <vn/spaces.hpp>
+
+namespace vn {
+
+class Agent : public Plugin {
+ public:
+  // The deterministic policy μ(s), within the action bounds of Context::action. The host
+  // adds exploration (ε-greedy and noise) itself.
+  virtual void policy(const Observation& obs, Eigen::VectorXf& action) = 0;
+
+  // Names of the statistics learn() reports (e.g. critic_loss), in the order it writes them.
+  virtual std::vector<std::string> stat_names() const { return {}; }
+
+  // One learning step on a batch from `buffer`; writes stat_names().size() values to
+  // `stats`. An agent that has too few transitions for a batch returns without learning.
+  virtual void learn(ReplayBuffer& buffer, Rng& rng, std::span<double> stats) = 0;
+
+  // Networks, optimiser state and counters, for checkpoints.
+  virtual void save(std::ostream& out) const = 0;
+  virtual void load(std::istream& in) = 0;
+};
+
+}  // namespace vn

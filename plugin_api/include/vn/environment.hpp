@@ -1,0 +1,47 @@
+// vn::Environment: a world the agent acts in (Algorithm 1, lines 10-11 and 17-18).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+#include <vn/plugin_base.hpp>
+#include <vn/spaces.hpp>
+
+namespace vn {
+
+// What reset and step write: the new observation, the signals reward terms read, and
+// whether the episode reached a terminal state (goal, collision). Truncation at the step
+// limit is the host's business (run.max_steps), kept apart so agents can bootstrap
+// through time limits.
+struct EnvStep {
+  Observation obs;
+  Signals signals;
+  bool terminated = false;
+};
+
+class Environment : public Plugin {
+ public:
+  virtual const ObservationSpec& observation_spec() const = 0;
+  virtual const ActionSpec& action_spec() const = 0;
+  virtual const std::vector<std::string>& signal_names() const = 0;
+
+  // Both calls write into `out`, which arrives sized for observation_spec() and
+  // signal_names() (prepare_step), so a step allocates nothing.
+
+  // Starts an episode. The same seed gives the same episode, so the host hands each
+  // episode its own seed and an env keeps no random state across episodes.
+  virtual void reset(std::uint64_t seed, EnvStep& out) = 0;
+
+  // Applies `action` (within action_spec's bounds). Stepping a terminated episode without
+  // a reset throws vn::Error.
+  virtual void step(const Eigen::VectorXf& action, EnvStep& out) = 0;
+
+  // Sizes `out` for this env's specs and signals.
+  void prepare_step(EnvStep& out) const {
+    out.obs.resize(observation_spec());
+    out.signals.assign(signal_names().size(), 0.0);
+    out.terminated = false;
+  }
+};
+
+}  // namespace vn

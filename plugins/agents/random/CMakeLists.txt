@@ -1,0 +1,1 @@
+vn_add_plugin(random agent random.cpp)

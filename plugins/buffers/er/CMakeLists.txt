@@ -1,0 +1,1 @@
+vn_add_plugin(er buffer er.cpp)

@@ -1,0 +1,1 @@
+vn_add_plugin(pendulum env pendulum.cpp)

@@ -1,0 +1,1 @@
+vn_add_plugin(env_reward reward env_reward.cpp)

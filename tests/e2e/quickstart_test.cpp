@@ -1,0 +1,92 @@
+// vnhost run on the quickstart config, checked through the files it writes.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <numeric>
+
+#include "run_vnhost.hpp"
+
+namespace {
+namespace fs = std::filesystem;
+using vn::test::lines_of;
+using vn::test::read_file;
+using vn::test::run_vnhost;
+using vn::test::split;
+
+constexpr double kWorstStepReward = -16.2736044;  // -(π² + 0.1·8² + 0.001·2²)
+
+TEST(Quickstart, RunsAndWritesEveryOutputWithSaneNumbers) {
+  const fs::path dir = vn::test::test_dir() / "run";
+  const auto outcome = run_vnhost("run " VN_SOURCE_DIR "/configs/quickstart.yaml --out " + dir.string());
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.err;
+  EXPECT_EQ(outcome.err, "");
+  EXPECT_NE(outcome.out.find("outputs in " + dir.string()), std::string::npos) << outcome.out;
+  for (const char* file : {"config.yaml", "episodes.csv", "eval.csv", "summary.json", "log.txt"}) {
+    EXPECT_TRUE(fs::exists(dir / file)) << file;
+  }
+
+  const auto rows = lines_of(read_file(dir / "episodes.csv"));
+  ASSERT_EQ(rows.size(), 51u);  // header + 50 episodes
+  EXPECT_EQ(rows[0], "episode,steps,return,discounted_return,success,collided,epsilon,wall_time_s,r_env_reward");
+  std::vector<double> returns;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const auto f = split(rows[i], ',');
+    ASSERT_EQ(f.size(), 9u) << rows[i];
+    EXPECT_EQ(std::stoi(f[0]), static_cast<int>(i));
+    EXPECT_EQ(std::stoi(f[1]), 200);
+    const double ret = std::stod(f[2]), discounted = std::stod(f[3]);
+    EXPECT_LE(ret, 0.0);
+    EXPECT_GE(ret, kWorstStepReward * 200);
+    // Discounted with γ = 0.99 over 200 negative rewards: between the return and 0.
+    EXPECT_GE(discounted, ret);
+    EXPECT_LE(discounted, 0.0);
+    EXPECT_DOUBLE_EQ(std::stod(f[8]), ret);  // one term, weight 1
+    // Linear ε from 1 to 0.05 over 40 episodes.
+    EXPECT_NEAR(std::stod(f[6]), std::max(0.05, 1.0 - 0.95 * (i - 1) / 40.0), 1e-6);
+    returns.push_back(ret);
+  }
+
+  const YAML::Node summary = YAML::LoadFile((dir / "summary.json").string());  // JSON is YAML
+  EXPECT_EQ(summary["episodes"].as<int>(), 50);
+  EXPECT_EQ(summary["total_steps"].as<int>(), 10000);
+  EXPECT_EQ(summary["learn_calls"].as<int>(), 10000 - 1000 + 1);
+  const double last10 = std::accumulate(returns.end() - 10, returns.end(), 0.0) / 10;
+  EXPECT_NEAR(summary["train_return_mean_last10"].as<double>(), last10, 1e-3);
+  EXPECT_EQ(summary["eval_episodes"].as<int>(), 5);
+
+  const auto eval = lines_of(read_file(dir / "eval.csv"));
+  ASSERT_EQ(eval.size(), 6u);
+  double eval_sum = 0;
+  for (std::size_t i = 1; i < eval.size(); ++i) eval_sum += std::stod(split(eval[i], ',')[2]);
+  EXPECT_NEAR(summary["eval_return_mean"].as<double>(), eval_sum / 5, 1e-3);
+}
+
+TEST(Quickstart, TheResolvedConfigRepeatsTheRunExactly) {
+  const fs::path dir = vn::test::test_dir();
+  ASSERT_EQ(run_vnhost("run " VN_SOURCE_DIR "/configs/quickstart.yaml --set run.episodes=6 --out " +
+                       (dir / "a").string())
+                .exit_code,
+            0);
+  const YAML::Node resolved = YAML::LoadFile((dir / "a/config.yaml").string());
+  EXPECT_EQ(resolved["run"]["episodes"].as<int>(), 6);                     // the --set
+  EXPECT_DOUBLE_EQ(resolved["env"]["params"]["max_torque"].as<double>(), 2.0);  // a default
+  EXPECT_EQ(resolved["rewards"][0]["name"].as<std::string>(), "env_reward");
+
+  const auto again = run_vnhost("run " + (dir / "a/config.yaml").string() + " --out " + (dir / "b").string());
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  auto without_time = [](const fs::path& csv) {
+    std::vector<std::string> rows;
+    for (const auto& line : lines_of(read_file(csv))) {
+      auto f = split(line, ',');
+      f.erase(f.begin() + 7);  // wall_time_s
+      std::string row;
+      for (const auto& x : f) row += x + ",";
+      rows.push_back(row);
+    }
+    return rows;
+  };
+  EXPECT_EQ(without_time(dir / "a/episodes.csv"), without_time(dir / "b/episodes.csv"));
+}
+
+}  // namespace

@@ -1,0 +1,57 @@
+// Helpers for tests that use the real shipped plugins, loaded as vnhost loads them.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vn/plugin.hpp>
+
+#include "plugin_loader.hpp"
+
+namespace vn::test {
+
+class NullLogger final : public Logger {
+ public:
+  void log(Level, std::string_view) override {}
+};
+
+inline Logger& null_logger() {
+  static NullLogger logger;
+  return logger;
+}
+
+// The shipped plugin of `kind` called `name`, built with its defaults overridden by `set`.
+template <class Interface>
+std::shared_ptr<Interface> make_plugin(const std::string& name, const std::function<void(Params&)>& set = {},
+                                       const ObservationSpec& obs = {}, const ActionSpec& action = {},
+                                       std::uint64_t seed = 1) {
+  const auto finder = host::PluginFinder::standard({VN_FIXTURE_DIR});
+  const host::LoadedPlugin& plugin = finder.find(host::kind_of_interface<Interface>(), name);
+  Params params = plugin.schema.defaults();
+  if (set) set(params);
+  return host::create<Interface>(plugin, params, Context{null_logger(), seed, obs, action});
+}
+
+// The message of the vn::Error `f` throws, or "(no error)".
+inline std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+inline std::filesystem::path fresh_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("vn_test_" + std::to_string(::getpid()) + "_" + name + "_" +
+                    ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+}  // namespace vn::test

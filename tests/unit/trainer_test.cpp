@@ -1,0 +1,131 @@
+// The training loop against hand-computed numbers: the counter env's reward at step t is
+// t, so returns, discounted returns and step counts are known in closed form.
+#include "trainer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "test_support.hpp"
+
+namespace {
+using vn::host::Config;
+using vn::host::EpisodeResult;
+
+std::string counter_config() {
+  return "plugin_path: [" VN_FIXTURE_DIR "]\n"
+         "run: {seed: 1, episodes: 4, max_steps: 5, learn_start: 3, discount: 0.5}\n"
+         "exploration: {noise_sigma: 0.1}\n"
+         "env: {plugin: counter}\n"
+         "agent: {plugin: random}\n"
+         "buffer: {plugin: er, params: {capacity: 100}}\n"
+         "rewards:\n"
+         "  - {plugin: env_reward, weight: 2.0}\n"
+         "  - {plugin: env_reward, name: again, weight: -0.5}\n";
+}
+
+std::vector<EpisodeResult> train(vn::host::Experiment& ex, vn::host::TrainingTotals* totals = nullptr) {
+  vn::host::Trainer trainer(ex);
+  std::vector<EpisodeResult> episodes;
+  const auto t = trainer.train([&](const EpisodeResult& e) { episodes.push_back(e); });
+  if (totals) *totals = t;
+  return episodes;
+}
+
+vn::host::Experiment build(Config config) { return vn::host::build_experiment(config, vn::test::null_logger()); }
+
+TEST(Trainer, ReturnsAreTheWeightedSumOfTermsAndDiscountedByGamma) {
+  auto ex = build(Config::parse(counter_config(), "counter.yaml"));
+  vn::host::TrainingTotals totals;
+  const auto episodes = train(ex, &totals);
+  ASSERT_EQ(episodes.size(), 4u);
+  for (const auto& e : episodes) {
+    EXPECT_EQ(e.steps, 5);  // truncated at max_steps
+    // Terms: Σ t for t = 1..5 = 15, each; weights 2 and -0.5: r_t = 1.5 t.
+    EXPECT_DOUBLE_EQ(e.terms[0], 15);
+    EXPECT_DOUBLE_EQ(e.terms[1], 15);
+    EXPECT_DOUBLE_EQ(e.total_return, 22.5);
+    // Σ 0.5^(t-1) · 1.5 t = 1.5 · (1 + 1 + 0.75 + 0.5 + 0.3125)
+    EXPECT_DOUBLE_EQ(e.discounted_return, 1.5 * 3.5625);
+    EXPECT_FALSE(e.success);
+  }
+  EXPECT_EQ(totals.episodes, 4);
+  EXPECT_EQ(totals.steps, 20);
+  // learn() once the buffer holds 3 transitions: after the 3rd add and every one after.
+  EXPECT_EQ(totals.learn_calls, 18);
+}
+
+TEST(Trainer, TerminationEndsTheEpisodeAndIsStoredAsTerminal) {
+  Config config = Config::parse(counter_config(), "counter.yaml");
+  config.set("env.params.terminate_at=3");
+  auto ex = build(config);
+  const auto episodes = train(ex);
+  for (const auto& e : episodes) {
+    EXPECT_EQ(e.steps, 3);
+    EXPECT_TRUE(e.success);  // the counter's `reached` signal
+    EXPECT_DOUBLE_EQ(e.total_return, 1.5 * 6);
+  }
+  // Every stored transition whose next observation is t = 3 is terminal, and no other.
+  vn::Rng rng(1);
+  vn::Batch batch;
+  ex.buffer->sample(12, rng, batch);
+  for (int j = 0; j < batch.size(); ++j) {
+    EXPECT_EQ(batch.terminated[j], batch.next_features(0, j) == 3 ? 1.0f : 0.0f);
+    EXPECT_EQ(batch.next_features(0, j), batch.features(0, j) + 1);
+    EXPECT_DOUBLE_EQ(batch.rewards[j], 1.5 * batch.next_features(0, j));
+  }
+}
+
+TEST(Trainer, StopsOnWhicheverLimitComesFirst) {
+  Config config = Config::parse(counter_config(), "counter.yaml");
+  config.set("run.episodes=0");
+  config.set("run.total_steps=12");
+  auto ex = build(config);
+  vn::host::TrainingTotals totals;
+  const auto episodes = train(ex, &totals);
+  ASSERT_EQ(episodes.size(), 3u);  // 5 + 5 + 2
+  EXPECT_EQ(episodes[2].steps, 2);
+  EXPECT_EQ(totals.steps, 12);
+
+  Config both = Config::parse(counter_config(), "counter.yaml");
+  both.set("run.episodes=2");
+  both.set("run.total_steps=100");
+  auto ex2 = build(both);
+  EXPECT_EQ(train(ex2).size(), 2u);
+}
+
+TEST(Trainer, EpsilonFollowsItsSchedulePerEpisode) {
+  Config config = Config::parse(counter_config(), "counter.yaml");
+  config.set("exploration.epsilon={start: 1, end: 0, decay_episodes: 2}");
+  auto ex = build(config);
+  const auto episodes = train(ex);
+  EXPECT_DOUBLE_EQ(episodes[0].epsilon, 1.0);
+  EXPECT_DOUBLE_EQ(episodes[1].epsilon, 0.5);
+  EXPECT_DOUBLE_EQ(episodes[2].epsilon, 0.0);
+}
+
+TEST(Trainer, SameSeedSameRunOtherSeedOtherRun) {
+  auto run = [](int seed) {
+    Config config = Config::load(VN_SOURCE_DIR "/configs/quickstart.yaml");
+    config.set("run.episodes=3");
+    config.set("run.seed=" + std::to_string(seed));
+    auto ex = build(config);
+    std::vector<double> returns;
+    for (const auto& e : train(ex)) returns.push_back(e.total_return);
+    return returns;
+  };
+  EXPECT_EQ(run(1), run(1));
+  EXPECT_NE(run(1), run(2));
+}
+
+TEST(Trainer, EvaluationIsDeterministicAndLeavesTheBufferAlone) {
+  auto ex = build(Config::parse(counter_config(), "counter.yaml"));
+  vn::host::Trainer trainer(ex);
+  const auto eval = trainer.evaluate(3, {});
+  ASSERT_EQ(eval.size(), 3u);
+  EXPECT_EQ(ex.buffer->size(), 0u);
+  EXPECT_DOUBLE_EQ(eval[0].total_return, 22.5);
+  EXPECT_EQ(eval[0].epsilon, 0.0);
+}
+
+}  // namespace
