@@ -45,6 +45,9 @@ include(cmake/VizNavPlugin.cmake)
 add_subdirectory(plugin_api)
 add_subdirectory(host)
 add_subdirectory(plugins)
+# Everything the shipped plugins are: what tests and benchmarks need built.
+get_property(VN_SHIPPED_PLUGINS GLOBAL PROPERTY VN_PLUGIN_TARGETS)
+add_custom_target(vn_plugins DEPENDS ${VN_SHIPPED_PLUGINS})
 
 if(VN_BUILD_TESTS)
   enable_testing()

@@ -16,8 +16,9 @@ run: build
 test: build
 	ctest --preset release
 
+# Every benchmark program, medians of 5 repetitions.
 bench: build
-	build/bin/bench_host --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+	for b in build/bin/bench_*; do $$b --benchmark_repetitions=5 --benchmark_report_aggregates_only=true; done
 
 clean:
 	rm -rf build build-debug

@@ -1,6 +1,11 @@
 find_package(benchmark REQUIRED)
 
-add_executable(bench_host host_throughput.cpp)
-target_link_libraries(bench_host PRIVATE vnhost_core benchmark::benchmark)
-add_dependencies(bench_host vn_env_pendulum vn_agent_random vn_buffer_er vn_reward_env_reward)
-target_compile_definitions(bench_host PRIVATE VN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# vn_add_bench(NAME SOURCES...): a Google Benchmark program, run after the plugins are built.
+function(vn_add_bench name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE vnhost_core benchmark::benchmark)
+  target_compile_definitions(${name} PRIVATE VN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(${name} vn_plugins)
+endfunction()
+
+vn_add_bench(bench_host host/host_throughput.cpp)

@@ -18,6 +18,7 @@ function(vn_add_plugin name kind)
     OUTPUT_NAME ${kind}_${name}
     CXX_VISIBILITY_PRESET hidden
     VISIBILITY_INLINES_HIDDEN ON)
+  set_property(GLOBAL APPEND PROPERTY VN_PLUGIN_TARGETS ${target})
   if(DEFINED VN_PLUGIN_OUTPUT_DIR)
     set_target_properties(${target} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${VN_PLUGIN_OUTPUT_DIR})
   endif()

@@ -1,5 +1,5 @@
-# One folder per plugin; each is one vn_add_plugin().
-add_subdirectory(envs/pendulum)
-add_subdirectory(agents/random)
-add_subdirectory(buffers/er)
-add_subdirectory(rewards/env_reward)
+# One folder per plugin kind, one folder per plugin; each plugin is one vn_add_plugin().
+add_subdirectory(envs)
+add_subdirectory(agents)
+add_subdirectory(buffers)
+add_subdirectory(rewards)

@@ -6,7 +6,7 @@
 
 #include <cstdlib>
 
-#include "test_support.hpp"
+#include "plugin_test_support.hpp"
 
 namespace {
 using vn::Kind;

@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "test_support.hpp"
+#include "plugin_test_support.hpp"
 
 namespace {
 using vn::host::Config;

@@ -6,7 +6,7 @@
 #include <set>
 #include <sstream>
 
-#include "test_support.hpp"
+#include "plugin_test_support.hpp"
 
 namespace {
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "test_support.hpp"
+#include "plugin_test_support.hpp"
 
 namespace {
 
