@@ -9,3 +9,7 @@ function(vn_add_bench name)
 endfunction()
 
 vn_add_bench(bench_host host/host_throughput.cpp)
+
+add_subdirectory(agents)
+add_subdirectory(buffers)
+add_subdirectory(envs)
