@@ -1,10 +1,10 @@
 # vnhost: the library the tests and benchmarks use, and the executable.
 add_library(vnhost_core STATIC
-  config.cpp settings.cpp plugin_loader.cpp experiment.cpp exploration.cpp trainer.cpp
+  config.cpp settings.cpp experiment.cpp exploration.cpp trainer.cpp
   run_files.cpp console.cpp run_command.cpp plugins_command.cpp)
 target_include_directories(vnhost_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vnhost_core PUBLIC
-  VizNav::plugin_api yaml-cpp spdlog::spdlog fmt::fmt Boost::filesystem ${CMAKE_DL_LIBS})
+  VizNav::loader yaml-cpp spdlog::spdlog fmt::fmt)
 
 add_executable(vnhost main.cpp)
 target_link_libraries(vnhost PRIVATE vnhost_core CLI11::CLI11)

@@ -10,7 +10,7 @@
 #include <vn/plugin.hpp>
 
 #include "config.hpp"
-#include "plugin_loader.hpp"
+#include <vn/loader.hpp>
 #include "settings.hpp"
 
 namespace vn::host {

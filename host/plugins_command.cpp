@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "plugin_loader.hpp"
+#include <vn/loader.hpp>
 
 namespace vn::host {
 namespace fs = std::filesystem;

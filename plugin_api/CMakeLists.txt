@@ -10,3 +10,8 @@ if(VN_NATIVE)
   # Part of the interface: host and plugins must agree on Eigen's alignment (see Descriptor).
   target_compile_options(vn_plugin_api PUBLIC -march=native)
 endif()
+
+# Loading plugins: for programs that host them (vnhost, vn-conform), not for plugins.
+add_library(vn_plugin_loader STATIC src/loader.cpp)
+add_library(VizNav::loader ALIAS vn_plugin_loader)
+target_link_libraries(vn_plugin_loader PUBLIC vn_plugin_api Boost::filesystem ${CMAKE_DL_LIBS})

@@ -9,7 +9,7 @@
 #include <string>
 #include <vn/plugin.hpp>
 
-#include "plugin_loader.hpp"
+#include <vn/loader.hpp>
 
 namespace vn::test {
 
@@ -28,11 +28,11 @@ template <class Interface>
 std::shared_ptr<Interface> make_plugin(const std::string& name, const std::function<void(Params&)>& set = {},
                                        const ObservationSpec& obs = {}, const ActionSpec& action = {},
                                        std::uint64_t seed = 1) {
-  const auto finder = host::PluginFinder::standard({VN_FIXTURE_DIR});
-  const host::LoadedPlugin& plugin = finder.find(host::kind_of_interface<Interface>(), name);
+  const auto finder = PluginFinder::standard({VN_FIXTURE_DIR});
+  const LoadedPlugin& plugin = finder.find(kind_of_interface<Interface>(), name);
   Params params = plugin.schema.defaults();
   if (set) set(params);
-  return host::create<Interface>(plugin, params, Context{null_logger(), seed, obs, action});
+  return create<Interface>(plugin, params, Context{null_logger(), seed, obs, action});
 }
 
 // The message of the vn::Error `f` throws, or "(no error)".

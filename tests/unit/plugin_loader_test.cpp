@@ -1,6 +1,6 @@
 // Loading plugins: by name through the search path, by file, and refusing what is not a
 // plugin for this vnhost with a message that says what to do.
-#include "plugin_loader.hpp"
+#include <vn/loader.hpp>
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 
 namespace {
 using vn::Kind;
-using vn::host::PluginFinder;
+using vn::PluginFinder;
 using vn::test::error_of;
 
 TEST(PluginLoader, FindsEveryShippedPluginWithItsDescriptor) {
@@ -51,16 +51,16 @@ TEST(PluginLoader, WrongKindIsNamed) {
 
 TEST(PluginLoader, RefusesFilesThatAreNotPluginsOfThisApi) {
   const std::string dir = VN_FIXTURE_DIR;
-  const std::string abi = error_of([&] { vn::host::load_plugin(dir + "/agent_abi_mismatch.so"); });
+  const std::string abi = error_of([&] { vn::load_plugin(dir + "/agent_abi_mismatch.so"); });
   EXPECT_NE(abi.find("built against plugin API 999"), std::string::npos) << abi;
   EXPECT_NE(abi.find("rebuild the plugin against plugin API " + std::to_string(VN_PLUGIN_ABI_VERSION)),
             std::string::npos)
       << abi;
-  const std::string not_plugin = error_of([&] { vn::host::load_plugin(dir + "/agent_not_a_plugin.so"); });
+  const std::string not_plugin = error_of([&] { vn::load_plugin(dir + "/agent_not_a_plugin.so"); });
   EXPECT_NE(not_plugin.find("not a VizNav plugin"), std::string::npos) << not_plugin;
-  const std::string text = error_of([&] { vn::host::load_plugin(dir + "/agent_text_file.so"); });
+  const std::string text = error_of([&] { vn::load_plugin(dir + "/agent_text_file.so"); });
   EXPECT_NE(text.find("not a loadable shared library"), std::string::npos) << text;
-  const std::string missing = error_of([&] { vn::host::load_plugin(dir + "/agent_nothing.so"); });
+  const std::string missing = error_of([&] { vn::load_plugin(dir + "/agent_nothing.so"); });
   EXPECT_NE(missing.find("does not exist"), std::string::npos) << missing;
 }
 

@@ -1,4 +1,5 @@
-// Finding and loading plugin .so files (Boost.DLL), and making objects from them.
+// Finding and loading plugin .so files (Boost.DLL), and making objects from them: what
+// vnhost and vn-conform do with a plugin, for any program that hosts plugins.
 //
 // Search order for a plugin named in a config: the config's plugin_path, then the folders
 // of VN_PLUGIN_PATH (colon-separated), then the plugin folder next to vnhost
@@ -13,7 +14,7 @@
 #include <vector>
 #include <vn/plugin.hpp>
 
-namespace vn::host {
+namespace vn {
 
 struct LoadedPlugin {
   std::filesystem::path file;
@@ -72,4 +73,4 @@ constexpr Kind kind_of_interface() {
   else return Kind::reward;
 }
 
-}  // namespace vn::host
+}  // namespace vn

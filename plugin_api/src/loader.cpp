@@ -1,4 +1,4 @@
-#include "plugin_loader.hpp"
+#include <vn/loader.hpp>
 
 #include <dlfcn.h>
 
@@ -10,7 +10,7 @@
 #include <set>
 #include <sstream>
 
-namespace vn::host {
+namespace vn {
 namespace fs = std::filesystem;
 namespace {
 
@@ -165,4 +165,4 @@ std::vector<const LoadedPlugin*> PluginFinder::discover(std::vector<std::string>
   return plugins;
 }
 
-}  // namespace vn::host
+}  // namespace vn
