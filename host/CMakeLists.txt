@@ -4,7 +4,7 @@ add_library(vnhost_core STATIC
   run_files.cpp console.cpp run_command.cpp plugins_command.cpp)
 target_include_directories(vnhost_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vnhost_core PUBLIC
-  VizNav::loader yaml-cpp spdlog::spdlog fmt::fmt)
+  VizNav::hosting yaml-cpp spdlog::spdlog fmt::fmt)
 
 add_executable(vnhost main.cpp)
 target_link_libraries(vnhost PRIVATE vnhost_core CLI11::CLI11)

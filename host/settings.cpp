@@ -1,88 +1,12 @@
 #include "settings.hpp"
 
-#include <limits>
 #include <algorithm>
 #include <cmath>
 #include <vn/error.hpp>
+#include <vn/params_yaml.hpp>
 
 namespace vn::host {
 namespace {
-
-std::string kind_name(const YAML::Node& node) {
-  if (node.IsMap()) return "a map";
-  if (node.IsSequence()) return "a list";
-  if (node.IsNull()) return "empty";
-  return "'" + node.Scalar() + "'";
-}
-
-// One YAML value as `type`, or an explanation of why it is not one.
-template <class T>
-bool scalar_as(const YAML::Node& node, T& out) {
-  if (!node.IsScalar()) return false;
-  try {
-    out = node.as<T>();
-    return true;
-  } catch (const YAML::Exception&) {
-    return false;
-  }
-}
-
-bool parse_value(const YAML::Node& node, ParamType type, ParamValue& out) {
-  switch (type) {
-    case ParamType::boolean: {
-      bool b;
-      // yaml-cpp also reads y/n/on/off as booleans; only true/false are unambiguous.
-      if (!scalar_as(node, b) || (node.Scalar() != "true" && node.Scalar() != "false")) return false;
-      out = b;
-      return true;
-    }
-    case ParamType::integer: {
-      std::int64_t i;
-      if (!scalar_as(node, i)) return false;
-      out = i;
-      return true;
-    }
-    case ParamType::number: {
-      double d;
-      if (!scalar_as(node, d)) return false;
-      out = d;
-      return true;
-    }
-    case ParamType::string:
-      if (!node.IsScalar()) return false;
-      out = node.Scalar();
-      return true;
-    case ParamType::integer_list:
-    case ParamType::number_list: {
-      if (!node.IsSequence()) return false;
-      IntList ints;
-      NumberList numbers;
-      for (const auto& item : node) {
-        ParamValue v;
-        if (!parse_value(item, type == ParamType::integer_list ? ParamType::integer : ParamType::number, v)) {
-          return false;
-        }
-        if (type == ParamType::integer_list) ints.push_back(std::get<std::int64_t>(v));
-        else numbers.push_back(std::get<double>(v));
-      }
-      if (type == ParamType::integer_list) out = std::move(ints);
-      else out = std::move(numbers);
-      return true;
-    }
-    case ParamType::integer_table: {
-      if (!node.IsSequence()) return false;
-      IntTable table;
-      for (const auto& row : node) {
-        ParamValue v;
-        if (!parse_value(row, ParamType::integer_list, v)) return false;
-        table.push_back(std::get<IntList>(v));
-      }
-      out = std::move(table);
-      return true;
-    }
-  }
-  return false;
-}
 
 YAML::Node lookup(const Config& config, const std::string& key_path) {
   YAML::Node node = config.root();  // a handle: reset() rebinds it and never writes the tree
@@ -101,64 +25,27 @@ YAML::Node lookup(const Config& config, const std::string& key_path) {
   return node;
 }
 
-std::string did_you_mean(const std::string& key, const std::vector<std::string>& allowed) {
-  const std::string close = closest_match(key, allowed);
-  if (!close.empty()) return "; did you mean '" + close + "'?";
-  std::string all;
-  for (const auto& a : allowed) all += (all.empty() ? "" : ", ") + a;
-  return all.empty() ? "; it takes no keys" : "; the keys are: " + all;
-}
-
 }  // namespace
 
 void check_keys(const Config& config, const std::string& key_path, const std::vector<std::string>& allowed) {
   const YAML::Node node = lookup(config, key_path);
   if (!node || node.IsNull()) return;
   if (!node.IsMap()) {
-    throw Error(config.where(key_path) + ": " + key_path + " must be a map of keys, not " + kind_name(node));
+    throw Error(config.where(key_path) + ": " + key_path + " must be a map of keys, not " + describe(node));
   }
   for (const auto& entry : node) {
     const std::string key = entry.first.Scalar();
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
       const std::string path = join_path(key_path, key);
-      throw Error(config.where(path) + ": unknown key '" + path + "'" + did_you_mean(key, allowed));
+      throw Error(config.where(path) + ": unknown key '" + path + "'" + unknown_key_hint(key, allowed));
     }
   }
 }
 
 Params read_params(const Config& config, const std::string& key_path, const Schema& schema,
                    const std::string& owner, const std::string& help, const std::vector<std::string>& sections) {
-  Params params = schema.defaults();
-  const YAML::Node node = lookup(config, key_path);
-  if (!node || node.IsNull()) return params;
-  if (!node.IsMap()) {
-    throw Error(config.where(key_path) + ": " + key_path + " must be a map of parameters for " + owner +
-                ", not " + kind_name(node));
-  }
-  for (const auto& entry : node) {
-    const std::string key = entry.first.Scalar();
-    const std::string path = join_path(key_path, key);
-    if (std::find(sections.begin(), sections.end(), key) != sections.end()) continue;
-    const ParamSpec* spec = schema.find(key);
-    if (!spec) {
-      std::vector<std::string> known = schema.names();
-      known.insert(known.end(), sections.begin(), sections.end());
-      const char* what = key_path.ends_with("params") ? "parameter" : "key";
-      throw Error(config.where(path) + ": unknown " + what + " '" + key + "' at " + path + " for " + owner +
-                  did_you_mean(key, known) + " (" + help + ")");
-    }
-    ParamValue value;
-    if (!parse_value(entry.second, spec->type, value)) {
-      throw Error(config.where(path) + ": " + path + " must be of type " + std::string(to_string(spec->type)) +
-                  ", not " + kind_name(entry.second) + " (" + spec->doc + ")");
-    }
-    if (auto problem = spec->check(value)) {
-      throw Error(config.where(path) + ": " + path + " = " + to_string(value) + " " + *problem + " (" +
-                  spec->doc + ")");
-    }
-    params.set(key, std::move(value));
-  }
-  return params;
+  return params_from_yaml(lookup(config, key_path), key_path, schema,
+                          [&](const std::string& path) { return config.where(path); }, owner, help, sections);
 }
 
 const Schema& run_schema() {
@@ -275,10 +162,12 @@ std::vector<RewardConfig> read_rewards(const Config& config) {
     }
     RewardConfig reward{{path, entry["plugin"].Scalar()}, "", 1.0};
     if (entry["weight"]) {
-      if (!scalar_as(entry["weight"], reward.weight) || !std::isfinite(reward.weight)) {
+      ParamValue weight;
+      if (!value_from_yaml(entry["weight"], ParamType::number, weight) || !std::isfinite(std::get<double>(weight))) {
         throw Error(config.where(path + ".weight") + ": " + path + ".weight must be a number, not " +
-                    kind_name(entry["weight"]));
+                    describe(entry["weight"]));
       }
+      reward.weight = std::get<double>(weight);
     }
     if (entry["name"]) reward.name = entry["name"].Scalar();
     rewards.push_back(std::move(reward));

@@ -11,7 +11,8 @@ if(VN_NATIVE)
   target_compile_options(vn_plugin_api PUBLIC -march=native)
 endif()
 
-# Loading plugins: for programs that host them (vnhost, vn-conform), not for plugins.
-add_library(vn_plugin_loader STATIC src/loader.cpp)
-add_library(VizNav::loader ALIAS vn_plugin_loader)
-target_link_libraries(vn_plugin_loader PUBLIC vn_plugin_api Boost::filesystem ${CMAKE_DL_LIBS})
+# Hosting plugins: loading them and reading their params from YAML. For programs that host
+# plugins (vnhost, vn-conform), not for plugins.
+add_library(vn_hosting STATIC src/loader.cpp src/params_yaml.cpp)
+add_library(VizNav::hosting ALIAS vn_hosting)
+target_link_libraries(vn_hosting PUBLIC vn_plugin_api yaml-cpp Boost::filesystem ${CMAKE_DL_LIBS})
