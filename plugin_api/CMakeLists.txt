@@ -16,3 +16,5 @@ endif()
 add_library(vn_hosting STATIC src/loader.cpp src/params_yaml.cpp)
 add_library(VizNav::hosting ALIAS vn_hosting)
 target_link_libraries(vn_hosting PUBLIC vn_plugin_api yaml-cpp Boost::filesystem ${CMAKE_DL_LIBS})
+
+add_subdirectory(conform)

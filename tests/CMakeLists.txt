@@ -29,6 +29,9 @@ target_include_directories(e2e_tests PRIVATE e2e)
 target_compile_definitions(e2e_tests PRIVATE VNHOST="$<TARGET_FILE:vnhost>")
 add_dependencies(e2e_tests vnhost)
 
+# The conformance suite on every shipped plugin and on broken ones.
+add_subdirectory(conformance)
+
 # What is special to each shipped plugin, one folder per kind.
 add_subdirectory(plugins/envs)
 add_subdirectory(plugins/agents)

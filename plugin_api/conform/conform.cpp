@@ -1,0 +1,142 @@
+// vn-conform PLUGIN.so [--set key=value]... [--env NAME] [gtest flags]
+//
+// Loads the plugin, finds its kind, and runs the checks of that kind (and those of every
+// plugin) with GoogleTest: its output, and a non-zero exit when a check fails.
+#include "conform.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <iostream>
+#include <vn/params_yaml.hpp>
+
+
+namespace vn::conform {
+namespace {
+
+Options g_options;
+const LoadedPlugin* g_plugin = nullptr;
+ObservationSpec g_observation;
+ActionSpec g_action;
+
+class StderrLogger final : public Logger {
+ public:
+  void log(Level level, std::string_view message) override {
+    if (level != Level::debug) std::cerr << "[" << plugin().descriptor->name << "] " << message << "\n";
+  }
+};
+
+void synthetic_specs(Kind kind) {
+  g_observation.feature_names = {"f0", "f1", "f2", "f3"};
+  if (kind == Kind::buffer) {
+    g_observation.rgb = {6, 4, 3};
+    g_observation.depth = {6, 4, 1};
+    g_observation.depth_max = 20;
+  }
+  g_action.names = {"a0", "a1"};
+  g_action.low = Eigen::Vector2f(-1, 0);
+  g_action.high = Eigen::Vector2f(1, 2);
+}
+
+void specs_from_env(const std::string& env) {
+  const PluginFinder finder = PluginFinder::standard({g_options.plugin.parent_path()});
+  const LoadedPlugin& p = finder.find(Kind::env, env);
+  auto made = create<Environment>(p, p.schema.defaults(), Context{logger(), 1, {}, {}});
+  g_observation = made->observation_spec();
+  g_action = made->action_spec();
+}
+
+[[noreturn]] void usage(const std::string& problem) {
+  std::cerr << "vn-conform: error: " << problem
+            << "\nusage: vn-conform PLUGIN.so [--set key=value]... [--env NAME|PATH] [--deterministic] "
+               "[--episodes N] [--max-steps N] [gtest flags]\n";
+  std::exit(2);
+}
+
+}  // namespace
+
+const Options& options() { return g_options; }
+const LoadedPlugin& plugin() { return *g_plugin; }
+const ObservationSpec& observation_spec() { return g_observation; }
+const ActionSpec& action_spec() { return g_action; }
+
+Logger& logger() {
+  static StderrLogger log;
+  return log;
+}
+
+Params params(const std::vector<std::string>& extra) {
+  YAML::Node map(YAML::NodeType::Map);
+  auto put = [&](const std::string& assignment, bool if_absent) {
+    const auto equals = assignment.find('=');
+    if (equals == std::string::npos || equals == 0) throw Error("--set '" + assignment + "': expected key=value");
+    const std::string key = assignment.substr(0, equals);
+    if (if_absent && (map[key] || !plugin().schema.find(key))) return;
+    map[key] = YAML::Load(assignment.substr(equals + 1));
+  };
+  for (const auto& s : g_options.sets) put(s, false);
+  for (const auto& s : extra) put(s, true);
+  return params_from_yaml(map, "params", plugin().schema, [](const std::string& path) { return "--set " + path; },
+                          std::string(to_string(plugin().descriptor->kind)) + " '" + plugin().descriptor->name + "'",
+                          "vnhost plugins show " + std::string(plugin().descriptor->name));
+}
+
+Observation random_observation(const ObservationSpec& spec, Rng& rng) {
+  Observation o;
+  o.resize(spec);
+  for (auto& v : o.rgb.data) v = static_cast<std::uint8_t>(rng.below(256));
+  for (auto& v : o.depth.data) v = static_cast<float>(rng.uniform(0, spec.depth_max));
+  for (Eigen::Index i = 0; i < o.features.size(); ++i) o.features[i] = static_cast<float>(rng.uniform(-1, 1));
+  return o;
+}
+
+}  // namespace vn::conform
+
+int main(int argc, char** argv) {
+  using namespace vn::conform;
+  // Our options first; whatever is left goes to GoogleTest.
+  std::vector<char*> rest{argv[0]};
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) usage(arg + " needs a value");
+      return argv[++i];
+    };
+    if (arg == "--set") g_options.sets.push_back(value());
+    else if (arg == "--env") g_options.env = value();
+    else if (arg == "--deterministic") g_options.deterministic_env = true;
+    else if (arg == "--episodes") g_options.episodes = std::stoi(value());
+    else if (arg == "--max-steps") g_options.max_steps = std::stoi(value());
+    else if (arg == "--help" || arg == "-h") usage("");
+    else if (arg.rfind("--gtest", 0) == 0) rest.push_back(argv[i]);
+    else if (g_options.plugin.empty() && arg.rfind("--", 0) != 0) g_options.plugin = arg;
+    else usage("unknown argument '" + arg + "'");
+  }
+  if (g_options.plugin.empty()) usage("name the plugin .so to check");
+
+  try {
+    g_plugin = &vn::load_plugin(g_options.plugin);
+    const vn::Kind kind = g_plugin->descriptor->kind;
+    synthetic_specs(kind);
+    if (!g_options.env.empty()) specs_from_env(g_options.env);
+    params();  // a bad --set is a usage error, before any check runs
+  } catch (const std::exception& e) {
+    std::cerr << "vn-conform: error: " << e.what() << "\n";
+    return 1;
+  }
+
+  int rest_argc = static_cast<int>(rest.size());
+  ::testing::InitGoogleTest(&rest_argc, rest.data());
+  // The checks of every plugin and those of this plugin's kind; a --gtest_filter narrows.
+  const std::string suite = std::string(vn::to_string(g_plugin->descriptor->kind));
+  std::string filter = "Plugin.*:" + std::string(1, static_cast<char>(std::toupper(suite[0]))) + suite.substr(1) + ".*";
+  const std::string user = ::testing::GTEST_FLAG(filter);
+  if (user != "*") {
+    // A user filter of only exclusions ("-Agent.X") applies to the kind's checks.
+    filter = user.front() == '-' ? filter + user : user;
+  }
+  ::testing::GTEST_FLAG(filter) = filter;
+  std::cout << "vn-conform: " << suite << " plugin '" << g_plugin->descriptor->name << "' "
+            << g_plugin->descriptor->version << " from " << g_plugin->file.string() << "\n";
+  return RUN_ALL_TESTS();
+}

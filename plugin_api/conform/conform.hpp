@@ -1,0 +1,47 @@
+// vn-conform: the checks every plugin of a kind must pass, run by GoogleTest against one
+// plugin .so. This header is what the checks share: the plugin under test, its params and
+// the specs it is checked with.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+#include <vn/loader.hpp>
+#include <vn/plugin.hpp>
+
+namespace vn::conform {
+
+struct Options {
+  std::filesystem::path plugin;
+  std::vector<std::string> sets;  // --set key=value, for the plugin's params
+  std::string env;                // --env NAME|PATH: specs for agents and buffers from this env
+  bool deterministic_env = false; // --deterministic: the env does not depend on its seed
+  int episodes = 5;               // --episodes: random episodes an env must run
+  int max_steps = 50;             // --max-steps: steps per episode in env checks
+};
+
+const Options& options();
+const LoadedPlugin& plugin();
+
+// The plugin's schema defaults with the --set values; `extra` (name=value) apply only
+// where the user gave no --set for that name (e.g. a small capacity for buffer checks).
+Params params(const std::vector<std::string>& extra = {});
+
+// The specs agents and buffers are built with: the --env's, or a small synthetic one
+// (buffers get images, agents features only unless --env gives images).
+const ObservationSpec& observation_spec();
+const ActionSpec& action_spec();
+
+Logger& logger();
+
+// A fresh object of the plugin under test.
+template <class Interface>
+std::shared_ptr<Interface> make(const Params& p, std::uint64_t seed = 1) {
+  return create<Interface>(plugin(), p, Context{logger(), seed, observation_spec(), action_spec()});
+}
+
+// Sizes an Observation for the spec and fills it with values drawn from `rng`.
+Observation random_observation(const ObservationSpec& spec, Rng& rng);
+
+}  // namespace vn::conform

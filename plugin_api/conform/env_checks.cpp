@@ -1,0 +1,194 @@
+// Checks of an environment, after Gymnasium's check_env and OpenSpiel's RandomSimTest:
+// specs agree with what reset and step write, a seed decides an episode, random episodes
+// run, and a terminated episode cannot be stepped.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "conform.hpp"
+
+namespace vn::conform {
+namespace {
+
+std::shared_ptr<Environment> make_env() { return make<Environment>(params()); }
+
+void random_action(const ActionSpec& spec, Rng& rng, Eigen::VectorXf& action) {
+  action.resize(spec.size());
+  for (int i = 0; i < spec.size(); ++i) action[i] = static_cast<float>(rng.uniform(spec.low[i], spec.high[i]));
+}
+
+// What one rollout produced, to compare rollouts exactly.
+struct Rollout {
+  std::vector<Observation> observations;
+  std::vector<Signals> signals;
+  std::vector<bool> terminated;
+};
+
+Rollout rollout(Environment& env, std::uint64_t seed, std::uint64_t action_seed, int steps) {
+  Rollout r;
+  EnvStep step;
+  env.prepare_step(step);
+  env.reset(seed, step);
+  Rng rng(action_seed);
+  Eigen::VectorXf action;
+  for (int t = 0;; ++t) {
+    r.observations.push_back(step.obs);
+    r.signals.push_back(step.signals);
+    r.terminated.push_back(step.terminated);
+    if (t == steps || step.terminated) break;
+    random_action(env.action_spec(), rng, action);
+    env.step(action, step);
+  }
+  return r;
+}
+
+bool same(const Observation& a, const Observation& b) {
+  return a.rgb.data == b.rgb.data && a.depth.data == b.depth.data && a.features.size() == b.features.size() &&
+         std::memcmp(a.features.data(), b.features.data(), sizeof(float) * a.features.size()) == 0;
+}
+
+::testing::AssertionResult matches_spec(const Environment& env, const EnvStep& step) {
+  const ObservationSpec& spec = env.observation_spec();
+  auto image_ok = [](const auto& image, const ImageSpec& s) {
+    return image.width == s.width && image.height == s.height && image.channels == s.channels &&
+           image.data.size() == s.size();
+  };
+  if (!image_ok(step.obs.rgb, spec.rgb)) return ::testing::AssertionFailure() << "rgb image differs from its spec";
+  if (!image_ok(step.obs.depth, spec.depth)) return ::testing::AssertionFailure() << "depth image differs from its spec";
+  if (step.obs.features.size() != spec.features()) {
+    return ::testing::AssertionFailure() << step.obs.features.size() << " features, the spec declares "
+                                         << spec.features();
+  }
+  for (Eigen::Index i = 0; i < step.obs.features.size(); ++i) {
+    if (!std::isfinite(step.obs.features[i])) {
+      return ::testing::AssertionFailure() << "feature '" << spec.feature_names[static_cast<std::size_t>(i)]
+                                           << "' is " << step.obs.features[i];
+    }
+  }
+  for (float d : step.obs.depth.data) {
+    if (!(d >= 0 && d <= spec.depth_max)) {
+      return ::testing::AssertionFailure() << "depth " << d << " outside [0, depth_max = " << spec.depth_max << "]";
+    }
+  }
+  if (step.signals.size() != env.signal_names().size()) {
+    return ::testing::AssertionFailure() << step.signals.size() << " signals, " << env.signal_names().size()
+                                         << " declared";
+  }
+  for (std::size_t i = 0; i < step.signals.size(); ++i) {
+    if (!std::isfinite(step.signals[i])) {
+      return ::testing::AssertionFailure() << "signal '" << env.signal_names()[i] << "' is " << step.signals[i];
+    }
+  }
+  return ::testing::AssertionSuccess();
+}
+
+TEST(Env, SpecsAreConsistent) {
+  auto env = make_env();
+  const ActionSpec& a = env->action_spec();
+  ASSERT_GT(a.size(), 0) << "no actions";
+  ASSERT_EQ(a.low.size(), a.size()) << "low bounds and action names differ in number";
+  ASSERT_EQ(a.high.size(), a.size()) << "high bounds and action names differ in number";
+  for (int i = 0; i < a.size(); ++i) {
+    EXPECT_TRUE(std::isfinite(a.low[i]) && std::isfinite(a.high[i])) << "bounds of '" << a.names[i] << "'";
+    EXPECT_LT(a.low[i], a.high[i]) << "bounds of '" << a.names[i] << "'";
+  }
+  const ObservationSpec& o = env->observation_spec();
+  if (o.rgb.present()) EXPECT_EQ(o.rgb.channels, 3) << "an RGB image has 3 channels";
+  if (o.depth.present()) {
+    EXPECT_EQ(o.depth.channels, 1) << "a depth image has 1 channel";
+    EXPECT_GT(o.depth_max, 0) << "depth_max must be set with a depth image";
+  }
+  EXPECT_TRUE(o.features() > 0 || o.rgb.present() || o.depth.present()) << "the observation is empty";
+  auto unique_and_named = [](const std::vector<std::string>& names, const char* what) {
+    std::set<std::string> seen;
+    for (const auto& n : names) {
+      EXPECT_FALSE(n.empty()) << "an unnamed " << what;
+      EXPECT_TRUE(seen.insert(n).second) << what << " '" << n << "' is declared twice";
+    }
+  };
+  unique_and_named(o.feature_names, "feature");
+  unique_and_named(a.names, "action");
+  unique_and_named(env->signal_names(), "signal");
+}
+
+TEST(Env, ResetAndStepWriteWhatTheSpecsDeclare) {
+  auto env = make_env();
+  EnvStep step;
+  env->prepare_step(step);
+  env->reset(3, step);
+  ASSERT_TRUE(matches_spec(*env, step)) << "after reset";
+  Rng rng(5);
+  Eigen::VectorXf action;
+  for (int t = 0; t < options().max_steps && !step.terminated; ++t) {
+    random_action(env->action_spec(), rng, action);
+    env->step(action, step);
+    ASSERT_TRUE(matches_spec(*env, step)) << "after step " << t + 1;
+  }
+}
+
+TEST(Env, TheSameSeedGivesTheSameEpisode) {
+  auto env = make_env();
+  const int k = options().max_steps;
+  const Rollout a = rollout(*env, 11, 1, k);
+  rollout(*env, 12, 2, k);  // something else in between
+  const Rollout b = rollout(*env, 11, 1, k);
+  ASSERT_EQ(a.observations.size(), b.observations.size()) << "the repeat ended at another step";
+  for (std::size_t t = 0; t < a.observations.size(); ++t) {
+    ASSERT_TRUE(same(a.observations[t], b.observations[t])) << "observations differ at step " << t;
+    ASSERT_EQ(a.signals[t], b.signals[t]) << "signals differ at step " << t;
+    ASSERT_EQ(a.terminated[t], b.terminated[t]) << "termination differs at step " << t;
+  }
+  auto other = make_env();  // a second instance too
+  const Rollout c = rollout(*other, 11, 1, k);
+  ASSERT_EQ(a.observations.size(), c.observations.size());
+  for (std::size_t t = 0; t < a.observations.size(); ++t) {
+    ASSERT_TRUE(same(a.observations[t], c.observations[t])) << "a new instance differs at step " << t;
+  }
+}
+
+TEST(Env, DifferentSeedsGiveDifferentEpisodes) {
+  if (options().deterministic_env) GTEST_SKIP() << "--deterministic: the env does not depend on its seed";
+  auto env = make_env();
+  const Rollout a = rollout(*env, 1, 1, 5);
+  bool differs = false;
+  for (std::uint64_t seed = 2; seed < 10 && !differs; ++seed) {
+    const Rollout b = rollout(*env, seed, 1, 5);
+    differs = a.observations.size() != b.observations.size() || !same(a.observations.front(), b.observations.front()) ||
+              a.signals.front() != b.signals.front();
+  }
+  EXPECT_TRUE(differs) << "eight seeds gave the same first observation; if the env is deterministic by design, "
+                          "pass --deterministic";
+}
+
+TEST(Env, RandomEpisodesRun) {
+  auto env = make_env();
+  for (int e = 0; e < options().episodes; ++e) {
+    const Rollout r = rollout(*env, 100 + static_cast<std::uint64_t>(e), 200 + static_cast<std::uint64_t>(e),
+                              options().max_steps);
+    EXPECT_GE(r.observations.size(), 1u);
+  }
+}
+
+TEST(Env, SteppingATerminatedEpisodeIsAnError) {
+  auto env = make_env();
+  EnvStep step;
+  env->prepare_step(step);
+  Rng rng(9);
+  Eigen::VectorXf action;
+  for (int e = 0; e < options().episodes * 4; ++e) {
+    env->reset(300 + static_cast<std::uint64_t>(e), step);
+    for (int t = 0; t < options().max_steps && !step.terminated; ++t) {
+      random_action(env->action_spec(), rng, action);
+      env->step(action, step);
+    }
+    if (step.terminated) {
+      EXPECT_THROW(env->step(action, step), Error) << "a step after termination must throw vn::Error";
+      return;
+    }
+  }
+  GTEST_SKIP() << "no random episode terminated within --max-steps " << options().max_steps;
+}
+
+}  // namespace
+}  // namespace vn::conform

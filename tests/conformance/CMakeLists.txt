@@ -1,0 +1,33 @@
+# vn-conform against every shipped plugin (the first test of each), and against plugins
+# broken on purpose, each of which must fail the check that names its fault.
+
+# vn_conform_test(KIND NAME [ARGS...]): vn-conform on a shipped plugin must pass.
+function(vn_conform_test kind name)
+  add_test(NAME conform.${kind}.${name}
+           COMMAND vn-conform $<TARGET_FILE:vn_${kind}_${name}> ${ARGN})
+endfunction()
+
+vn_conform_test(env pendulum)
+vn_conform_test(buffer er)
+vn_conform_test(reward env_reward)
+# Not a learning agent: its policy draws afresh each call and learn() does nothing.
+vn_conform_test(agent random --gtest_filter=-Agent.Deterministic*:Agent.Learn*:Agent.MovesToward*:Agent.Sends*)
+
+# vn_conform_must_fail(KIND NAME CHECK): vn-conform on a broken plugin must report CHECK failed.
+function(vn_conform_must_fail kind name check)
+  add_test(NAME conform_catches.${kind}.${name}
+           COMMAND vn-conform ${VN_BROKEN_FIXTURE_DIR}/${kind}_${name}.so)
+  set_tests_properties(conform_catches.${kind}.${name} PROPERTIES
+    PASS_REGULAR_EXPRESSION "\\[  FAILED  \\] ${check} "
+    FAIL_REGULAR_EXPRESSION "PASSED  \\].*tests?\\.\n*$")
+endfunction()
+
+vn_conform_must_fail(env ignores_seed Env.TheSameSeedGivesTheSameEpisode)
+vn_conform_must_fail(env returns_nan Env.ResetAndStepWriteWhatTheSpecsDeclare)
+vn_conform_must_fail(buffer wrong_transition Buffer.SampledTransitionsEqualWhatWasAdded)
+vn_conform_must_fail(agent out_of_bounds Agent.ActionsAreFiniteAndWithinBounds)
+vn_conform_must_fail(reward undeclared_signal Reward.ReadsOnlyTheSignalsItDeclared)
+
+add_test(NAME conform_catches.abi_mismatch COMMAND vn-conform ${VN_FIXTURE_DIR}/agent_abi_mismatch.so)
+set_tests_properties(conform_catches.abi_mismatch PROPERTIES
+  PASS_REGULAR_EXPRESSION "built against plugin API 999.*rebuild the plugin against plugin API")
