@@ -36,7 +36,9 @@ find_package(CLI11 REQUIRED)
 # The build tree is laid out like the install tree, so vnhost finds the shipped
 # plugins the same way in both: <bin>/../lib/viznav/plugins.
 include(GNUInstallDirs)
-set(VN_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/viznav/plugins)
+# Not CMAKE_INSTALL_LIBDIR: that becomes lib/<multiarch> under /usr, and vnhost looks
+# for its plugins at <bin>/../lib/viznav/plugins wherever it is installed.
+set(VN_PLUGIN_INSTALL_DIR lib/viznav/plugins)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_BINDIR})
 set(VN_PLUGIN_OUTPUT_DIR ${PROJECT_BINARY_DIR}/${VN_PLUGIN_INSTALL_DIR})
 
@@ -48,6 +50,8 @@ add_subdirectory(plugins)
 # Everything the shipped plugins are: what tests and benchmarks need built.
 get_property(VN_SHIPPED_PLUGINS GLOBAL PROPERTY VN_PLUGIN_TARGETS)
 add_custom_target(vn_plugins DEPENDS ${VN_SHIPPED_PLUGINS})
+
+include(cmake/VizNavInstall.cmake)
 
 if(VN_BUILD_TESTS)
   enable_testing()

@@ -1,0 +1,22 @@
+# The installed SDK: cmake --install build --prefix P gives P/bin/{vnhost,vn-conform}, the
+# shipped plugins in P/lib/viznav/plugins, the headers in P/include/vn, the SDK libraries,
+# and a CMake package, so that an outside project can write
+#   find_package(VizNav REQUIRED)
+#   vn_add_plugin(my_reward reward my_reward.cpp)
+include(CMakePackageConfigHelpers)
+
+set(VN_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/VizNav)
+
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/plugin_api/include/vn DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set_target_properties(vn_plugin_api PROPERTIES EXPORT_NAME plugin_api)
+set_target_properties(vn_hosting PROPERTIES EXPORT_NAME hosting)
+install(TARGETS vn_plugin_api vn_hosting EXPORT VizNavTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(EXPORT VizNavTargets NAMESPACE VizNav:: DESTINATION ${VN_CMAKE_INSTALL_DIR})
+
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/VizNavConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/VizNavConfig.cmake INSTALL_DESTINATION ${VN_CMAKE_INSTALL_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/VizNavConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/VizNavConfig.cmake ${PROJECT_BINARY_DIR}/VizNavConfigVersion.cmake
+              ${PROJECT_SOURCE_DIR}/cmake/VizNavPlugin.cmake
+        DESTINATION ${VN_CMAKE_INSTALL_DIR})
