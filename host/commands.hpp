@@ -9,14 +9,48 @@
 namespace vn::host {
 
 struct RunOptions {
-  std::filesystem::path config;
-  std::vector<std::string> sets;           // --set key.path=value, in order
+  std::filesystem::path config;              // a config file, or a run folder (its config.yaml)
+  std::vector<std::string> sets;             // --set key.path=value, in order
   std::optional<std::filesystem::path> out;  // the run folder; default run.output/run.name
   bool overwrite = false;
+  bool resume = false;  // continue from the run folder's checkpoint; nothing to do if it finished
 };
 
 // vnhost run: train, evaluate, write the run folder, and say where it is.
 void run_command(const RunOptions& options);
+
+struct EvalOptions {
+  std::filesystem::path config;      // what to evaluate on: a config file or a run folder
+  std::vector<std::string> sets;
+  std::filesystem::path checkpoint;  // the run folder whose checkpoint.bin holds the agent
+  std::optional<std::int64_t> episodes;
+  std::optional<std::filesystem::path> out;  // default: CHECKPOINT/evaluation
+};
+
+// vnhost eval: the checkpoint's deterministic policy, no learning: eval.csv and eval.json.
+void eval_command(const EvalOptions& options);
+
+struct SweepOptions {
+  std::filesystem::path file;
+  int jobs = 0;  // runs at once; 0: one per core
+};
+
+// vnhost sweep: every run of the sweep that has not finished (unfinished ones resume),
+// then the report. Under mpirun, rank 0 deals the runs to the other ranks.
+void sweep_command(const SweepOptions& options);
+
+// vnhost report SWEEP_DIR: summary.csv, summary.md, learning_curves.png.
+void report_command(const std::filesystem::path& sweep_folder);
+
+struct PlotCommandOptions {
+  std::vector<std::filesystem::path> runs;
+  std::filesystem::path out = "learning_curves.png";
+  std::string metric = "discounted_return";
+  int smooth = 10;
+};
+
+// vnhost plot RUN_DIR...: one learning curve per run.
+void plot_command(const PlotCommandOptions& options);
 
 // vnhost plugins [show NAME]
 void plugins_command(const std::vector<std::filesystem::path>& plugin_path);

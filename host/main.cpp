@@ -19,6 +19,35 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--set", run.sets, "override a config value: --set agent.params.gamma=0.98 (repeatable)");
   run_cmd->add_option("--out", out, "run folder (default: run.output/run.name)");
   run_cmd->add_flag("--overwrite", run.overwrite, "replace a run folder that already holds a run");
+  run_cmd->add_flag("--resume", run.resume,
+                    "continue the run from its last checkpoint (CONFIG may be the run folder); a finished run "
+                    "is left as it is");
+
+  vn::host::EvalOptions eval;
+  std::string eval_out;
+  std::int64_t eval_episodes = 0;
+  auto* eval_cmd = app.add_subcommand("eval", "evaluate a trained agent: deterministic policy, no learning");
+  eval_cmd->add_option("config", eval.config, "config (or run folder) giving the env and agent")->required();
+  eval_cmd->add_option("--checkpoint", eval.checkpoint, "run folder holding checkpoint.bin")->required();
+  eval_cmd->add_option("--episodes", eval_episodes, "episodes (default: the config's run.eval_episodes)");
+  eval_cmd->add_option("--set", eval.sets, "override a config value (repeatable)");
+  eval_cmd->add_option("--out", eval_out, "output folder (default: CHECKPOINT/evaluation)");
+
+  vn::host::SweepOptions sweep;
+  auto* sweep_cmd = app.add_subcommand("sweep", "run a sweep (seeds × grid × reward ablations), then report it");
+  sweep_cmd->add_option("sweep", sweep.file, "sweep file (YAML)")->required();
+  sweep_cmd->add_option("--jobs", sweep.jobs, "runs at once (default: one per core)");
+
+  std::filesystem::path report_folder;
+  auto* report_cmd = app.add_subcommand("report", "write a sweep's summary.csv, summary.md and learning curves");
+  report_cmd->add_option("sweep_dir", report_folder, "the sweep folder")->required();
+
+  vn::host::PlotCommandOptions plot;
+  auto* plot_cmd = app.add_subcommand("plot", "learning curves of runs, one line per run");
+  plot_cmd->add_option("runs", plot.runs, "run folders")->required();
+  plot_cmd->add_option("-o,--out", plot.out, "PNG file (default: learning_curves.png)");
+  plot_cmd->add_option("--metric", plot.metric, "discounted_return, return, success, collided or steps");
+  plot_cmd->add_option("--smooth", plot.smooth, "moving-average window in episodes (default 10)");
 
   std::vector<std::filesystem::path> plugin_path;
   auto* plugins_cmd = app.add_subcommand("plugins", "list the plugins found, or show one's parameters");
@@ -44,6 +73,16 @@ int main(int argc, char** argv) {
     if (*run_cmd) {
       if (!out.empty()) run.out = out;
       vn::host::run_command(run);
+    } else if (*eval_cmd) {
+      if (!eval_out.empty()) eval.out = eval_out;
+      if (eval_episodes > 0) eval.episodes = eval_episodes;
+      vn::host::eval_command(eval);
+    } else if (*sweep_cmd) {
+      vn::host::sweep_command(sweep);
+    } else if (*report_cmd) {
+      vn::host::report_command(report_folder);
+    } else if (*plot_cmd) {
+      vn::host::plot_command(plot);
     } else if (*show_cmd) {
       vn::host::plugins_show_command(show_name, plugin_path);
     } else if (*plugins_cmd) {

@@ -1,8 +1,11 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <fstream>
 #include <numeric>
+#include <sstream>
 
+#include "checkpoint.hpp"
 #include "commands.hpp"
 #include "config.hpp"
 #include "console.hpp"
@@ -36,47 +39,107 @@ Stats stats_of(const std::vector<EpisodeResult>& episodes) {
   return s;
 }
 
+std::string emitted(const YAML::Node& node) {
+  YAML::Emitter out;
+  out << node;
+  return out.c_str();
+}
+
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<std::string> term_names(const Experiment& ex) {
+  std::vector<std::string> names;
+  for (const auto& r : ex.rewards) names.push_back(r.name);
+  return names;
+}
+
+// The config a run or an evaluation starts from: a config file with its --set values, or,
+// given a run folder, the config.yaml that run wrote.
+Config load_config(const fs::path& path, const std::vector<std::string>& sets) {
+  Config config = Config::load(fs::is_directory(path) ? path / "config.yaml" : path);
+  for (const auto& assignment : sets) config.set(assignment);
+  return config;
+}
+
+void evaluate_into(Trainer& trainer, Experiment& ex, std::int64_t episodes, const fs::path& csv_file,
+                   std::vector<EpisodeResult>& results) {
+  EpisodeCsv csv(csv_file, term_names(ex));
+  results = trainer.evaluate(episodes, [&](const EpisodeResult& e) { csv.write(e); });
+}
+
 }  // namespace
 
 void run_command(const RunOptions& options) {
   // Everything that can be wrong with the input is found here, before any file is written.
-  Config config = Config::load(options.config);
-  for (const auto& assignment : options.sets) config.set(assignment);
+  const Config config = load_config(options.config, options.sets);
   RunLog log;
   Experiment ex = build_experiment(config, log);
-  const fs::path folder = options.out ? *options.out : fs::path(ex.run.output) / ex.run.name;
-
-  make_run_folder(folder, options.overwrite);
-  log.add_file(folder / "log.txt");
-  write_config(folder / "config.yaml", ex.resolved);
-
-  std::vector<std::string> term_names;
-  for (const auto& r : ex.rewards) term_names.push_back(r.name);
-  log.info(fmt::format("run {}: env {}, agent {}, buffer {}, {} reward term(s); seed {}", ex.run.name,
-                       ex.resolved["env"]["plugin"].Scalar(), ex.resolved["agent"]["plugin"].Scalar(),
-                       ex.resolved["buffer"]["plugin"].Scalar(), ex.rewards.size(), ex.run.seed));
+  const fs::path folder = options.out                           ? *options.out
+                          : fs::is_directory(options.config) ? options.config
+                                                                 : fs::path(ex.run.output) / ex.run.name;
+  const std::string resolved = emitted(ex.resolved);
 
   Trainer trainer(ex);
-  std::vector<EpisodeResult> last_training;
+  std::vector<EpisodeResult> kept;  // rows of the run before it was resumed
+  bool resumed = false;
+  if (options.resume && fs::exists(folder / "summary.json")) {
+    log.info("run " + folder.string() + " has finished already: nothing to resume");
+    return;
+  }
+  if (options.resume && fs::exists(folder / "checkpoint.bin")) {
+    const std::string saved = read_text(folder / "config.yaml");
+    if (saved.find(resolved) == std::string::npos) {
+      throw Error("the config differs from the one run " + folder.string() +
+                  " started with (its config.yaml): resume with `vnhost run " + folder.string() +
+                  " --resume`, or start a new run");
+    }
+    TrainerState state;
+    read_checkpoint(folder, state, *ex.agent, ex.buffer.get());
+    trainer.restore(state);
+    kept = read_episodes(folder / "episodes.csv");
+    if (kept.size() < static_cast<std::size_t>(state.totals.episodes)) {
+      throw Error(folder.string() + "/episodes.csv has fewer rows than its checkpoint: the run folder is damaged");
+    }
+    kept.resize(static_cast<std::size_t>(state.totals.episodes));  // rows after the checkpoint are redone
+    resumed = true;
+  } else {
+    make_run_folder(folder, options.overwrite || options.resume);
+    write_config(folder / "config.yaml", ex.resolved);
+  }
+  log.add_file(folder / "log.txt");
+  log.info(fmt::format("run {}: env {}, agent {}, buffer {}, {} reward term(s); seed {}{}", ex.run.name,
+                       ex.resolved["env"]["plugin"].Scalar(), ex.resolved["agent"]["plugin"].Scalar(),
+                       ex.resolved["buffer"]["plugin"].Scalar(), ex.rewards.size(), ex.run.seed,
+                       resumed ? fmt::format(", resumed after episode {}", kept.size()) : ""));
+
+  std::vector<EpisodeResult> last_training(kept.end() - std::min<std::ptrdiff_t>(10, kept.size()), kept.end());
   TrainingTotals totals;
   {
-    EpisodeCsv csv(folder / "episodes.csv", term_names);
+    EpisodeCsv csv(folder / "episodes.csv", term_names(ex));
+    for (const auto& row : kept) csv.write(row);
     Progress progress(log, ex.run.episodes);
-    std::int64_t steps = 0;
+    std::int64_t steps = trainer.state().totals.steps;
     totals = trainer.train([&](const EpisodeResult& e) {
       csv.write(e);
       steps += e.steps;
       progress.update(e, steps);
       last_training.push_back(e);
       if (last_training.size() > 10) last_training.erase(last_training.begin());
+      if (ex.run.checkpoint_every > 0 && e.episode % ex.run.checkpoint_every == 0) {
+        write_checkpoint(folder, trainer.state(), *ex.agent, *ex.buffer);
+      }
     });
     progress.finish();
   }
+  write_checkpoint(folder, trainer.state(), *ex.agent, *ex.buffer);
+
   std::vector<EpisodeResult> eval;
-  if (ex.run.eval_episodes > 0) {
-    EpisodeCsv csv(folder / "eval.csv", term_names);
-    eval = trainer.evaluate(ex.run.eval_episodes, [&](const EpisodeResult& e) { csv.write(e); });
-  }
+  if (ex.run.eval_episodes > 0) evaluate_into(trainer, ex, ex.run.eval_episodes, folder / "eval.csv", eval);
 
   const Stats last = stats_of(last_training);
   const Stats evaluated = stats_of(eval);
@@ -105,8 +168,42 @@ void run_command(const RunOptions& options) {
                          eval.size(), evaluated.mean, evaluated.std, 100 * evaluated.success_rate,
                          100 * evaluated.collision_rate));
   }
-  log.info(fmt::format("outputs in {}/: config.yaml episodes.csv{} summary.json log.txt", folder.string(),
-                       eval.empty() ? "" : " eval.csv"));
+  log.info(fmt::format("outputs in {}/: config.yaml episodes.csv{} summary.json log.txt checkpoint.bin",
+                       folder.string(), eval.empty() ? "" : " eval.csv"));
+}
+
+void eval_command(const EvalOptions& options) {
+  const Config config = load_config(options.config, options.sets);
+  RunLog log;
+  Experiment ex = build_experiment(config, log);
+  if (options.episodes) ex.run.eval_episodes = *options.episodes;
+  if (ex.run.eval_episodes < 1) throw Error("say how many episodes to evaluate: --episodes N");
+  TrainerState state;
+  if (!read_checkpoint(options.checkpoint, state, *ex.agent, nullptr)) {
+    throw Error(options.checkpoint.string() + " holds no checkpoint.bin: name the folder of a run");
+  }
+  const fs::path folder = options.out ? *options.out : options.checkpoint / "evaluation";
+  fs::create_directories(folder);
+  log.add_file(folder / "log.txt");
+
+  Trainer trainer(ex);
+  std::vector<EpisodeResult> eval;
+  evaluate_into(trainer, ex, ex.run.eval_episodes, folder / "eval.csv", eval);
+  const Stats s = stats_of(eval);
+  JsonObject()
+      .string("checkpoint", fs::absolute(options.checkpoint).lexically_normal().string())
+      .integer("trained_episodes", state.totals.episodes)
+      .integer("episodes", static_cast<std::int64_t>(eval.size()))
+      .number("return_mean", s.mean)
+      .number("return_std", s.std)
+      .number("success_rate", s.success_rate)
+      .number("collision_rate", s.collision_rate)
+      .write(folder / "eval.json");
+  log.info(fmt::format("evaluated {} episodes after {} trained: return {:.2f} ± {:.2f}, success {:.0f}%, "
+                       "collisions {:.0f}%",
+                       eval.size(), state.totals.episodes, s.mean, s.std, 100 * s.success_rate,
+                       100 * s.collision_rate));
+  log.info("outputs in " + folder.string() + "/: eval.csv eval.json log.txt");
 }
 
 }  // namespace vn::host

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <sstream>
 #include <vn/error.hpp>
 
 namespace vn::host {
@@ -50,6 +51,37 @@ void EpisodeCsv::write(const EpisodeResult& e) {
   for (double term : e.terms) fmt::print(file_, ",{:.9g}", term);
   std::fputc('\n', file_);
   std::fflush(file_);
+}
+
+std::vector<EpisodeResult> read_episodes(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  if (!in || !std::getline(in, line) || !line.starts_with("episode,steps,return,discounted_return,")) {
+    throw Error(file.string() + " is not an episodes file written by vnhost run");
+  }
+  std::vector<EpisodeResult> rows;
+  for (int number = 2; std::getline(in, line); ++number) {
+    std::vector<double> f;
+    std::stringstream cells(line);
+    try {
+      for (std::string cell; std::getline(cells, cell, ',');) f.push_back(std::stod(cell));
+    } catch (const std::exception&) {
+      throw Error(file.string() + ":" + std::to_string(number) + ": not a row of numbers");
+    }
+    if (f.size() < 8) throw Error(file.string() + ":" + std::to_string(number) + ": a row needs at least 8 columns");
+    EpisodeResult e;
+    e.episode = static_cast<std::int64_t>(f[0]);
+    e.steps = static_cast<std::int64_t>(f[1]);
+    e.total_return = f[2];
+    e.discounted_return = f[3];
+    e.success = f[4] != 0;
+    e.collided = f[5] != 0;
+    e.epsilon = f[6];
+    e.wall_time_s = f[7];
+    e.terms.assign(f.begin() + 8, f.end());
+    rows.push_back(std::move(e));
+  }
+  return rows;
 }
 
 JsonObject& JsonObject::number(const std::string& key, double value) {

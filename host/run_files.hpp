@@ -35,6 +35,10 @@ class EpisodeCsv {
   std::FILE* file_;
 };
 
+// The rows of an episodes.csv (or eval.csv) written by EpisodeCsv; throws on a file that
+// is not one.
+std::vector<EpisodeResult> read_episodes(const std::filesystem::path& file);
+
 // A flat JSON object, numbers and strings, written in the order given.
 class JsonObject {
  public:

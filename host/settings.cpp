@@ -61,7 +61,10 @@ const Schema& run_schema() {
           .integer("learn_start", 256, "transitions in the buffer before agent.learn() is called", {.min = 1})
           .integer("eval_episodes", 0, "deterministic episodes after training, reported in summary.json",
                    {.min = 0})
-          .number("discount", 0.99, "gamma of the discounted_return column (Eq. 1)", {.min = 0, .max = 1});
+          .number("discount", 0.99, "gamma of the discounted_return column (Eq. 1)", {.min = 0, .max = 1})
+          .integer("checkpoint_every", 100,
+                   "episodes between checkpoints (agent, buffer, counters) in the run folder; 0: only at the end",
+                   {.min = 0});
   return schema;
 }
 
@@ -109,6 +112,7 @@ RunSettings read_run(const Config& config) {
       .learn_start = p.integer("learn_start"),
       .eval_episodes = p.integer("eval_episodes"),
       .discount = p.number("discount"),
+      .checkpoint_every = p.integer("checkpoint_every"),
   };
   if (run.name.empty()) run.name = config.file().stem().string();
   if (run.episodes == 0 && run.total_steps == 0) {

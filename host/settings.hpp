@@ -33,7 +33,8 @@ struct RunSettings {
   std::int64_t max_steps;    // per episode (truncation)
   std::int64_t learn_start;  // buffer size before learn() is called
   std::int64_t eval_episodes;
-  double discount;           // γ of the discounted_return column (Eq. 1)
+  double discount;                // γ of the discounted_return column (Eq. 1)
+  std::int64_t checkpoint_every;  // episodes; 0: only at the end
 };
 
 struct ExplorationSettings {

@@ -29,7 +29,20 @@ Trainer::Trainer(Experiment& experiment)
 }
 
 double Trainer::elapsed() const {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  return elapsed_before_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+TrainerState Trainer::state() const {
+  TrainerState s{totals_, explore_rng_.state(), learn_rng_.state()};
+  s.totals.wall_time_s = elapsed();
+  return s;
+}
+
+void Trainer::restore(const TrainerState& state) {
+  totals_ = state.totals;
+  elapsed_before_ = state.totals.wall_time_s;
+  explore_rng_.set_state(state.explore_rng);
+  learn_rng_.set_state(state.learn_rng);
 }
 
 double Trainer::reward(const Signals& now, const Signals& before, std::vector<double>& term_sums) {
@@ -110,6 +123,7 @@ TrainingTotals Trainer::train(const EpisodeCallback& on_episode) {
 
 std::vector<EpisodeResult> Trainer::evaluate(std::int64_t episodes, const EpisodeCallback& on_episode) {
   start_ = std::chrono::steady_clock::now();
+  elapsed_before_ = 0;
   std::vector<EpisodeResult> results;
   for (std::int64_t i = 0; i < episodes; ++i) {
     EpisodeResult result = run_episode(derive_seed(ex_.run.seed, kEvalEpisodes, static_cast<std::uint64_t>(i)), 0,

@@ -32,6 +32,15 @@ struct TrainingTotals {
   double wall_time_s = 0;
 };
 
+// Everything of the training loop a checkpoint needs besides the agent and the buffer:
+// the env needs nothing (each episode's seed is derived from its index), reward terms are
+// reset every episode.
+struct TrainerState {
+  TrainingTotals totals;
+  Rng::State explore_rng;
+  Rng::State learn_rng;
+};
+
 class Trainer {
  public:
   using EpisodeCallback = std::function<void(const EpisodeResult&)>;
@@ -45,6 +54,11 @@ class Trainer {
   // Deterministic episodes: the policy's own actions, no noise, no storing, no learning,
   // on episode seeds apart from training's.
   std::vector<EpisodeResult> evaluate(std::int64_t episodes, const EpisodeCallback& on_episode);
+
+  // Between episodes (in an on_episode callback, or before train()): the state to save, and
+  // a saved state to continue from.
+  TrainerState state() const;
+  void restore(const TrainerState& state);
 
  private:
   enum class Mode { train, evaluate };
@@ -63,6 +77,7 @@ class Trainer {
   std::ptrdiff_t collided_signal_ = -1;
   TrainingTotals totals_;
   std::chrono::steady_clock::time_point start_;
+  double elapsed_before_ = 0;  // wall time of the run before it was resumed
 };
 
 }  // namespace vn::host

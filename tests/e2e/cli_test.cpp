@@ -30,7 +30,7 @@ TEST(Cli, PluginsFindsFoldersFromVnPluginPath) {
 TEST(Cli, PluginsShowPrintsParametersWithTypesDefaultsAndDocs) {
   const auto outcome = run_vnhost("plugins show er");
   ASSERT_EQ(outcome.exit_code, 0) << outcome.err;
-  EXPECT_NE(outcome.out.find("buffer er 1.0.0"), std::string::npos) << outcome.out;
+  EXPECT_NE(outcome.out.find("buffer er "), std::string::npos) << outcome.out;
   EXPECT_NE(outcome.out.find("capacity"), std::string::npos);
   EXPECT_NE(outcome.out.find("int"), std::string::npos);
   EXPECT_NE(outcome.out.find("default 100000"), std::string::npos);

@@ -1,0 +1,63 @@
+// Learning-curve plots as in the VizNav paper's Figures 8-12: for each curve, every run
+// (seed) is smoothed over episodes, the mean across runs is drawn as a line and the spread
+// across runs as a translucent band of the same colour; the figure is written as a PNG.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace vn::host {
+
+// One line of the plot: one variant, or one run.
+struct Curve {
+  std::string label;  // legend text
+  // y for episode 1, 2, 3, ... one vector per run; runs may differ in length and only the
+  // episodes every run has are plotted. Non-finite values (NaN for a missing episode) are skipped.
+  std::vector<std::vector<double>> runs;
+};
+
+struct PlotOptions {
+  enum class Band { none, min_max, std };  // std: mean ± 1 standard deviation across runs
+
+  std::string title;
+  std::string x_label = "episode";
+  std::string y_label = "discounted return";
+  int smooth = 10;  // trailing moving-average window in episodes; 1 = no smoothing
+  Band band = Band::min_max;
+  int width = 1000, height = 600;  // of the PNG, in pixels; at least 400x300
+};
+
+// The plotted numbers of one curve, one entry per episode of the runs' common prefix; NaN
+// where no run has a finite value. low == high == mean where only one run does.
+struct CurveSummary {
+  std::vector<double> mean, low, high;
+};
+
+// Trailing moving average: entry i is the mean of the finite values among y[i-window+1 .. i],
+// so the first entries average over the episodes that exist so far; NaN if there are none.
+std::vector<double> smooth(const std::vector<double>& y, int window);
+
+// Tick positions inside [low, high]: the multiples of the smallest step of the form
+// {1, 2, 5}·10^k that gives at most max_ticks of them.
+std::vector<double> nice_ticks(double low, double high, int max_ticks);
+
+// Each run smoothed, then per episode the mean across runs and the band edges.
+CurveSummary summarize(const Curve& curve, int smooth_window, PlotOptions::Band band);
+
+// The colour of the curve at this position in the list; colours repeat after
+// curve_palette_size curves, which are then told apart by dashed and dotted lines.
+struct Rgb {
+  std::uint8_t r, g, b;
+};
+Rgb curve_colour(std::size_t index);
+inline constexpr std::size_t curve_palette_size = 10;
+
+// Draws the curves and writes the figure to png (its folder must exist). Throws vn::Error
+// when no curve has a finite value to plot, the options are unusable or png cannot be written.
+void write_learning_curves(const std::vector<Curve>& curves, const PlotOptions& options,
+                           const std::filesystem::path& png);
+
+}  // namespace vn::host

@@ -1,0 +1,82 @@
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <iostream>
+#include <thread>
+
+#include "commands.hpp"
+#include "plot.hpp"
+#include "report.hpp"
+#include "run_files.hpp"
+#include "sweep.hpp"
+#include "sweep_runner.hpp"
+
+namespace vn::host {
+namespace fs = std::filesystem;
+
+void sweep_command(const SweepOptions& options) {
+  const Sweep sweep = plan_sweep(options.file);
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int jobs = options.jobs > 0 ? options.jobs : cores;
+  const int threads = std::max(1, cores / jobs);  // each run's share for Eigen's threads
+
+  std::vector<const SweepRun*> todo;
+  for (const auto& run : sweep.runs) {
+    if (!fs::exists(run.folder / "summary.json")) todo.push_back(&run);
+  }
+  bool report = true;
+  std::vector<const SweepRun*> failed;
+  if (launched_by_mpi()) {
+    failed = run_with_mpi(todo, threads, report);
+    if (!report) return;  // a worker rank: the dealer reports
+  } else {
+    write_manifest(sweep);
+    fmt::print("sweep {}: {} variant(s) × {} seed(s) = {} runs, {} finished already; {} at a time\n", sweep.name,
+               sweep.variants.size(), sweep.seeds.size(), sweep.runs.size(), sweep.runs.size() - todo.size(), jobs);
+    std::fflush(stdout);
+    failed = run_locally(todo, jobs, threads);
+  }
+  if (report) write_manifest(sweep);
+  if (!failed.empty()) {
+    std::string which;
+    for (const auto* run : failed) which += (which.empty() ? "" : ", ") + run->folder.string() + ".log";
+    throw Error(std::to_string(failed.size()) + " run(s) failed; see " + which +
+                " (vnhost sweep again resumes them)");
+  }
+  write_report(sweep);
+  fmt::print("report in {}/: summary.csv summary.md learning_curves.png\n", sweep.folder.string());
+}
+
+void report_command(const fs::path& folder) {
+  const Sweep sweep = read_manifest(folder);
+  write_report(sweep);
+  fmt::print("report in {}/: summary.csv summary.md learning_curves.png\n", folder.string());
+}
+
+void plot_command(const PlotCommandOptions& options) {
+  std::vector<Curve> curves;
+  for (const auto& run : options.runs) {
+    const auto rows = read_episodes(run / "episodes.csv");
+    Curve curve{run.filename().string() == "" ? run.parent_path().filename().string() : run.filename().string(), {}};
+    std::vector<double> y;
+    for (const auto& e : rows) {
+      if (options.metric == "discounted_return") y.push_back(e.discounted_return);
+      else if (options.metric == "return") y.push_back(e.total_return);
+      else if (options.metric == "success") y.push_back(e.success);
+      else if (options.metric == "collided") y.push_back(e.collided);
+      else if (options.metric == "steps") y.push_back(static_cast<double>(e.steps));
+      else throw Error("--metric " + options.metric + ": choose discounted_return, return, success, collided or steps");
+    }
+    curve.runs.push_back(std::move(y));
+    curves.push_back(std::move(curve));
+  }
+  PlotOptions plot;
+  plot.y_label = options.metric == "discounted_return" ? "discounted return" : options.metric;
+  plot.title = "learning curves";
+  plot.smooth = options.smooth;
+  plot.band = PlotOptions::Band::none;
+  write_learning_curves(curves, plot, options.out);
+  fmt::print("plot in {}\n", options.out.string());
+}
+
+}  // namespace vn::host

@@ -1,0 +1,164 @@
+// Checkpoint and resume: a run killed with SIGKILL part way resumes from its last
+// checkpoint and ends with the rows an uninterrupted run writes, none lost or repeated.
+#include <gtest/gtest.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <yaml-cpp/yaml.h>
+
+#include <chrono>
+#include <fstream>
+#include <thread>
+
+#include "run_vnhost.hpp"
+
+extern char** environ;
+
+namespace {
+namespace fs = std::filesystem;
+using vn::test::lines_of;
+using vn::test::read_file;
+using vn::test::run_vnhost;
+using vn::test::split;
+
+const std::string kConfig =
+    "plugin_path: [" VN_FIXTURE_DIR "]\n"
+    "run: {name: resume, seed: 3, episodes: 60, max_steps: 20, learn_start: 1, checkpoint_every: 10,"
+    " eval_episodes: 2}\n"
+    "env: {plugin: pendulum}\n"
+    "agent: {plugin: slow, params: {learn_ms: 0.5}}\n"
+    "buffer: {plugin: er, params: {capacity: 5000}}\n"
+    "rewards:\n"
+    "  - {plugin: env_reward}\n";
+
+// The rows without wall_time_s, the one column that differs between two runs.
+std::vector<std::string> rows_without_time(const fs::path& csv) {
+  std::vector<std::string> rows;
+  for (const auto& line : lines_of(read_file(csv))) {
+    auto f = split(line, ',');
+    f.erase(f.begin() + 7);
+    std::string row;
+    for (const auto& x : f) row += x + ",";
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+TEST(Resume, AKilledRunResumesToTheRowsOfAnUninterruptedOne) {
+  const fs::path dir = vn::test::test_dir();
+  const fs::path config = dir / "experiment.yaml";
+  std::ofstream(config) << kConfig;
+  const fs::path killed = dir / "killed";
+
+  // Start the run and kill it once it has checkpointed and written rows past the checkpoint.
+  const std::string out = killed.string();
+  std::vector<std::string> args{VNHOST, "run", config.string(), "--out", out};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid;
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  ASSERT_EQ(posix_spawn(&pid, VNHOST, &actions, nullptr, argv.data(), environ), 0);
+  bool past_checkpoint = false;
+  for (int i = 0; i < 4000 && !past_checkpoint; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    past_checkpoint = fs::exists(killed / "checkpoint.bin") &&
+                      lines_of(read_file(killed / "episodes.csv")).size() % 10 >= 3;
+  }
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  posix_spawn_file_actions_destroy(&actions);
+  ASSERT_TRUE(past_checkpoint) << "the run never got past a checkpoint";
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be killed";
+  ASSERT_FALSE(fs::exists(killed / "summary.json"));
+
+  const auto resumed = run_vnhost("run " + killed.string() + " --resume");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_NE(resumed.out.find("resumed after episode"), std::string::npos) << resumed.out;
+
+  const auto reference = run_vnhost("run " + config.string() + " --set agent.params.learn_ms=0 --out " +
+                                    (dir / "reference").string());
+  ASSERT_EQ(reference.exit_code, 0) << reference.err;
+
+  const auto rows = rows_without_time(killed / "episodes.csv");
+  ASSERT_EQ(rows.size(), 61u);
+  for (std::size_t i = 1; i < rows.size(); ++i) EXPECT_EQ(std::stoi(split(rows[i], ',')[0]), static_cast<int>(i));
+  EXPECT_EQ(rows, rows_without_time(dir / "reference/episodes.csv"));
+  EXPECT_EQ(rows_without_time(killed / "eval.csv"), rows_without_time(dir / "reference/eval.csv"));
+  const YAML::Node a = YAML::LoadFile((killed / "summary.json").string());
+  const YAML::Node b = YAML::LoadFile((dir / "reference/summary.json").string());
+  EXPECT_EQ(a["learn_calls"].as<int>(), b["learn_calls"].as<int>());
+  EXPECT_EQ(a["learn_calls"].as<int>(), 60 * 20);
+
+  // A finished run is left alone.
+  const std::string before = read_file(killed / "episodes.csv");
+  const auto again = run_vnhost("run " + killed.string() + " --resume");
+  EXPECT_EQ(again.exit_code, 0);
+  EXPECT_NE(again.out.find("finished already"), std::string::npos) << again.out;
+  EXPECT_EQ(read_file(killed / "episodes.csv"), before);
+}
+
+TEST(Resume, ADamagedCheckpointIsAClearError) {
+  const fs::path dir = vn::test::test_dir();
+  const fs::path config = dir / "experiment.yaml";
+  std::ofstream(config) << kConfig;
+  ASSERT_EQ(run_vnhost("run " + config.string() + " --set run.episodes=12 --set agent.params.learn_ms=0 --out " +
+                       (dir / "run").string())
+                .exit_code,
+            0);
+  fs::remove(dir / "run/summary.json");
+  {
+    std::fstream f(dir / "run/checkpoint.bin", std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(100);
+    f.put('\x7f');
+  }
+  const auto corrupted = run_vnhost("run " + (dir / "run").string() + " --resume");
+  EXPECT_NE(corrupted.exit_code, 0);
+  EXPECT_EQ(lines_of(corrupted.err).size(), 1u) << corrupted.err;
+  EXPECT_NE(corrupted.err.find("is corrupted (checksum mismatch)"), std::string::npos) << corrupted.err;
+
+  fs::resize_file(dir / "run/checkpoint.bin", 40);
+  const auto truncated = run_vnhost("run " + (dir / "run").string() + " --resume");
+  EXPECT_NE(truncated.exit_code, 0);
+  EXPECT_NE(truncated.err.find("truncated"), std::string::npos) << truncated.err;
+
+  const auto changed = run_vnhost("run " + config.string() + " --set run.episodes=13 --set agent.params.learn_ms=0 "
+                                  "--resume --out " + (dir / "run").string());
+  EXPECT_NE(changed.exit_code, 0);
+  EXPECT_NE(changed.err.find("the config differs"), std::string::npos) << changed.err;
+}
+
+TEST(Eval, ACheckpointEvaluatesDeterministically) {
+  const fs::path dir = vn::test::test_dir();
+  const fs::path config = dir / "experiment.yaml";
+  std::ofstream(config) << kConfig;
+  const fs::path run = dir / "run";
+  ASSERT_EQ(run_vnhost("run " + config.string() + " --set run.episodes=5 --set agent.params.learn_ms=0 --out " +
+                       run.string())
+                .exit_code,
+            0);
+  const auto eval = run_vnhost("eval " + run.string() + " --checkpoint " + run.string() + " --episodes 3");
+  ASSERT_EQ(eval.exit_code, 0) << eval.err;
+  EXPECT_NE(eval.out.find("evaluated 3 episodes after 5 trained"), std::string::npos) << eval.out;
+  const auto rows = rows_without_time(run / "evaluation/eval.csv");
+  ASSERT_EQ(rows.size(), 4u);
+  // The run's own evaluation after training started from the same checkpointed agent.
+  const auto own = rows_without_time(run / "eval.csv");
+  EXPECT_EQ(rows[1], own[1]);
+  EXPECT_EQ(rows[2], own[2]);
+  const YAML::Node json = YAML::LoadFile((run / "evaluation/eval.json").string());
+  EXPECT_EQ(json["episodes"].as<int>(), 3);
+  double sum = 0;
+  for (int i = 1; i <= 3; ++i) sum += std::stod(split(rows[static_cast<std::size_t>(i)], ',')[2]);
+  EXPECT_NEAR(json["return_mean"].as<double>(), sum / 3, 1e-3);
+
+  const auto missing = run_vnhost("eval " + run.string() + " --checkpoint " + dir.string() + " --episodes 3");
+  EXPECT_NE(missing.exit_code, 0);
+  EXPECT_NE(missing.err.find("holds no checkpoint.bin"), std::string::npos) << missing.err;
+}
+
+}  // namespace

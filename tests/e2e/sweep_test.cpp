@@ -1,0 +1,111 @@
+// vnhost sweep and report as a user runs them: parallel runs into their own folders, a
+// restarted sweep skips what finished, and the same sweep over MPI ranks reports the same.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "run_vnhost.hpp"
+
+namespace {
+namespace fs = std::filesystem;
+using vn::test::lines_of;
+using vn::test::read_file;
+using vn::test::run_vnhost;
+using vn::test::split;
+
+// 2 variants × 2 seeds of a small pendulum run.
+void write_sweep(const fs::path& dir, const std::string& output) {
+  std::ofstream(dir / "experiment.yaml") << "run: {episodes: 12, max_steps: 50, learn_start: 100000}\n"
+                                            "env: {plugin: pendulum}\n"
+                                            "agent: {plugin: random}\n"
+                                            "buffer: {plugin: er, params: {capacity: 1000}}\n"
+                                            "rewards:\n"
+                                            "  - {plugin: env_reward}\n";
+  std::ofstream(dir / "sweep.yaml") << "name: small\noutput: " << output
+                                    << "\nconfig: experiment.yaml\nseeds: [1, 2]\n"
+                                       "grid: {exploration.noise_sigma: [0.0, 0.3]}\n"
+                                       "report: {last_episodes: 5, smooth: 3}\n";
+}
+
+// The return column of a run's episodes.csv.
+std::vector<std::string> returns_of(const fs::path& run) {
+  std::vector<std::string> returns;
+  for (const auto& line : lines_of(read_file(run / "episodes.csv"))) returns.push_back(split(line, ',')[2]);
+  return returns;
+}
+
+// summary.csv without its wall-time column, the one that differs from run to run.
+std::vector<std::string> summary_without_time(const fs::path& csv) {
+  std::vector<std::string> rows;
+  for (const auto& line : lines_of(read_file(csv))) rows.push_back(line.substr(0, line.rfind(',')));
+  return rows;
+}
+
+TEST(Sweep, RunsInParallelIntoTheirOwnFoldersAndReports) {
+  const fs::path dir = vn::test::test_dir();
+  write_sweep(dir, (dir / "out").string());
+  const auto first = run_vnhost("sweep " + (dir / "sweep.yaml").string() + " --jobs 2");
+  ASSERT_EQ(first.exit_code, 0) << first.err << first.out;
+  EXPECT_NE(first.out.find("2 variant(s) × 2 seed(s) = 4 runs, 0 finished already; 2 at a time"), std::string::npos)
+      << first.out;
+  const fs::path sweep = dir / "out/small";
+  for (const char* variant : {"exploration.noise_sigma=0.0", "exploration.noise_sigma=0.3"}) {
+    for (const char* seed : {"seed_1", "seed_2"}) {
+      const fs::path run = sweep / variant / seed;
+      ASSERT_TRUE(fs::exists(run / "summary.json")) << run;
+      EXPECT_EQ(lines_of(read_file(run / "episodes.csv")).size(), 13u) << run;
+    }
+  }
+  // Seeds differ, so their runs do.
+  EXPECT_NE(returns_of(sweep / "exploration.noise_sigma=0.0/seed_1"),
+            returns_of(sweep / "exploration.noise_sigma=0.0/seed_2"));
+
+  const auto summary = lines_of(read_file(sweep / "summary.csv"));
+  ASSERT_EQ(summary.size(), 3u);
+  EXPECT_EQ(summary[0],
+            "variant,seeds,final_discounted_return_mean,final_discounted_return_std,success_rate,collision_rate,"
+            "wall_time_s");
+  EXPECT_EQ(summary[1].rfind("\"exploration.noise_sigma=0.0\",2,", 0), 0u) << summary[1];
+  EXPECT_TRUE(fs::exists(sweep / "summary.md"));
+  EXPECT_GT(fs::file_size(sweep / "learning_curves.png"), 5000u);
+
+  // Started again: nothing to run, the same report.
+  const std::string before = read_file(sweep / "exploration.noise_sigma=0.3/seed_2/episodes.csv");
+  const auto again = run_vnhost("sweep " + (dir / "sweep.yaml").string() + " --jobs 2");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.out.find("4 finished already"), std::string::npos) << again.out;
+  EXPECT_EQ(read_file(sweep / "exploration.noise_sigma=0.3/seed_2/episodes.csv"), before);
+
+  // vnhost report writes the same numbers again on demand.
+  const auto expected = summary_without_time(sweep / "summary.csv");
+  fs::remove(sweep / "summary.csv");
+  ASSERT_EQ(run_vnhost("report " + sweep.string()).exit_code, 0);
+  EXPECT_EQ(summary_without_time(sweep / "summary.csv"), expected);
+
+  // vnhost plot draws any runs.
+  const auto plot = run_vnhost("plot " + (sweep / "exploration.noise_sigma=0.0/seed_1").string() + " " +
+                               (sweep / "exploration.noise_sigma=0.3/seed_1").string() + " -o " +
+                               (dir / "curves.png").string() + " --metric return");
+  ASSERT_EQ(plot.exit_code, 0) << plot.err;
+  EXPECT_GT(fs::file_size(dir / "curves.png"), 5000u);
+}
+
+TEST(Sweep, OverMpiRanksReportsWhatALocalSweepReports) {
+  const fs::path dir = vn::test::test_dir();
+  write_sweep(dir, (dir / "local").string());
+  ASSERT_EQ(run_vnhost("sweep " + (dir / "sweep.yaml").string() + " --jobs 2").exit_code, 0);
+  std::ofstream(dir / "mpi.yaml") << read_file(dir / "sweep.yaml").replace(
+      read_file(dir / "sweep.yaml").find((dir / "local").string()), (dir / "local").string().size(),
+      (dir / "mpi").string());
+
+  // Rank 0 deals, ranks 1 and 2 run.
+  const std::string command = "mpirun --allow-run-as-root --oversubscribe -n 3 " VNHOST " sweep " +
+                              (dir / "mpi.yaml").string() + " > " + (dir / "mpi.out").string() + " 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << read_file(dir / "mpi.out");
+  EXPECT_EQ(summary_without_time(dir / "mpi/small/summary.csv"), summary_without_time(dir / "local/small/summary.csv"));
+  for (const char* run : {"exploration.noise_sigma=0.0/seed_1", "exploration.noise_sigma=0.3/seed_2"}) {
+    EXPECT_EQ(returns_of(dir / "mpi/small" / run), returns_of(dir / "local/small" / run)) << run;
+  }
+}
+
+}  // namespace

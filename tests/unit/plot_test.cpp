@@ -1,0 +1,360 @@
+// Learning-curve plots: the smoothing and tick numbers by hand, then the PNG read back and
+// looked at the way a reader would: where each curve's colour is, whether the band shows.
+#include "plot.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <opencv2/imgcodecs.hpp>
+#include <set>
+#include <vn/error.hpp>
+
+namespace {
+namespace fs = std::filesystem;
+using vn::host::Curve;
+using vn::host::PlotOptions;
+using vn::host::Rgb;
+using Band = PlotOptions::Band;
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+void expect_values(const std::vector<double>& actual, const std::vector<double>& expected) {
+  ASSERT_EQ(actual.size(), expected.size());
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    if (std::isnan(expected[i])) {
+      EXPECT_TRUE(std::isnan(actual[i])) << "entry " << i << " is " << actual[i];
+    } else {
+      EXPECT_NEAR(actual[i], expected[i], 1e-12) << "entry " << i;
+    }
+  }
+}
+
+TEST(Smooth, TrailingWindowAveragesTheEpisodesThatExist) {
+  const std::vector<double> y{1, 2, 3, 4, 5};
+  expect_values(vn::host::smooth(y, 3), {1, 1.5, 2, 3, 4});
+  expect_values(vn::host::smooth(y, 1), y);
+  expect_values(vn::host::smooth(y, 10), {1, 1.5, 2, 2.5, 3});
+  expect_values(vn::host::smooth({}, 4), {});
+}
+
+TEST(Smooth, SkipsMissingValues) {
+  expect_values(vn::host::smooth({2, nan, 4, nan, nan, nan}, 2), {2, 2, 4, 4, nan, nan});
+  expect_values(vn::host::smooth({nan, 6, 0}, 3), {nan, 6, 3});
+}
+
+TEST(Smooth, RejectsAWindowBelowOneEpisode) {
+  try {
+    vn::host::smooth({1, 2}, 0);
+    FAIL() << "no error";
+  } catch (const vn::Error& e) {
+    EXPECT_STREQ(e.what(), "the smoothing window must be at least 1 episode (1 = no smoothing), not 0");
+  }
+}
+
+TEST(NiceTicks, HandComputedRanges) {
+  expect_values(vn::host::nice_ticks(0, 97, 6), {0, 20, 40, 60, 80});
+  expect_values(vn::host::nice_ticks(0, 100, 6), {0, 20, 40, 60, 80, 100});
+  expect_values(vn::host::nice_ticks(0, 97, 11), {0, 10, 20, 30, 40, 50, 60, 70, 80, 90});
+  expect_values(vn::host::nice_ticks(-1530, -120, 8), {-1400, -1200, -1000, -800, -600, -400, -200});
+  expect_values(vn::host::nice_ticks(-1530, -120, 4), {-1500, -1000, -500});
+  expect_values(vn::host::nice_ticks(0.001, 0.0042, 6), {0.001, 0.002, 0.003, 0.004});
+  expect_values(vn::host::nice_ticks(0.001, 0.0042, 8), {0.001, 0.0015, 0.002, 0.0025, 0.003, 0.0035, 0.004});
+  // 0.3 / 0.1 is 2.9999999999999996 in binary, yet 0.3 is a tick.
+  expect_values(vn::host::nice_ticks(0, 0.3, 4), {0, 0.1, 0.2, 0.3});
+  expect_values(vn::host::nice_ticks(0.7, 1.2, 6), {0.7, 0.8, 0.9, 1.0, 1.1, 1.2});
+  expect_values(vn::host::nice_ticks(3, 3, 5), {3});
+}
+
+TEST(NiceTicks, StayInsideTheRangeAtOneTwoFiveSteps) {
+  for (const double low : {-7.3, 0.0, 0.02, 12.0, -2500.0}) {
+    for (const double span : {0.004, 1.0, 3.7, 160.0, 9999.0}) {
+      for (const int max_ticks : {2, 5, 9}) {
+        const auto ticks = vn::host::nice_ticks(low, low + span, max_ticks);
+        SCOPED_TRACE(::testing::Message() << "[" << low << ", " << low + span << "] max " << max_ticks);
+        ASSERT_GE(ticks.size(), 1u);
+        ASSERT_LE(ticks.size(), std::size_t(max_ticks));
+        EXPECT_GE(ticks.front(), low - 1e-9 * span);
+        EXPECT_LE(ticks.back(), low + span + 1e-9 * span);
+        if (ticks.size() < 2) continue;
+        const double step = ticks[1] - ticks[0];
+        const double mantissa = step / std::pow(10.0, std::floor(std::log10(step) + 1e-9));
+        EXPECT_TRUE(std::abs(mantissa - 1) < 1e-6 || std::abs(mantissa - 2) < 1e-6 || std::abs(mantissa - 5) < 1e-6)
+            << "step " << step;
+      }
+    }
+  }
+}
+
+TEST(Summarize, MeanAndBandAcrossRunsOverTheirCommonEpisodes) {
+  const Curve two{"two", {{1, 2, 3, 4}, {3, 4, 5}}};
+  const auto min_max = vn::host::summarize(two, 1, Band::min_max);
+  expect_values(min_max.mean, {2, 3, 4});
+  expect_values(min_max.low, {1, 2, 3});
+  expect_values(min_max.high, {3, 4, 5});
+
+  // Smoothed first, then averaged: {0, 1, 3} and {2, 3, 5}.
+  const auto smoothed = vn::host::summarize({"s", {{0, 2, 4}, {2, 4, 6}}}, 2, Band::none);
+  expect_values(smoothed.mean, {1, 2, 4});
+  expect_values(smoothed.low, {1, 2, 4});
+
+  const double sd = std::sqrt(6.0);  // of {0, 3, 6}, dividing by 3
+  const auto std_band = vn::host::summarize({"three", {{0}, {3}, {6}}}, 1, Band::std);
+  expect_values(std_band.low, {3 - sd});
+  expect_values(std_band.high, {3 + sd});
+
+  const auto missing = vn::host::summarize({"nan", {{1, nan, nan}, {3, 5, nan}}}, 1, Band::min_max);
+  expect_values(missing.mean, {2, 5, nan});
+  expect_values(missing.low, {1, 5, nan});
+  expect_values(missing.high, {3, 5, nan});
+
+  EXPECT_TRUE(vn::host::summarize({"none", {}}, 5, Band::std).mean.empty());
+}
+
+std::vector<double> constant(double value, int episodes) { return std::vector<double>(episodes, value); }
+
+bool is_colour(const cv::Vec3b& p, Rgb c) {
+  return std::abs(p[2] - c.r) <= 25 && std::abs(p[1] - c.g) <= 25 && std::abs(p[0] - c.b) <= 25;
+}
+
+// Lighter than c but of its hue (its channels in the same order): a band over white or grid.
+bool is_tint(const cv::Vec3b& p, Rgb c) {
+  const int pc[3] = {p[2], p[1], p[0]}, cc[3] = {c.r, c.g, c.b};
+  if (*std::max_element(pc, pc + 3) - *std::min_element(pc, pc + 3) < 10) return false;
+  for (int a = 0; a < 3; ++a) {
+    for (int b = 0; b < 3; ++b) {
+      if (cc[a] - cc[b] > 30 && pc[a] - pc[b] < 3) return false;
+    }
+  }
+  return true;
+}
+
+struct Row {
+  int y = -1, count = 0, first = -1, last = -1;  // first and last column in the colour
+};
+
+// The row with the most pixels in the curve's colour: where a horizontal mean line lies.
+Row densest_row(const cv::Mat& img, Rgb c) {
+  Row best;
+  for (int y = 0; y < img.rows; ++y) {
+    Row row{y, 0, -1, -1};
+    for (int x = 0; x < img.cols; ++x) {
+      if (!is_colour(img.at<cv::Vec3b>(y, x), c)) continue;
+      ++row.count;
+      if (row.first < 0) row.first = x;
+      row.last = x;
+    }
+    if (row.count > best.count) best = row;
+  }
+  return best;
+}
+
+int tints_in_row(const cv::Mat& img, int y, Rgb c) {
+  int n = 0;
+  for (int x = 0; x < img.cols; ++x) n += is_tint(img.at<cv::Vec3b>(y, x), c);
+  return n;
+}
+
+int pixels_of(const cv::Mat& img, Rgb c) {
+  int n = 0;
+  for (auto it = img.begin<cv::Vec3b>(); it != img.end<cv::Vec3b>(); ++it) n += is_colour(*it, c);
+  return n;
+}
+
+class Plot : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("vn_plot_test_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  cv::Mat draw(const std::vector<Curve>& curves, const PlotOptions& options) {
+    const fs::path png = dir_ / "curves.png";
+    vn::host::write_learning_curves(curves, options, png);
+    EXPECT_TRUE(fs::exists(png));
+    return cv::imread(png.string(), cv::IMREAD_COLOR);
+  }
+
+  std::string error_of(const std::vector<Curve>& curves, const PlotOptions& options, const fs::path& png) {
+    try {
+      vn::host::write_learning_curves(curves, options, png);
+    } catch (const vn::Error& e) {
+      return e.what();
+    }
+    return "(no error)";
+  }
+
+  static PlotOptions options(Band band = Band::none) {
+    PlotOptions o;
+    o.title = "test";
+    o.smooth = 1;
+    o.band = band;
+    o.width = 800;
+    o.height = 500;
+    return o;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(Plot, IsAPngOfTheConfiguredSizeThatIsNotBlank) {
+  std::vector<double> noisy;
+  for (int e = 0; e < 200; ++e) noisy.push_back(-100 + e + 30 * std::sin(e * 0.7));
+  std::vector<double> other = noisy;
+  for (double& v : other) v += 25;
+  const cv::Mat img = draw({{"DQN", {noisy, other}}, {"TD3", {other}}}, options(Band::min_max));
+  ASSERT_FALSE(img.empty()) << "not a readable PNG";
+  EXPECT_EQ(img.cols, 800);
+  EXPECT_EQ(img.rows, 500);
+  std::set<int> colours;
+  int drawn = 0;
+  for (auto it = img.begin<cv::Vec3b>(); it != img.end<cv::Vec3b>(); ++it) {
+    colours.insert((*it)[0] << 16 | (*it)[1] << 8 | (*it)[2]);
+    drawn += *it != cv::Vec3b(255, 255, 255);
+  }
+  EXPECT_GT(colours.size(), 100u);
+  EXPECT_GT(drawn, img.total() / 20);
+}
+
+TEST_F(Plot, EachCurveIsALineInItsColourAtItsHeightAndLength) {
+  const cv::Mat img =
+      draw({{"high", {constant(10, 50)}}, {"middle", {constant(5, 50)}}, {"low", {constant(0, 25)}}}, options());
+  const Row high = densest_row(img, vn::host::curve_colour(0));
+  const Row middle = densest_row(img, vn::host::curve_colour(1));
+  const Row low = densest_row(img, vn::host::curve_colour(2));
+  for (const Row& r : {high, middle, low}) EXPECT_GT(r.count, img.cols / 4) << "a line in the curve's colour";
+  EXPECT_LT(high.y, middle.y) << "a higher return is drawn higher";
+  EXPECT_LT(middle.y, low.y);
+  EXPECT_NEAR(middle.y - high.y, low.y - middle.y, 2) << "equal steps in y are equal steps in pixels";
+  // Episodes 1..25 against 1..50: the short curve ends about half way.
+  EXPECT_NEAR(low.first, high.first, 3);
+  EXPECT_NEAR(double(low.last - low.first) / (high.last - high.first), 24.0 / 49.0, 0.03);
+}
+
+TEST_F(Plot, BandShowsTheSpreadOfRunsAndOnlyWhereThereAreSeveral) {
+  const std::vector<Curve> curves{{"one run", {constant(4, 40)}}, {"two runs", {constant(0, 40), constant(1, 40)}}};
+  const Rgb one = vn::host::curve_colour(0), two = vn::host::curve_colour(1);
+  const cv::Mat with_band = draw(curves, options(Band::min_max));
+  const int one_y = densest_row(with_band, one).y, two_y = densest_row(with_band, two).y;
+  ASSERT_GT(two_y, one_y);
+  EXPECT_GT(tints_in_row(with_band, two_y - 20, two), with_band.cols / 3);
+  EXPECT_GT(tints_in_row(with_band, two_y + 20, two), with_band.cols / 3);
+  EXPECT_LT(tints_in_row(with_band, one_y - 20, one), 5) << "a single run has no band";
+  EXPECT_LT(tints_in_row(with_band, one_y + 20, one), 5);
+
+  const cv::Mat no_band = draw(curves, options(Band::none));
+  EXPECT_LT(tints_in_row(no_band, densest_row(no_band, two).y - 20, two), 5);
+}
+
+// How far the band reaches above the mean, as a fraction of the way up to a reference line
+// of one run: the band type sets it.
+double band_reach(const cv::Mat& img, Rgb band_colour, Rgb reference_colour) {
+  const Row mean = densest_row(img, band_colour);
+  const int reference = densest_row(img, reference_colour).y;
+  const int x = (mean.first + mean.last) / 2;
+  int top = mean.y;
+  while (top > 0 && is_tint(img.at<cv::Vec3b>(top - 1, x), band_colour)) --top;
+  return double(mean.y - top) / (mean.y - reference);
+}
+
+TEST_F(Plot, BandReachesTheExtremeRunsOrOneStandardDeviation) {
+  // Runs 0, 0 and 3: mean 1, best run 3, standard deviation √2; the reference line is at 4.
+  const std::vector<Curve> curves{{"reference", {constant(4, 40)}},
+                                  {"three runs", {constant(0, 40), constant(0, 40), constant(3, 40)}}};
+  const Rgb reference = vn::host::curve_colour(0), band = vn::host::curve_colour(1);
+  EXPECT_NEAR(band_reach(draw(curves, options(Band::min_max)), band, reference), 2.0 / 3.0, 0.03);
+  EXPECT_NEAR(band_reach(draw(curves, options(Band::std)), band, reference), std::sqrt(2.0) / 3.0, 0.03);
+}
+
+TEST_F(Plot, RunsAreSmoothedBeforeTheyAreDrawn) {
+  std::vector<double> zigzag;
+  for (int e = 0; e < 60; ++e) zigzag.push_back(e % 2 ? 10 : 0);
+  PlotOptions smoothed = options();
+  smoothed.smooth = 2;
+  const Rgb c = vn::host::curve_colour(0);
+  EXPECT_GT(densest_row(draw({{"zigzag", {zigzag}}}, smoothed), c).count, 400) << "a flat line at 5";
+  EXPECT_LT(densest_row(draw({{"zigzag", {zigzag}}}, options()), c).count, 200) << "unsmoothed, it zigzags";
+}
+
+TEST_F(Plot, MissingEpisodesLeaveAGap) {
+  std::vector<double> run = constant(2, 40);
+  std::fill(run.begin() + 15, run.begin() + 25, nan);
+  run[3] = 3;
+  const cv::Mat img = draw({{"gappy", {run}}}, options());
+  const Rgb c = vn::host::curve_colour(0);
+  const Row row = densest_row(img, c);
+  int longest = 0;
+  for (int x = row.first, gap = 0; x <= row.last; ++x) {
+    gap = is_colour(img.at<cv::Vec3b>(row.y, x), c) ? 0 : gap + 1;
+    longest = std::max(longest, gap);
+  }
+  // Episodes 16..25 are missing: the line stops after 15 and starts again at 26.
+  EXPECT_NEAR(double(longest) / (row.last - row.first), 10.0 / 39.0, 0.04);
+}
+
+TEST_F(Plot, ConstantDataAndASinglePointAreDrawnInTheMiddle) {
+  const Rgb c = vn::host::curve_colour(0);
+  const cv::Mat flat = draw({{"flat", {constant(-120, 30), constant(-120, 30)}}}, options(Band::std));
+  const Row row = densest_row(flat, c);
+  EXPECT_GT(row.count, flat.cols / 3);
+  EXPECT_GT(row.y, flat.rows * 3 / 10);
+  EXPECT_LT(row.y, flat.rows * 7 / 10);
+
+  const cv::Mat point = draw({{"point", {{5.0}}}}, options());
+  EXPECT_GT(pixels_of(point, c), 10) << "a single episode is a dot";
+}
+
+TEST_F(Plot, ManyCurvesStayDistinguishable) {
+  std::vector<Curve> curves;
+  for (int i = 0; i < 25; ++i) curves.push_back({"variant " + std::to_string(i), {constant(i, 30)}});
+  const cv::Mat img = draw(curves, options());
+  ASSERT_EQ(img.cols, 800);
+  for (std::size_t i = 0; i < vn::host::curve_palette_size; ++i) {
+    EXPECT_GT(densest_row(img, vn::host::curve_colour(i)).count, img.cols / 5) << "colour " << i;
+  }
+  // Curves 0, 10 and 20 share the first colour; from the bottom up they are solid, dashed
+  // and dotted, so each covers less of its row than the one before.
+  const Rgb c = vn::host::curve_colour(0);
+  std::vector<int> lines;  // the most pixels in the colour in each band of rows, bottom up
+  bool inside = false;
+  for (int y = img.rows - 1; y >= 0; --y) {
+    int n = 0;
+    for (int x = 0; x < img.cols; ++x) n += is_colour(img.at<cv::Vec3b>(y, x), c);
+    if (n > img.cols / 5 && !inside) lines.push_back(0);
+    inside = n > img.cols / 5;
+    if (inside) lines.back() = std::max(lines.back(), n);
+  }
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_GT(lines[0], 1.15 * lines[1]) << "solid, then dashed";
+  EXPECT_GT(lines[1], 1.15 * lines[2]) << "dashed, then dotted";
+}
+
+TEST_F(Plot, ErrorsSayWhatIsWrongAndWhere) {
+  const fs::path png = dir_ / "out.png";
+  const std::string empty = error_of({}, options(), png);
+  EXPECT_NE(empty.find(png.string()), std::string::npos) << empty;
+  EXPECT_NE(empty.find("nothing to plot: no curves were given"), std::string::npos) << empty;
+  EXPECT_NE(error_of({{"nan", {{nan, nan}}}, {"none", {}}}, options(), png).find("nothing to plot"), std::string::npos);
+
+  const fs::path nowhere = dir_ / "no_such_folder" / "out.png";
+  const std::string unwritable = error_of({{"a", {{1, 2}}}}, options(), nowhere);
+  EXPECT_NE(unwritable.find("plot " + nowhere.string() + ": cannot write the file"), std::string::npos) << unwritable;
+  EXPECT_NE(unwritable.find("check that its folder exists"), std::string::npos) << unwritable;
+
+  PlotOptions unsmoothed = options();
+  unsmoothed.smooth = 0;
+  EXPECT_NE(error_of({{"a", {{1, 2}}}}, unsmoothed, png).find("smoothing window must be at least 1"),
+            std::string::npos);
+  PlotOptions tiny = options();
+  tiny.width = 100;
+  EXPECT_NE(error_of({{"a", {{1, 2}}}}, tiny, png).find("too small"), std::string::npos);
+  EXPECT_FALSE(fs::exists(png)) << "no file is written when the plot fails";
+}
+
+}  // namespace
