@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fstream>
 #include <numeric>
+#include <optional>
 #include <sstream>
 
 #include "checkpoint.hpp"
@@ -106,6 +107,8 @@ void run_command(const RunOptions& options) {
       throw Error(folder.string() + "/episodes.csv has fewer rows than its checkpoint: the run folder is damaged");
     }
     kept.resize(static_cast<std::size_t>(state.totals.episodes));  // rows after the checkpoint are redone
+    keep_first_rows(folder / "episodes.csv", kept.size());
+    if (fs::exists(folder / "learn.csv")) keep_first_rows(folder / "learn.csv", kept.size());
     resumed = true;
   } else {
     make_run_folder(folder, options.overwrite || options.resume);
@@ -120,12 +123,15 @@ void run_command(const RunOptions& options) {
   std::vector<EpisodeResult> last_training(kept.end() - std::min<std::ptrdiff_t>(10, kept.size()), kept.end());
   TrainingTotals totals;
   {
-    EpisodeCsv csv(folder / "episodes.csv", term_names(ex));
-    for (const auto& row : kept) csv.write(row);
+    EpisodeCsv csv(folder / "episodes.csv", term_names(ex), resumed);
+    const std::vector<std::string> stat_names = ex.agent->stat_names();
+    std::optional<LearnCsv> learn_csv;
+    if (!stat_names.empty()) learn_csv.emplace(folder / "learn.csv", stat_names, resumed);
     Progress progress(log, ex.run.episodes);
     std::int64_t steps = trainer.state().totals.steps;
     totals = trainer.train([&](const EpisodeResult& e) {
       csv.write(e);
+      if (learn_csv) learn_csv->write(e);
       steps += e.steps;
       progress.update(e, steps);
       last_training.push_back(e);
@@ -168,8 +174,9 @@ void run_command(const RunOptions& options) {
                          eval.size(), evaluated.mean, evaluated.std, 100 * evaluated.success_rate,
                          100 * evaluated.collision_rate));
   }
-  log.info(fmt::format("outputs in {}/: config.yaml episodes.csv{} summary.json log.txt checkpoint.bin",
-                       folder.string(), eval.empty() ? "" : " eval.csv"));
+  log.info(fmt::format("outputs in {}/: config.yaml episodes.csv{}{} summary.json log.txt checkpoint.bin",
+                       folder.string(), ex.agent->stat_names().empty() ? "" : " learn.csv",
+                       eval.empty() ? "" : " eval.csv"));
 }
 
 void eval_command(const EvalOptions& options) {

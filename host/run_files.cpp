@@ -33,13 +33,25 @@ void write_config(const fs::path& file, const YAML::Node& resolved) {
   if (!stream) throw Error("cannot write " + file.string());
 }
 
-EpisodeCsv::EpisodeCsv(const fs::path& file, const std::vector<std::string>& term_names)
-    : file_(std::fopen(file.c_str(), "w")) {
+EpisodeCsv::EpisodeCsv(const fs::path& file, const std::vector<std::string>& term_names, bool append)
+    : file_(std::fopen(file.c_str(), append ? "a" : "w")) {
   if (!file_) throw Error("cannot write " + file.string());
-  std::string header = "episode,steps,return,discounted_return,success,collided,epsilon,wall_time_s";
-  for (const auto& name : term_names) header += ",r_" + name;
-  fmt::print(file_, "{}\n", header);
+  if (!append) {
+    std::string header = "episode,steps,return,discounted_return,success,collided,epsilon,wall_time_s";
+    for (const auto& name : term_names) header += ",r_" + name;
+    fmt::print(file_, "{}\n", header);
+  }
   std::fflush(file_);
+}
+
+void keep_first_rows(const fs::path& file, std::size_t rows) {
+  std::ifstream in(file);
+  std::string kept, line;
+  for (std::size_t n = 0; n <= rows && std::getline(in, line); ++n) kept += line + "\n";
+  in.close();
+  const fs::path temporary = file.string() + ".tmp";
+  std::ofstream(temporary) << kept;
+  fs::rename(temporary, file);
 }
 
 EpisodeCsv::~EpisodeCsv() { std::fclose(file_); }
@@ -49,6 +61,29 @@ void EpisodeCsv::write(const EpisodeResult& e) {
   fmt::print(file_, "{},{},{:.9g},{:.9g},{},{},{:.6g},{:.6g}", e.episode, e.steps, e.total_return,
              e.discounted_return, int(e.success), int(e.collided), e.epsilon, e.wall_time_s);
   for (double term : e.terms) fmt::print(file_, ",{:.9g}", term);
+  std::fputc('\n', file_);
+  std::fflush(file_);
+}
+
+LearnCsv::LearnCsv(const fs::path& file, const std::vector<std::string>& stat_names, bool append)
+    : file_(std::fopen(file.c_str(), append ? "a" : "w")) {
+  if (!file_) throw Error("cannot write " + file.string());
+  if (!append) {
+    std::string header = "episode";
+    for (const auto& name : stat_names) header += "," + name;
+    fmt::print(file_, "{}\n", header);
+  }
+  std::fflush(file_);
+}
+
+LearnCsv::~LearnCsv() { std::fclose(file_); }
+
+void LearnCsv::write(const EpisodeResult& e) {
+  fmt::print(file_, "{}", e.episode);
+  for (double stat : e.learn_stats) {
+    if (std::isfinite(stat)) fmt::print(file_, ",{:.9g}", stat);
+    else std::fputc(',', file_);
+  }
   std::fputc('\n', file_);
   std::fflush(file_);
 }

@@ -25,10 +25,28 @@ void write_config(const std::filesystem::path& file, const YAML::Node& resolved)
 //   episode,steps,return,discounted_return,success,collided,epsilon,wall_time_s,r_<term>...
 class EpisodeCsv {
  public:
-  EpisodeCsv(const std::filesystem::path& file, const std::vector<std::string>& term_names);
+  // append: continue a file that holds a header already (a resumed run).
+  EpisodeCsv(const std::filesystem::path& file, const std::vector<std::string>& term_names, bool append = false);
   ~EpisodeCsv();
   EpisodeCsv(const EpisodeCsv&) = delete;
   EpisodeCsv& operator=(const EpisodeCsv&) = delete;
+  void write(const EpisodeResult& episode);
+
+ private:
+  std::FILE* file_;
+};
+
+// Cuts a CSV file down to its header and first `rows` rows (a resumed run redoes the rest).
+void keep_first_rows(const std::filesystem::path& file, std::size_t rows);
+
+// learn.csv: per training episode, the mean of each statistic the agent's learn() reports
+// (critic_loss, ...), empty where it did not learn yet. Header: episode,<stat names>.
+class LearnCsv {
+ public:
+  LearnCsv(const std::filesystem::path& file, const std::vector<std::string>& stat_names, bool append);
+  ~LearnCsv();
+  LearnCsv(const LearnCsv&) = delete;
+  LearnCsv& operator=(const LearnCsv&) = delete;
   void write(const EpisodeResult& episode);
 
  private:

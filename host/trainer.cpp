@@ -1,6 +1,7 @@
 #include "trainer.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <utility>
 
 namespace vn::host {
@@ -63,6 +64,8 @@ EpisodeResult Trainer::run_episode(std::uint64_t seed, double epsilon, Mode mode
   EpisodeResult result;
   result.epsilon = epsilon;
   result.terms.assign(ex_.rewards.size(), 0.0);
+  result.learn_stats.assign(stats_.size(), 0.0);
+  std::int64_t learn_calls = 0;
 
   EnvStep* now = &steps_[0];
   EnvStep* next = &steps_[1];
@@ -90,6 +93,8 @@ EpisodeResult Trainer::run_episode(std::uint64_t seed, double epsilon, Mode mode
       ++totals_.steps;
       if (ex_.buffer->size() >= static_cast<std::size_t>(ex_.run.learn_start)) {  // line 22
         agent.learn(*ex_.buffer, learn_rng_, stats_);
+        for (std::size_t i = 0; i < stats_.size(); ++i) result.learn_stats[i] += stats_[i];
+        ++learn_calls;
         ++totals_.learn_calls;
       }
     }
@@ -101,6 +106,7 @@ EpisodeResult Trainer::run_episode(std::uint64_t seed, double epsilon, Mode mode
   }
   if (reached_signal_ >= 0) result.success = now->signals[static_cast<std::size_t>(reached_signal_)] != 0;
   if (collided_signal_ >= 0) result.collided = now->signals[static_cast<std::size_t>(collided_signal_)] != 0;
+  for (double& stat : result.learn_stats) stat = learn_calls > 0 ? stat / static_cast<double>(learn_calls) : NAN;
   result.wall_time_s = elapsed();
   return result;
 }

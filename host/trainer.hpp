@@ -23,6 +23,7 @@ struct EpisodeResult {
   double epsilon = 0;
   double wall_time_s = 0;        // since training started
   std::vector<double> terms;     // Σ_t term_i, unweighted, in the config's order
+  std::vector<double> learn_stats;  // agent.stat_names(): mean over the episode's learn() calls, NaN if none
 };
 
 struct TrainingTotals {

@@ -89,6 +89,10 @@ TEST(Resume, AKilledRunResumesToTheRowsOfAnUninterruptedOne) {
   for (std::size_t i = 1; i < rows.size(); ++i) EXPECT_EQ(std::stoi(split(rows[i], ',')[0]), static_cast<int>(i));
   EXPECT_EQ(rows, rows_without_time(dir / "reference/episodes.csv"));
   EXPECT_EQ(rows_without_time(killed / "eval.csv"), rows_without_time(dir / "reference/eval.csv"));
+  const auto learn_rows = lines_of(read_file(killed / "learn.csv"));
+  ASSERT_EQ(learn_rows.size(), 61u);
+  EXPECT_EQ(learn_rows[0], "episode,sampled_reward");
+  EXPECT_EQ(read_file(killed / "learn.csv"), read_file(dir / "reference/learn.csv"));
   const YAML::Node a = YAML::LoadFile((killed / "summary.json").string());
   const YAML::Node b = YAML::LoadFile((dir / "reference/summary.json").string());
   EXPECT_EQ(a["learn_calls"].as<int>(), b["learn_calls"].as<int>());
