@@ -22,10 +22,11 @@ if(CCACHE)
 endif()
 
 # Every dependency is a Debian package (scripts/install-deps.sh holds the list).
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(Bullet REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(PkgConfig REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+# Bullet in double precision (see plugins/envs/uav/CMakeLists.txt).
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl glesv2)
 find_package(Boost 1.74 REQUIRED COMPONENTS filesystem)
 find_package(yaml-cpp REQUIRED)

@@ -1,1 +1,3 @@
 add_subdirectory(pendulum)
+add_subdirectory(uav)
+add_subdirectory(neighborhood)

@@ -1,1 +1,5 @@
 add_subdirectory(env_reward)
+add_subdirectory(collision)
+add_subdirectory(distance)
+add_subdirectory(orientation)
+add_subdirectory(time_step)

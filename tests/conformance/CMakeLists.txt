@@ -1,15 +1,26 @@
 # vn-conform against every shipped plugin (the first test of each), and against plugins
 # broken on purpose, each of which must fail the check that names its fault.
 
-# vn_conform_test(KIND NAME [ARGS...]): vn-conform on a shipped plugin must pass.
+# vn_conform_test(KIND NAME [AS TEST_NAME] [ARGS...]): vn-conform on a shipped plugin must pass.
 function(vn_conform_test kind name)
-  add_test(NAME conform.${kind}.${name}
-           COMMAND vn-conform $<TARGET_FILE:vn_${kind}_${name}> ${ARGN})
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "AS" "")
+  if(NOT arg_AS)
+    set(arg_AS ${name})
+  endif()
+  add_test(NAME conform.${kind}.${arg_AS}
+           COMMAND vn-conform $<TARGET_FILE:vn_${kind}_${name}> ${arg_UNPARSED_ARGUMENTS})
 endfunction()
 
 vn_conform_test(env pendulum)
 vn_conform_test(buffer er)
 vn_conform_test(reward env_reward)
+vn_conform_test(reward collision)
+vn_conform_test(reward distance)
+vn_conform_test(reward orientation)
+vn_conform_test(reward time_step)
+# The start is fixed unless start_jitter > 0: checked both ways.
+vn_conform_test(env neighborhood --deterministic)
+vn_conform_test(env neighborhood AS neighborhood_jitter --set start_jitter=2)
 # Not a learning agent: its policy draws afresh each call and learn() does nothing.
 vn_conform_test(agent random --gtest_filter=-Agent.Deterministic*:Agent.Learn*:Agent.MovesToward*:Agent.Sends*)
 

@@ -1,0 +1,2 @@
+vn_add_plugin(neighborhood env neighborhood.cpp neighborhood_world.cpp)
+target_link_libraries(vn_env_neighborhood PRIVATE vn_uav)

@@ -1,0 +1,61 @@
+// neighborhood: the paper's static neighbourhood (Section 6.1.1) — houses, trees and roads
+// — with a drone that must fly from a start to a destination 100 m away (Section 6.1.3).
+//
+// The world is generated from world_seed and the layout parameters, or read from a world
+// file (see uav/world_file.hpp) that a researcher can edit; save_world writes the world in
+// use, generated or read, to start such a file from. The drone, camera, features, signals
+// and the end of an episode are uav::DroneEnv's.
+#include <filesystem>
+#include <uav/drone_env.hpp>
+#include <uav/world_file.hpp>
+#include <vn/plugin.hpp>
+
+#include "neighborhood_world.hpp"
+
+namespace {
+
+uav::World make_world(const vn::Params& p, vn::Logger& log) {
+  uav::World world;
+  if (const std::string& file = p.string("world_file"); !file.empty()) {
+    world = uav::read_world(file);
+    log.info("world read from " + file);
+  } else {
+    const neighborhood::Layout layout{
+        p.number("size"),  p.number("block"),        p.number("road_width"), p.number("house_probability"),
+        p.number("trees"), p.number("route_length"), p.number("altitude")};
+    world = neighborhood::generate(layout, static_cast<std::uint64_t>(p.integer("world_seed")));
+    log.info("world generated from world_seed " + std::to_string(p.integer("world_seed")));
+  }
+  if (const std::string& file = p.string("save_world"); !file.empty()) {
+    uav::write_world(world, file);
+    log.info("world written to " + std::filesystem::absolute(file).string());
+  }
+  return world;
+}
+
+class Neighborhood final : public uav::DroneEnv {
+ public:
+  static vn::Schema schema() {
+    vn::Schema s = uav::DroneEnv::schema();
+    s.string("world_file", "",
+             "read the world from this YAML file (relative to the working folder); empty: generate it")
+        .string("save_world", "", "write the world in use to this YAML file, to edit and read back with world_file")
+        .integer("world_seed", 1, "seed of the generated world: its houses, trees and route", {.min = 0})
+        .number("size", 200, "side of the square world (m)", {.min = 50})
+        .number("block", 50, "distance between roads (m)", {.min = 10})
+        .number("road_width", 8, "road width (m)", {.min = 1})
+        .number("house_probability", 0.85, "chance that a lot has a house", {.min = 0, .max = 1})
+        .number("trees", 3, "mean number of trees per lot", {.min = 0, .max = 20})
+        .number("route_length", 100, "distance from start to destination (m); Section 6.1.3", {.min = 1})
+        .number("altitude", 5, "altitude of the start and the destination (m)", {.min = 0.5});
+    return s;
+  }
+
+  Neighborhood(const vn::Params& p, const vn::Context& context)
+      : DroneEnv(p, context, make_world(p, context.log), "neighborhood") {}
+};
+
+}  // namespace
+
+VN_PLUGIN(Neighborhood, "neighborhood", "1.0.0",
+          "static neighbourhood of houses, trees and roads; fly 100 m to a destination with a front camera")

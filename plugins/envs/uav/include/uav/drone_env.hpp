@@ -1,0 +1,88 @@
+// uav::DroneEnv: the vn::Environment every drone world shares. A world plugin derives from
+// it, adds its own parameters to schema() and hands it the uav::World it built; the
+// drone, its control, the camera, the state and the episode's end are all here.
+//
+// Action, Eq. (7): (Δpitch, Δroll, Δyaw, Δthrottle), added to the flight command, which is
+// clamped to ±max_pitch, ±max_roll, ±max_yaw and a throttle in [0, 1]. An action's bounds
+// are half each command's range (±max_angle; ±0.5 for throttle), so one step can take a
+// command from its middle to either limit. The command starts level at hover throttle.
+// One agent step holds the command for step_seconds, with the attitude controller and the
+// physics at physics_hz.
+//
+// Observation, Eqs. (5)-(6): the front camera's RGB and, unless depth is false, its depth
+// map in metres; 18 features, all in NED: angular velocity (3, rad/s), linear acceleration
+// (3, m/s², of the last physics step, gravity not included), orientation quaternion (4:
+// w, x, y, z, body FRD to NED, w ≥ 0), position (3), destination (3), remaining distance
+// (m) and angle to the destination (rad, Eqs. 3-4).
+//
+// Signals: collided, min_depth (m, the depth map's minimum, measured with depth off too),
+// remaining_distance, prev_remaining_distance (before this step), angle_to_goal (rad),
+// step (1 after the first step), reached, out_of_bounds, altitude (m above the ground).
+//
+// The episode ends (terminated) the physics step the drone reaches the destination (within
+// reach_radius), touches anything, climbs above max_altitude or leaves the world's bounds.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+#include <vn/plugin.hpp>
+
+#include "uav/attitude_controller.hpp"
+#include "uav/camera.hpp"
+#include "uav/flight_command.hpp"
+#include "uav/physics.hpp"
+#include "uav/quadrotor.hpp"
+#include "uav/world.hpp"
+
+namespace uav {
+
+class DroneEnv : public vn::Environment {
+ public:
+  // The parameters of every drone world; a world appends its own.
+  static vn::Schema schema();
+
+  // `name` is the plugin's, for messages. Throws vn::Error when the world's start is not
+  // clear of bodies or already within reach of the destination.
+  DroneEnv(const vn::Params& params, const vn::Context& context, World world, std::string name);
+
+  const vn::ObservationSpec& observation_spec() const override { return observation_; }
+  const vn::ActionSpec& action_spec() const override { return action_; }
+  const std::vector<std::string>& signal_names() const override { return signal_names_; }
+
+  // The seed only matters with start_jitter > 0: the world and its route are fixed.
+  void reset(std::uint64_t seed, vn::EnvStep& out) override;
+  void step(const Eigen::VectorXf& action, vn::EnvStep& out) override;
+
+  const World& world() const { return world_; }
+
+ private:
+  void observe(vn::EnvStep& out);
+
+  std::string name_;
+  World world_;
+  Physics physics_;
+  Quadrotor drone_;
+  AttitudeController controller_;
+  Camera camera_;
+  CommandLimits limits_;
+  double dt_;
+  int ticks_per_step_;
+  double reach_radius_, max_altitude_, start_jitter_;
+  bool observe_depth_;
+
+  vn::ObservationSpec observation_;
+  vn::ActionSpec action_;
+  std::vector<std::string> signal_names_;
+  std::vector<float> range_;  // the depth map when it is not observed
+
+  // The episode.
+  Command command_;
+  int steps_ = 0;
+  bool collided_ = false, out_of_bounds_ = false, reached_ = false, ended_ = true;
+  double remaining_ = 0, prev_remaining_ = 0;
+  Eigen::Vector3d acceleration_ = Eigen::Vector3d::Zero();
+};
+
+}  // namespace uav

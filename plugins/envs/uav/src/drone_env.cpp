@@ -1,0 +1,226 @@
+#include "uav/drone_env.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "uav/navigation.hpp"
+
+namespace uav {
+namespace {
+
+QuadrotorParams quadrotor_params(const vn::Params& p) {
+  QuadrotorParams q;
+  q.mass = p.number("mass");
+  const vn::NumberList& frame = p.number_list("frame");
+  if (frame.size() != 3) {
+    throw vn::Error("frame must be the drone's length, width and height in metres, e.g. [0.47, 0.47, 0.11]");
+  }
+  q.frame = {frame[0], frame[1], frame[2]};
+  q.thrust_to_weight = p.number("thrust_to_weight");
+  q.linear_drag = p.number("linear_drag");
+  q.angular_drag = p.number("angular_drag");
+  return q;
+}
+
+AttitudeGains gains(const vn::Params& p) {
+  return {p.number("attitude_frequency"), p.number("attitude_damping"), p.number("yaw_frequency"),
+          p.number("yaw_damping")};
+}
+
+CameraParams camera_params(const vn::Params& p) {
+  return {static_cast<int>(p.integer("width")), static_cast<int>(p.integer("height")), p.number("fov"),
+          p.number("depth_max")};
+}
+
+// For messages: 4 significant digits.
+std::string text(double x) {
+  std::ostringstream s;
+  s.precision(4);
+  s << x;
+  return s.str();
+}
+
+std::string metres(const Eigen::Vector3d& v) {
+  return "[" + text(v.x()) + ", " + text(v.y()) + ", " + text(v.z()) + "]";
+}
+
+}  // namespace
+
+vn::Schema DroneEnv::schema() {
+  return vn::Schema{}
+      .integer("width", 64, "camera image width (pixels)", {.min = 1, .max = 4096})
+      .integer("height", 64, "camera image height (pixels)", {.min = 1, .max = 4096})
+      .number("fov", 90, "camera's horizontal field of view (degrees)", {.min = 1, .max = 170})
+      .boolean("depth", true,
+               "observe the depth map (DMI) besides RGB; false: RGB only (min_depth is measured either way)")
+      .number("depth_max", 100, "range of the depth map (m): farther surfaces and the sky read this", {.min = 0.1})
+      .number("physics_hz", 240, "rate of the physics and the attitude controller (Hz)", {.min = 10, .max = 10000})
+      .number("step_seconds", 1.0, "how long one agent step holds its command (s)", {.min = 0.001, .max = 60})
+      .number("max_pitch", 0.785398, "limit of the pitch command (rad); Section 6.1.3", {.min = 0, .max = 1.5})
+      .number("max_roll", 0.785398, "limit of the roll command (rad); Section 6.1.3", {.min = 0, .max = 1.5})
+      .number("max_yaw", 0.785398, "limit of the yaw command (rad), relative to the start heading; Section 6.1.3",
+              {.min = 0, .max = std::numbers::pi})
+      .number("mass", 1.0, "drone mass (kg)", {.min = 0.01})
+      .number_list("frame", {0.47, 0.47, 0.11}, "drone frame box: length, width, height (m); gives the inertia",
+                   {.min = 0.01})
+      .number("thrust_to_weight", 1.7, "maximum collective thrust over the drone's weight", {.min = 1.01})
+      .number("linear_drag", 0.3, "linear drag (N per m/s)", {.min = 0})
+      .number("angular_drag", 0.01, "angular drag (N·m per rad/s)", {.min = 0})
+      .number("attitude_frequency", 15, "roll and pitch loop natural frequency (rad/s)", {.min = 0.1})
+      .number("attitude_damping", 0.9, "roll and pitch loop damping ratio", {.min = 0})
+      .number("yaw_frequency", 6, "yaw loop natural frequency (rad/s)", {.min = 0.1})
+      .number("yaw_damping", 1.0, "yaw loop damping ratio", {.min = 0})
+      .number("reach_radius", 15, "the destination counts as reached within this distance (m); the paper's γd",
+              {.min = 0})
+      .number("max_altitude", 10, "above this altitude (m) the episode ends out of bounds; Section 6.1.3", {.min = 0})
+      .number("start_jitter", 0,
+              "start drawn from the episode seed within this horizontal radius (m) of the world's start; 0: fixed",
+              {.min = 0});
+}
+
+DroneEnv::DroneEnv(const vn::Params& p, const vn::Context& context, World world, std::string name)
+    : name_(std::move(name)),
+      world_(std::move(world)),
+      physics_(world_),
+      drone_(physics_, quadrotor_params(p)),
+      controller_(gains(p), drone_.inertia(), drone_.max_thrust()),
+      camera_(world_, camera_params(p), context.log),
+      limits_{p.number("max_pitch"), p.number("max_roll"), p.number("max_yaw")},
+      dt_(1 / p.number("physics_hz")),
+      ticks_per_step_(std::max(1, static_cast<int>(std::lround(p.number("step_seconds") * p.number("physics_hz"))))),
+      reach_radius_(p.number("reach_radius")),
+      max_altitude_(p.number("max_altitude")),
+      start_jitter_(p.number("start_jitter")),
+      observe_depth_(p.boolean("depth")) {
+  const double apart = (world_.destination - world_.start).norm();
+  if (apart <= reach_radius_) {
+    throw vn::Error(name_ + ": the start lies within reach_radius (" + text(reach_radius_) +
+                    " m) of the destination; move them apart or lower reach_radius");
+  }
+  if (!physics_.clear(world_.start, quadrotor_params(p).frame.norm() / 2)) {
+    throw vn::Error(name_ + ": the start " + metres(world_.start) +
+                    " is inside or against a body of the world; move the start or the body");
+  }
+  if (-world_.start.z() > max_altitude_) {
+    throw vn::Error(name_ + ": the start is " + text(-world_.start.z()) + " m high, above max_altitude (" +
+                    text(max_altitude_) + " m); lower the start or raise max_altitude");
+  }
+
+  const int w = static_cast<int>(p.integer("width")), h = static_cast<int>(p.integer("height"));
+  observation_.rgb = {w, h, 3};
+  if (observe_depth_)
+    observation_.depth = {w, h, 1};
+  else
+    range_.resize(static_cast<std::size_t>(w) * h);
+  observation_.depth_max = static_cast<float>(p.number("depth_max"));
+  observation_.feature_names = {"angular_velocity_n",
+                                "angular_velocity_e",
+                                "angular_velocity_d",
+                                "linear_acceleration_n",
+                                "linear_acceleration_e",
+                                "linear_acceleration_d",
+                                "orientation_w",
+                                "orientation_x",
+                                "orientation_y",
+                                "orientation_z",
+                                "position_n",
+                                "position_e",
+                                "position_d",
+                                "destination_n",
+                                "destination_e",
+                                "destination_d",
+                                "remaining_distance",
+                                "angle_to_destination"};
+
+  action_.names = {"delta_pitch", "delta_roll", "delta_yaw", "delta_throttle"};
+  action_.high.resize(4);
+  action_.high << static_cast<float>(limits_.pitch), static_cast<float>(limits_.roll), static_cast<float>(limits_.yaw),
+      0.5f;
+  action_.low = -action_.high;
+
+  signal_names_ = {
+      "collided",      "min_depth", "remaining_distance", "prev_remaining_distance", "angle_to_goal", "step", "reached",
+      "out_of_bounds", "altitude"};
+  context.log.info("world: " + std::to_string(world_.bodies.size()) + " bodies, start " + metres(world_.start) +
+                   ", destination " + metres(world_.destination) + ", " + text(apart) + " m apart");
+}
+
+void DroneEnv::reset(std::uint64_t seed, vn::EnvStep& out) {
+  Eigen::Vector3d start = world_.start;
+  if (start_jitter_ > 0) {
+    vn::Rng rng(seed);
+    const double r = start_jitter_ * std::sqrt(rng.uniform()), a = rng.uniform(0, 2 * std::numbers::pi);
+    start += Eigen::Vector3d(r * std::cos(a), r * std::sin(a), 0);
+  }
+  physics_.restart();
+  drone_.place(start, world_.start_yaw);
+  command_ = {0, 0, 0, drone_.hover_throttle()};
+  steps_ = 0;
+  collided_ = out_of_bounds_ = reached_ = ended_ = false;
+  acceleration_.setZero();
+  remaining_ = prev_remaining_ = (world_.destination - start).norm();
+  observe(out);
+}
+
+void DroneEnv::step(const Eigen::VectorXf& action, vn::EnvStep& out) {
+  if (ended_) {
+    throw vn::Error(name_ +
+                    ": step() after the episode ended (reached, collided or out of bounds); call reset() "
+                    "to start the next one");
+  }
+  if (action.size() != 4) {
+    throw vn::Error(name_ + ": an action has 4 entries (delta_pitch, delta_roll, delta_yaw, delta_throttle), not " +
+                    std::to_string(action.size()));
+  }
+  const Eigen::Vector4d delta = action.cwiseMax(action_.low).cwiseMin(action_.high).cast<double>();
+  command_ = advance(command_, delta, limits_);  // Eq. (7)
+  prev_remaining_ = remaining_;
+  for (int tick = 0; tick < ticks_per_step_; ++tick) {
+    const Eigen::Vector3d velocity = drone_.velocity();
+    const Wrench wrench = controller_(command_, world_.start_yaw, drone_.orientation(), drone_.body_rates());
+    drone_.apply(wrench.thrust, wrench.torque);
+    physics_.step(dt_);
+    acceleration_ = (drone_.velocity() - velocity) / dt_;
+    const Eigen::Vector3d position = drone_.position();
+    remaining_ = (world_.destination - position).norm();
+    collided_ = drone_.touching();
+    out_of_bounds_ = -position.z() > max_altitude_ || !world_.contains(position);
+    reached_ = remaining_ <= reach_radius_;
+    if (collided_ || out_of_bounds_ || reached_) break;
+  }
+  ++steps_;
+  ended_ = collided_ || out_of_bounds_ || reached_;
+  observe(out);
+}
+
+void DroneEnv::observe(vn::EnvStep& out) {
+  const Eigen::Vector3d position = drone_.position();
+  Eigen::Quaterniond q = drone_.orientation();
+  if (q.w() < 0) q.coeffs() = -q.coeffs();  // q and −q are one attitude: keep the features continuous
+  std::span<float> range = observe_depth_ ? std::span<float>(out.obs.depth.data) : std::span<float>(range_);
+  camera_.render(physics_.time(), position, q, out.obs.rgb.data, range);
+  const double min_depth = *std::min_element(range.begin(), range.end());
+  const double angle = angle_to_destination(position, q, world_.destination);
+
+  // Eq. (5)
+  const Eigen::Vector3d w = drone_.angular_velocity();
+  const Eigen::Vector3d& d = world_.destination;
+  out.obs.features << w.cast<float>(), acceleration_.cast<float>(), static_cast<float>(q.w()),
+      static_cast<float>(q.x()), static_cast<float>(q.y()), static_cast<float>(q.z()), position.cast<float>(),
+      d.cast<float>(), static_cast<float>(remaining_), static_cast<float>(angle);
+
+  out.signals[0] = collided_;
+  out.signals[1] = min_depth;
+  out.signals[2] = remaining_;
+  out.signals[3] = prev_remaining_;
+  out.signals[4] = angle;
+  out.signals[5] = steps_;
+  out.signals[6] = reached_;
+  out.signals[7] = out_of_bounds_;
+  out.signals[8] = -position.z();
+  out.terminated = ended_;
+}
+
+}  // namespace uav

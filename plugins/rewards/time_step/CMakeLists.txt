@@ -1,0 +1,1 @@
+vn_add_plugin(time_step reward time_step.cpp)

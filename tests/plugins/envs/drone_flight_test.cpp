@@ -1,0 +1,187 @@
+// Flying the drone by Eq. (7) actions in the neighborhood plugin, on test worlds, against
+// the signs of the paper's Figure 1 in NED and against Newton with linear drag: with the
+// default 1 kg drone, hover thrust equals its weight and the drag is 0.3 N per m/s.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "drone_test_support.hpp"
+
+namespace {
+
+using vn::test::drone_env;
+using vn::test::Flight;
+
+constexpr double kG = 9.81, kMass = 1.0, kDrag = 0.3;
+
+// Distance covered from rest in time t under a constant force F against linear drag.
+double distance_under_drag(double force, double t) {
+  return force / kDrag * (t - kMass / kDrag * (1 - std::exp(-kDrag * t / kMass)));
+}
+
+TEST(DroneFlight, HoverThrottleHoldsAltitudeWithinHalfAMetreForFiveSeconds) {
+  Flight f(drone_env("open_field"));
+  ASSERT_DOUBLE_EQ(f.altitude(), 5.0);
+  for (int s = 1; s <= 5; ++s) {
+    f.step(0, 0, 0, 0);
+    ASSERT_FALSE(f.now.terminated) << "second " << s;
+    EXPECT_NEAR(f.altitude(), 5.0, 0.5) << "second " << s;
+    EXPECT_NEAR(f.position().head<2>().norm(), 0.0, 0.01) << "second " << s;
+  }
+}
+
+TEST(DroneFlight, PositivePitchFliesNorthAsNewtonWithDragSays) {
+  Flight f(drone_env("open_field"));
+  f.step(0.2f, 0, 0, 0);
+  f.hold(2);
+  ASSERT_FALSE(f.now.terminated);
+  // Thrust = weight, tilted 0.2 rad forward: m·g·sin(0.2) pushes north.
+  const double expected = distance_under_drag(kMass * kG * std::sin(0.2), 3.0);
+  EXPECT_NEAR(f.position().x(), expected, 0.12 * expected);
+  EXPECT_NEAR(f.position().y(), 0.0, 0.05);
+  EXPECT_NEAR(f.heading(), 0.0, 0.01);
+}
+
+TEST(DroneFlight, PositiveRollFliesEast) {
+  Flight f(drone_env("open_field"));
+  f.step(0, 0.2f, 0, 0);
+  f.hold(2);
+  ASSERT_FALSE(f.now.terminated);
+  const double expected = distance_under_drag(kMass * kG * std::sin(0.2), 3.0);
+  EXPECT_NEAR(f.position().y(), expected, 0.12 * expected);
+  EXPECT_NEAR(f.position().x(), 0.0, 0.05);
+}
+
+TEST(DroneFlight, PositiveYawTurnsClockwiseByTheCommandedAngleAndPitchThenFliesThatWay) {
+  Flight f(drone_env("open_field"));
+  f.step(0, 0, 0.5f, 0);
+  f.hold(1);
+  EXPECT_NEAR(f.heading(), 0.5, 0.01);  // from north towards east: clockwise seen from above
+  EXPECT_NEAR(f.position().head<2>().norm(), 0.0, 0.05);
+  f.step(0.2f, 0, 0, 0);
+  f.hold(2);
+  const Eigen::Vector3d p = f.position();
+  EXPECT_GT(p.head<2>().norm(), 4.0);
+  EXPECT_NEAR(std::atan2(p.y(), p.x()), 0.5, 0.03);
+  // Eq. (7): the second action added nothing to yaw.
+  EXPECT_NEAR(f.heading(), 0.5, 0.01);
+}
+
+TEST(DroneFlight, CommandsAreClampedToTheirLimits) {
+  Flight a(drone_env("open_field")), b(drone_env("open_field"));
+  // Eq. (7): two Δpitch of 0.6 make 1.2, clamped to the 0.785398 limit; 0.6 and then
+  // 0.185398 make the same command, so the flights are the same.
+  a.step(0.6f, 0, 0, 0);
+  b.step(0.6f, 0, 0, 0);
+  a.step(0.6f, 0, 0, 0);
+  b.step(0.785398f - 0.6f, 0, 0, 0);
+  EXPECT_EQ(a.now.obs.features, b.now.obs.features);
+  EXPECT_GT(a.position().x(), 5.0);
+  // Throttle in [0, 1]: hover (1/1.7) + 0.3 + 0.3 is clamped to full throttle, as is
+  // hover + 0.3 + (1 − 1/1.7 − 0.3).
+  Flight c(drone_env("open_field")), d(drone_env("open_field"));
+  c.step(0, 0, 0, 0.3f);
+  d.step(0, 0, 0, 0.3f);
+  c.step(0, 0, 0, 0.3f);
+  d.step(0, 0, 0, static_cast<float>(1 - 1 / 1.7 - 0.3));
+  EXPECT_NEAR(c.altitude(), d.altitude(), 1e-3);
+  EXPECT_GT(c.altitude(), 9.0);
+}
+
+TEST(DroneFlight, FeaturesAreThoseOfEquationFiveInNed) {
+  Flight f(drone_env("open_field"));
+  EXPECT_EQ(f.env->observation_spec().features(), 18);
+  EXPECT_DOUBLE_EQ(f.feature("destination_n"), 250);
+  EXPECT_DOUBLE_EQ(f.feature("remaining_distance"), 250);
+  EXPECT_DOUBLE_EQ(f.feature("angle_to_destination"), 0);
+  EXPECT_DOUBLE_EQ(f.feature("orientation_w"), 1);
+
+  // A throttle step of +0.2: 0.2 × 1.7 × m·g upwards, decaying with drag, a = a0·e^(−c·t/m).
+  f.step(0, 0, 0, 0.2f);
+  const double a0 = 0.2 * 1.7 * kG;
+  EXPECT_NEAR(f.feature("linear_acceleration_d"), -a0 * std::exp(-kDrag * 1.0 / kMass), 0.02 * a0);
+  EXPECT_NEAR(f.feature("linear_acceleration_n"), 0, 1e-3);
+  EXPECT_GT(f.altitude(), 5.5);
+
+  // Turn 0.6 rad off the destination's bearing: Eqs. (3)-(4), recomputed from the features.
+  f.step(0, 0, 0.6f, -0.2f);
+  f.hold(1);
+  const Eigen::Vector3d to_destination =
+      Eigen::Vector3d(f.feature("destination_n"), f.feature("destination_e"), f.feature("destination_d")) -
+      f.position();
+  const Eigen::Vector3d facing = f.orientation() * Eigen::Vector3d::UnitX();
+  const double angle = std::acos(to_destination.normalized().dot(facing.normalized()));
+  EXPECT_NEAR(f.feature("angle_to_destination"), angle, 1e-5);
+  EXPECT_NEAR(f.signal("angle_to_goal"), angle, 1e-5);
+  EXPECT_NEAR(angle, 0.6, 0.03);
+  EXPECT_NEAR(f.feature("remaining_distance"), to_destination.norm(), 1e-3);
+  EXPECT_NEAR(f.signal("remaining_distance"), to_destination.norm(), 1e-3);
+  EXPECT_NEAR(f.signal("altitude"), f.altitude(), 1e-4);
+  EXPECT_EQ(f.signal("step"), 3);
+  EXPECT_NEAR(
+      Eigen::Vector3d(f.feature("angular_velocity_n"), f.feature("angular_velocity_e"), f.feature("angular_velocity_d"))
+          .norm(),
+      0, 0.02);
+}
+
+TEST(DroneFlight, ClimbingAboveMaxAltitudeEndsTheEpisodeOutOfBounds) {
+  Flight f(drone_env("open_field"));
+  f.step(0, 0, 0, 0.5f);  // full throttle: 1.7 g up against 1 g down
+  f.hold(3);
+  ASSERT_TRUE(f.now.terminated);
+  EXPECT_EQ(f.signal("out_of_bounds"), 1);
+  EXPECT_EQ(f.signal("collided"), 0);
+  EXPECT_GT(f.altitude(), 10.0);
+  EXPECT_LT(f.altitude(), 10.1);  // stopped at the physics step it crossed
+}
+
+TEST(DroneFlight, FallingToTheGroundIsACollision) {
+  Flight f(drone_env("open_field"));
+  f.step(0, 0, 0, -0.5f);
+  f.hold(3);
+  ASSERT_TRUE(f.now.terminated);
+  EXPECT_EQ(f.signal("collided"), 1);
+  EXPECT_NEAR(f.altitude(), 0.055, 0.05);  // half the frame's height above the grass
+}
+
+TEST(DroneFlight, FlyingIntoAWallSetsCollidedAndEndsTheEpisode) {
+  Flight f(drone_env("wall_ahead"));
+  f.step(0.3f, 0, 0, 0.1f);
+  f.hold(5);
+  ASSERT_TRUE(f.now.terminated);
+  EXPECT_EQ(f.signal("collided"), 1);
+  EXPECT_EQ(f.signal("reached"), 0);
+  // The wall's face is at 10 m; the frame reaches about 0.24 m ahead of its centre.
+  EXPECT_NEAR(f.position().x(), 10 - 0.24, 0.15);
+  EXPECT_LT(f.signal("min_depth"), 0.5);
+  const std::string message = vn::test::error_of([&] { f.step(0, 0, 0, 0); });
+  EXPECT_NE(message.find("call reset()"), std::string::npos) << message;
+  f.env->reset(1, f.now);
+  EXPECT_FALSE(f.now.terminated);
+  EXPECT_EQ(f.signal("collided"), 0);
+  EXPECT_DOUBLE_EQ(f.position().x(), 0);
+}
+
+TEST(DroneFlight, AMovingBodyThatHitsTheDroneIsACollision) {
+  Flight f(drone_env("car_through_start"));
+  f.hold(3);
+  EXPECT_FALSE(f.now.terminated);
+  f.hold(1);  // the box's side meets the drone's 3.75 s in
+  ASSERT_TRUE(f.now.terminated);
+  EXPECT_EQ(f.signal("collided"), 1);
+  EXPECT_EQ(f.signal("step"), 4);
+}
+
+TEST(DroneFlight, ReachingTheDestinationRadiusEndsTheEpisode) {
+  Flight f(drone_env("near_destination"));
+  f.step(0.4f, 0, 0, 0.1f);
+  f.hold(8);
+  ASSERT_TRUE(f.now.terminated);
+  EXPECT_EQ(f.signal("reached"), 1);
+  EXPECT_EQ(f.signal("collided"), 0);
+  EXPECT_LE(f.signal("remaining_distance"), 15.0);
+  EXPECT_GT(f.signal("remaining_distance"), 14.8);
+  EXPECT_GT(f.signal("prev_remaining_distance"), f.signal("remaining_distance"));
+}
+
+}  // namespace
