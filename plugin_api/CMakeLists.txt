@@ -1,5 +1,5 @@
 # The SDK: the public headers every plugin includes and a small support library.
-add_library(vn_plugin_api STATIC src/params.cpp)
+add_library(vn_plugin_api STATIC src/params.cpp src/transition_store.cpp)
 add_library(VizNav::plugin_api ALIAS vn_plugin_api)
 target_include_directories(vn_plugin_api PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

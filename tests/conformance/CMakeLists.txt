@@ -13,6 +13,7 @@ endfunction()
 
 vn_conform_test(env pendulum)
 vn_conform_test(buffer er)
+vn_conform_test(buffer per)
 vn_conform_test(reward env_reward)
 vn_conform_test(reward collision)
 vn_conform_test(reward distance)

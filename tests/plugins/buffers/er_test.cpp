@@ -6,37 +6,16 @@
 #include <set>
 #include <sstream>
 
+#include "buffer_test_support.hpp"
 #include "plugin_test_support.hpp"
 
 namespace {
 
-vn::ObservationSpec spec_with_images() {
-  vn::ObservationSpec s;
-  s.rgb = {4, 3, 3};
-  s.depth = {4, 3, 1};
-  s.depth_max = 100;
-  s.feature_names = {"a", "b"};
-  return s;
-}
+using vn::test::action_spec;
+using vn::test::observation;
+using vn::test::spec_with_images;
 
-vn::ActionSpec action_spec() {
-  vn::ActionSpec a;
-  a.names = {"u"};
-  a.low = Eigen::VectorXf::Constant(1, -1);
-  a.high = Eigen::VectorXf::Constant(1, 1);
-  return a;
-}
-
-// Observation number k: every value a function of k, so a sample says which it is.
-vn::Observation observation(const vn::ObservationSpec& spec, int k) {
-  vn::Observation o;
-  o.resize(spec);
-  o.features << float(k), float(-k);
-  for (std::size_t i = 0; i < o.rgb.data.size(); ++i) o.rgb.data[i] = static_cast<std::uint8_t>((k * 7 + i) % 256);
-  for (std::size_t i = 0; i < o.depth.data.size(); ++i) o.depth.data[i] = float(k) + 0.25f * float(i);
-  return o;
-}
-
+// Transition k: observation k to k + 1, terminal every fifth.
 void add(vn::ReplayBuffer& buffer, const vn::ObservationSpec& spec, int k) {
   const vn::Observation obs = observation(spec, k), next = observation(spec, k + 1);
   const Eigen::VectorXf action = Eigen::VectorXf::Constant(1, 0.001f * k);
@@ -71,13 +50,14 @@ TEST(Er, SampledTransitionsEqualWhatWasAddedAlsoAfterWrapAround) {
         ASSERT_FLOAT_EQ(batch.next_rgb(i, j), next.rgb.data[i] / 255.0f);
       }
       for (int i = 0; i < batch.depth.rows(); ++i) {
-        ASSERT_FLOAT_EQ(batch.depth(i, j), obs.depth.data[i]);
-        ASSERT_FLOAT_EQ(batch.next_depth(i, j), next.depth.data[i]);
+        ASSERT_NEAR(batch.depth(i, j), obs.depth.data[i], vn::test::depth_tolerance(spec));
+        ASSERT_NEAR(batch.next_depth(i, j), next.depth.data[i], vn::test::depth_tolerance(spec));
       }
       EXPECT_FLOAT_EQ(batch.actions(0, j), 0.001f * k);
       EXPECT_FLOAT_EQ(batch.rewards[j], 10.0f * k);
       EXPECT_EQ(batch.terminated[j], k % 5 == 4 ? 1.0f : 0.0f);
       EXPECT_EQ(batch.weights[j], 1.0f);
+      EXPECT_EQ(batch.indices[static_cast<std::size_t>(j)], k);  // transitions are numbered as added
       seen.insert(k);
     }
   }
@@ -143,6 +123,35 @@ TEST(Er, SamplingMoreThanItHoldsIsAnError) {
   vn::Batch batch;
   EXPECT_EQ(vn::test::error_of([&] { buffer->sample(4, rng, batch); }),
             "er: cannot sample 4 transitions from a buffer of 3");
+}
+
+TEST(Er, EpisodesOfEveryLengthRoundTripAfterTheRingWraps) {
+  const auto spec = spec_with_images();
+  auto buffer = make_er(10, spec);
+  vn::test::EpisodeWriter writer(*buffer, spec);
+  for (int e = 0; e < 9; ++e) writer.episode(1 + e % 4, e % 2 == 1);
+  vn::Rng rng(4);
+  vn::Batch batch;
+  buffer->sample(10, rng, batch);
+  for (int j = 0; j < batch.size(); ++j) {
+    const std::int64_t serial = batch.indices[static_cast<std::size_t>(j)];
+    ASSERT_GE(serial, static_cast<std::int64_t>(writer.added.size()) - 10);
+    vn::test::expect_column_is(batch, j, writer.added[static_cast<std::size_t>(serial)], spec);
+  }
+}
+
+TEST(Er, ACorruptedCheckpointIsAnError) {
+  const auto spec = spec_with_images();
+  auto a = make_er(16, spec);
+  for (int k = 0; k < 5; ++k) add(*a, spec, k);
+  std::stringstream saved;
+  a->save(saved);
+  std::string bytes = saved.str();
+  bytes[bytes.size() / 2] ^= 1;
+  std::stringstream corrupted(bytes);
+  auto b = make_er(16, spec);
+  EXPECT_NE(vn::test::error_of([&] { b->load(corrupted); }).find("er: the checkpoint is corrupted"), std::string::npos);
+  EXPECT_EQ(b->size(), 0u);
 }
 
 }  // namespace

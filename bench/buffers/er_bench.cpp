@@ -1,0 +1,77 @@
+// er: add and sample(256) at capacity 2^20 with small transitions, and sample(256) of the
+// paper's 64x64 RGB + depth frames into the batch matrices (time and GB/s written).
+//
+//   build/bin/bench_buffers --benchmark_filter=Er --benchmark_repetitions=5 \
+//       --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include "buffer_bench_support.hpp"
+
+namespace {
+
+constexpr std::int64_t kCapacity = std::int64_t{1} << 20;
+constexpr int kBatch = 256;
+
+vn::ReplayBuffer& full_er() {
+  static std::shared_ptr<vn::ReplayBuffer> buffer = [] {
+    auto b = vn::bench::make_buffer("er", kCapacity, vn::bench::small_spec(), 1);
+    vn::Rng rng(1);
+    vn::bench::fill(*b, vn::bench::small_spec(), 1, kCapacity, 200, rng);
+    return b;
+  }();
+  return *buffer;
+}
+
+void BM_ErAdd(benchmark::State& state) {
+  vn::ReplayBuffer& buffer = full_er();
+  const vn::ObservationSpec spec = vn::bench::small_spec();
+  vn::Observation obs, next;
+  obs.resize(spec);
+  next.resize(spec);
+  obs.features.setConstant(0.5f);
+  next.features.setConstant(0.25f);
+  const Eigen::VectorXf action = Eigen::VectorXf::Constant(1, 0.1f);
+  bool odd = false;
+  for (auto _ : state) {
+    buffer.add({odd ? next : obs, action, 1.0f, odd ? obs : next, false, false});
+    odd = !odd;
+  }
+}
+BENCHMARK(BM_ErAdd);
+
+void BM_ErSample256(benchmark::State& state) {
+  vn::ReplayBuffer& buffer = full_er();
+  vn::Rng rng(2);
+  vn::Batch batch;
+  for (auto _ : state) {
+    buffer.sample(kBatch, rng, batch);
+    benchmark::DoNotOptimize(batch.rewards.data());
+  }
+}
+BENCHMARK(BM_ErSample256)->Unit(benchmark::kMicrosecond);
+
+// 8192 transitions of 64x64 RGB + depth in 10-step episodes (190 MB of frames, far more
+// than the caches hold), sampled into float matrices of 2 x 256 x (64·64·4) values.
+void BM_ErSample256Camera64(benchmark::State& state) {
+  static std::shared_ptr<vn::ReplayBuffer> buffer = [] {
+    auto b = vn::bench::make_buffer("er", 8192, vn::bench::camera_spec(), 4);
+    vn::Rng rng(3);
+    vn::bench::fill(*b, vn::bench::camera_spec(), 4, 8192, 10, rng);
+    return b;
+  }();
+  vn::Rng rng(4);
+  vn::Batch batch;
+  for (auto _ : state) {
+    buffer->sample(kBatch, rng, batch);
+    benchmark::DoNotOptimize(batch.next_rgb.data());
+  }
+  const double written = 4.0 * static_cast<double>(batch.features.size() + batch.next_features.size() +
+                                                   batch.rgb.size() + batch.next_rgb.size() + batch.depth.size() +
+                                                   batch.next_depth.size() + batch.actions.size());
+  state.counters["batch_MB"] = written / 1e6;
+  state.counters["GB_per_s"] =
+      benchmark::Counter(written * static_cast<double>(state.iterations()) / 1e9, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_ErSample256Camera64)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
