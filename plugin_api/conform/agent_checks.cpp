@@ -21,13 +21,22 @@ Params agent_params() { return params({"batch_size=32"}); }
 
 std::shared_ptr<Agent> make_agent() { return make<Agent>(agent_params()); }
 
+// The one state of the one-step task: mid-grey images, zero features.
+Observation single_state() {
+  Observation o;
+  o.resize(observation_spec());
+  std::fill(o.rgb.data.begin(), o.rgb.data.end(), std::uint8_t{128});
+  std::fill(o.depth.data.begin(), o.depth.data.end(), observation_spec().depth_max / 2);
+  o.features.setZero();
+  return o;
+}
+
 // Transitions with random observations and actions, and a reward of the action.
 void fill(ReplayBuffer& buffer, int n, Rng& rng, const Eigen::VectorXf* best = nullptr) {
   const ActionSpec& a = action_spec();
   Eigen::VectorXf action(a.size());
   for (int k = 0; k < n; ++k) {
-    Observation obs = random_observation(observation_spec(), rng);
-    if (best) obs.features.setZero();  // the one-step task has a single state
+    Observation obs = best ? single_state() : random_observation(observation_spec(), rng);
     const Observation next = random_observation(observation_spec(), rng);
     for (int i = 0; i < a.size(); ++i) action[i] = static_cast<float>(rng.uniform(a.low[i], a.high[i]));
     const float reward = best ? -(action - *best).squaredNorm() : static_cast<float>(rng.uniform(-1, 1));
@@ -115,8 +124,7 @@ TEST(Agent, LearnMovesThePolicyTowardTheBestActionOfAOneStepTask) {
   const Eigen::VectorXf best = a.low + 0.25f * (a.high - a.low);
   MemoryBuffer buffer(observation_spec(), false);
   fill(buffer, 2000, rng, &best);
-  Observation state = random_observation(observation_spec(), rng);
-  state.features.setZero();
+  const Observation state = single_state();
   const float before = (act(*agent, state) - best).norm();
   learn(*agent, buffer, rng, 300);
   const float after = (act(*agent, state) - best).norm();

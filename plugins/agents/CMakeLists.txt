@@ -1,1 +1,5 @@
 add_subdirectory(random)
+add_subdirectory(nn)
+add_subdirectory(actor_critic)
+add_subdirectory(td3)
+add_subdirectory(ddpg)

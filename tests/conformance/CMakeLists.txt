@@ -22,6 +22,12 @@ vn_conform_test(reward time_step)
 # The start is fixed unless start_jitter > 0: checked both ways.
 vn_conform_test(env neighborhood --deterministic)
 vn_conform_test(env neighborhood AS neighborhood_jitter --set start_jitter=2)
+# The learning agents on synthetic features, and on the drone world's images (64x64 RGB and
+# depth through the conv streams; the 300-update task is left to the features run, for time).
+foreach(agent td3 ddpg)
+  vn_conform_test(agent ${agent})
+  vn_conform_test(agent ${agent} AS ${agent}_images --env neighborhood --gtest_filter=-Agent.LearnMoves*)
+endforeach()
 # Not a learning agent: its policy draws afresh each call and learn() does nothing.
 vn_conform_test(agent random --gtest_filter=-Agent.Deterministic*:Agent.Learn*:Agent.MovesToward*:Agent.Sends*)
 

@@ -1,0 +1,243 @@
+#include "actor_critic.hpp"
+
+#include <algorithm>
+#include <vn/nn/init.hpp>
+#include <vn/nn/parallel.hpp>
+#include <vn/nn/polyak.hpp>
+#include <vn/nn/serialize.hpp>
+
+namespace vn::agents {
+namespace {
+
+constexpr std::uint32_t kCheckpointVersion = 1;
+
+std::vector<int> sizes(const IntList& list) { return {list.begin(), list.end()}; }
+
+nn::Architecture architecture(const Params& p) {
+  nn::Architecture arch;
+  const IntTable& conv = p.integer_table("conv");
+  for (std::size_t i = 0; i < conv.size(); ++i) {
+    const IntList& row = conv[i];
+    if (row.size() != 3 && row.size() != 4) {
+      throw Error("conv layer " + std::to_string(i + 1) + " is " + to_string(ParamValue(row)) +
+                  "; write each layer as [out_channels, kernel, stride] or [out_channels, kernel, stride, padding]");
+    }
+    arch.conv.push_back({static_cast<int>(row[0]), static_cast<int>(row[1]), static_cast<int>(row[2]),
+                         row.size() == 4 ? static_cast<int>(row[3]) : 0});
+  }
+  arch.image_fc = sizes(p.integer_list("image_fc"));
+  arch.feature_fc = sizes(p.integer_list("feature_fc"));
+  arch.hidden = sizes(p.integer_list("hidden"));
+  return arch;
+}
+
+nn::NetworkInputs network_inputs(const ObservationSpec& spec, int extra_features) {
+  nn::NetworkInputs in;
+  if (spec.rgb.present()) in.rgb = {spec.rgb.channels, spec.rgb.height, spec.rgb.width};
+  if (spec.depth.present()) in.depth = {spec.depth.channels, spec.depth.height, spec.depth.width};
+  in.features = spec.features() + extra_features;
+  return in;
+}
+
+void rebind(State& s, const State& to) {
+  nn::rebind(s.rgb, to.rgb);
+  nn::rebind(s.depth, to.depth);
+  nn::rebind(s.features, to.features);
+}
+
+nn::View view_or_none(const Eigen::MatrixXf& m) { return m.size() ? nn::view(m) : nn::View(nullptr, 0, 0); }
+
+}  // namespace
+
+Schema actor_critic_schema() {
+  return Schema{}
+      .integer("batch_size", 256, "transitions per update (Algorithm 2's N)", {.min = 1})
+      .number("gamma", 0.99, "discount factor γ", {.min = 0, .max = 1})
+      .number("tau", 0.005, "target update rate τ: θ′ ← τθ + (1 − τ)θ′", {.min = 0, .max = 1})
+      .number("actor_lr", 3e-4, "Adam learning rate of the actor", {.min = 0})
+      .number("critic_lr", 3e-4, "Adam learning rate of the critics", {.min = 0})
+      .integer_table("conv", {{32, 8, 4}, {64, 4, 2}, {64, 3, 1}, {64, 3, 1}},
+                     "conv layers of the RGB and the depth stream, each [out_channels, kernel, stride] or "
+                     "[out_channels, kernel, stride, padding], each followed by ReLU (unused without images)",
+                     {.min = 0})
+      .integer_list("image_fc", {256, 256, 256},
+                    "fully connected layers of each image stream after its flatten (FC1-FC3 of Figure 5)", {.min = 1})
+      .integer_list("feature_fc", {},
+                    "fully connected layers of the feature stream (the critic's features include the action); "
+                    "none: the features go to FC4 as they are",
+                    {.min = 1})
+      .integer_list("hidden", {256, 256},
+                    "fully connected layers from FC4, where the streams are concatenated, to the output layer; "
+                    "without images this is the whole MLP",
+                    {.min = 1})
+      .integer("threads", 1,
+               "threads for the network math; more help only on cores nothing else uses, since every product "
+               "waits for its slowest thread; 0: OMP_NUM_THREADS, or one per core",
+               {.min = 0});
+}
+
+Learner::Learner(const nn::NetworkInputs& inputs, const nn::Architecture& arch, int outputs,
+                 nn::OutputActivation activation, double lr, Rng& rng)
+    : net(inputs, arch, outputs, activation),
+      target(inputs, arch, outputs, activation),
+      adam(net.parameters(), {.lr = lr}) {
+  nn::init_default(net.parameters(), rng);
+  nn::copy_parameters(target.parameters(), net.parameters());
+}
+
+ActorCritic::ActorCritic(const Params& p, const Context& context, int critics, std::string name)
+    : name_(std::move(name)),
+      batch_size_(static_cast<int>(p.integer("batch_size"))),
+      gamma_(p.number("gamma")),
+      tau_(p.number("tau")),
+      low_(context.action.low),
+      high_(context.action.high),
+      to_unit_(2.0f / (high_ - low_).array()),
+      depth_scale_(context.observation.depth_max > 0 ? 1.0f / context.observation.depth_max : 0.0f) {
+  const ObservationSpec& obs = context.observation;
+  if (context.action.size() < 1) throw Error("the env declares no actions; " + name_ + " needs at least one");
+  if (obs.depth.present() && obs.depth_max <= 0) {
+    throw Error("the env has a depth image but declares no depth_max, which " + name_ + " scales depth by");
+  }
+  nn::set_threads(static_cast<int>(p.integer("threads")));
+  const nn::Architecture arch = architecture(p);
+  const int actions = context.action.size();
+  Rng rng(context.seed);
+  // Actor: s → μ(s) in [−1, 1]; critics: (s, a) → Q, the action entering with the features.
+  actor_ = std::make_unique<Learner>(network_inputs(obs, 0), arch, actions, nn::OutputActivation::tanh,
+                                     p.number("actor_lr"), rng);
+  for (int i = 0; i < critics; ++i) {
+    critics_.push_back(std::make_unique<Learner>(network_inputs(obs, actions), arch, 1, nn::OutputActivation::none,
+                                                 p.number("critic_lr"), rng));
+  }
+}
+
+State ActorCritic::state_of(const Eigen::MatrixXf& rgb, const Eigen::MatrixXf& depth, const Eigen::MatrixXf& features,
+                            nn::Buffer& depth_scaled) const {
+  State s;
+  nn::rebind(s.rgb, view_or_none(rgb));
+  if (depth.size()) {
+    depth_scaled.resize(depth.rows(), depth.cols()) = depth * depth_scale_;
+    nn::rebind(s.depth, depth_scaled.view());
+  }
+  nn::rebind(s.features, view_or_none(features));
+  return s;
+}
+
+bool ActorCritic::sample(ReplayBuffer& buffer, Rng& rng) {
+  if (buffer.size() < static_cast<std::size_t>(batch_size_)) return false;      // line 2
+  buffer.sample(batch_size_, rng, batch_);                                      // line 3
+  weighted_ = buffer.prioritized();                                             // lines 4-6: batch_.weights
+  rebind(state_, state_of(batch_.rgb, batch_.depth, batch_.features, depth_));  // line 7
+  rebind(next_state_, state_of(batch_.next_rgb, batch_.next_depth, batch_.next_features, next_depth_));
+  actions_.resize(batch_.actions.rows(), batch_.actions.cols()) =
+      ((batch_.actions.colwise() - low_).array().colwise() * to_unit_.array() - 1.0f).matrix();
+  return true;
+}
+
+State ActorCritic::with_action(const State& s, nn::View action, nn::Buffer& into) const {
+  const Eigen::Index features = s.features.rows();
+  nn::MutableView sa = into.resize(features + action.rows(), action.cols());
+  if (features) sa.topRows(features) = s.features;
+  sa.bottomRows(action.rows()) = action;
+  State out = s;
+  nn::rebind(out.features, into.view());
+  return out;
+}
+
+nn::View ActorCritic::td_target(nn::View next_q) {
+  target_.resize(1, next_q.cols()).array() =
+      batch_.rewards.array() + static_cast<float>(gamma_) * (1.0f - batch_.terminated.array()) * next_q.array();
+  return target_.view();
+}
+
+double ActorCritic::update_critic(Learner& critic, nn::View q, nn::View target) {
+  const auto n = static_cast<float>(q.cols());
+  nn::MutableView dq = dq_.resize(1, q.cols());
+  dq = q - target;
+  double loss = 0;
+  if (weighted_) {
+    loss = (batch_.weights.array() * dq.array().square()).sum() / n;
+    dq.array() *= batch_.weights.array() * (2.0f / n);
+  } else {
+    loss = dq.squaredNorm() / n;
+    dq *= 2.0f / n;
+  }
+  critic.net.backward(dq_.view(), true, false);
+  critic.adam.step();
+  return loss;
+}
+
+void ActorCritic::update_priorities(ReplayBuffer& buffer, nn::View q, nn::View target) {
+  nn::MutableView errors = td_errors_.resize(1, q.cols());
+  errors = (target - q).cwiseAbs();
+  buffer.update_priorities(batch_.indices, std::span<const float>(errors.data(), static_cast<std::size_t>(q.cols())));
+}
+
+double ActorCritic::update_actor(Learner& critic) {
+  const nn::View mu = actor_->net.forward(state_);
+  const nn::View q = critic.net.forward(with_action(state_, mu, policy_state_action_));
+  const double loss = -q.mean();
+  dq_.resize(1, q.cols()).setConstant(-1.0f / static_cast<float>(q.cols()));
+  critic.net.backward(dq_.view(), false, true);  // dQ/da only: the critic does not learn here
+  dactions_.resize(mu.rows(), mu.cols()) = critic.net.feature_grad().bottomRows(mu.rows());
+  actor_->net.backward(dactions_.view(), true, false);
+  actor_->adam.step();
+  return loss;
+}
+
+void ActorCritic::soft_update_targets() {
+  const auto tau = static_cast<float>(tau_);
+  nn::polyak_update(actor_->target.parameters(), actor_->net.parameters(), tau);
+  for (auto& c : critics_) nn::polyak_update(c->target.parameters(), c->net.parameters(), tau);
+}
+
+void ActorCritic::policy(const Observation& obs, Eigen::VectorXf& action) {
+  State s;
+  if (!obs.rgb.data.empty()) {
+    nn::MutableView rgb = obs_rgb_.resize(static_cast<Eigen::Index>(obs.rgb.data.size()), 1);
+    for (Eigen::Index i = 0; i < rgb.size(); ++i) rgb(i) = obs.rgb.data[static_cast<std::size_t>(i)] * (1.0f / 255);
+    nn::rebind(s.rgb, obs_rgb_.view());
+  }
+  if (!obs.depth.data.empty()) {
+    const Eigen::Map<const Eigen::VectorXf> depth(obs.depth.data.data(),
+                                                  static_cast<Eigen::Index>(obs.depth.data.size()));
+    obs_depth_.resize(depth.size(), 1) = depth * depth_scale_;
+    nn::rebind(s.depth, obs_depth_.view());
+  }
+  if (obs.features.size()) nn::rebind(s.features, nn::View(obs.features.data(), obs.features.size(), 1));
+  const nn::View u = actor_->net.forward(s);
+  action = (low_.array() + (u.col(0).array() + 1.0f) * 0.5f * (high_ - low_).array())
+               .cwiseMax(low_.array())
+               .cwiseMin(high_.array());
+}
+
+void ActorCritic::save(std::ostream& out) const {
+  nn::CheckpointWriter w;
+  w.put(total_it_);
+  w.put(actor_loss_);
+  const auto learner = [&](const Learner& l) {
+    w.put(l.net.parameters());
+    w.put(l.target.parameters());
+    l.adam.save(w);
+  };
+  learner(*actor_);
+  for (const auto& c : critics_) learner(*c);
+  w.write(out, name_, kCheckpointVersion);
+}
+
+void ActorCritic::load(std::istream& in) {
+  nn::CheckpointReader r(in, name_, kCheckpointVersion);
+  total_it_ = r.u64();
+  actor_loss_ = r.f64();
+  const auto learner = [&](Learner& l) {
+    r.get(l.net.parameters());
+    r.get(l.target.parameters());
+    l.adam.load(r);
+  };
+  learner(*actor_);
+  for (auto& c : critics_) learner(*c);
+  r.finish();
+}
+
+}  // namespace vn::agents

@@ -1,0 +1,55 @@
+// ddpg: Deep Deterministic Policy Gradient as the TD3 paper's "our DDPG" (sfujim/TD3's
+// OurDDPG.py): Algorithm 2 with one critic, the target actor's action as it is, and the
+// actor and targets updated on every step.
+#include "actor_critic.hpp"
+
+namespace {
+
+using vn::agents::ActorCritic;
+namespace nn = vn::nn;
+
+class Ddpg final : public ActorCritic {
+ public:
+  static vn::Schema schema() { return vn::agents::actor_critic_schema(); }
+
+  Ddpg(const vn::Params& p, const vn::Context& context) : ActorCritic(p, context, 1, "ddpg") {}
+
+  std::vector<std::string> stat_names() const override {
+    return {"critic_loss", "actor_loss", "q_mean", "target_mean"};
+  }
+
+  void learn(vn::ReplayBuffer& buffer, vn::Rng& rng, std::span<double> stats) override {
+    if (!sample(buffer, rng)) return;  // lines 2-7
+    ++total_it_;
+    vn::agents::Learner& q = critic(0);
+
+    // Lines 8 and 11, without smoothing noise or a second critic: q̃′ = Q′(s′, μ′(s′)).
+    const nn::View next_action = actor().target.forward(next_state());
+    const nn::View next_q = q.target.forward(with_action(next_state(), next_action, next_state_action_));
+
+    // Line 12: q′* = r + γ·(1 − terminated)·q̃′.
+    const nn::View y = td_target(next_q);
+
+    // Line 13: q̃ = Q(s, a).
+    const nn::View current_q = q.net.forward(with_action(state(), actions(), state_action_));
+
+    // Lines 14-21 with one critic: the (importance-weighted) squared error; priorities |q′* − q̃|.
+    stats[0] = update_critic(q, current_q, y);
+    if (buffer.prioritized()) update_priorities(buffer, current_q, y);
+    stats[2] = current_q.mean();  // before the actor update runs the critic again, over current_q
+    stats[3] = y.mean();
+
+    // Lines 22-28 on every step: the actor on −mean Q(s, μ(s)), then the targets.
+    actor_loss_ = update_actor(q);
+    soft_update_targets();
+    stats[1] = actor_loss_;
+  }
+
+ private:
+  nn::Buffer next_state_action_, state_action_;
+};
+
+}  // namespace
+
+VN_PLUGIN(Ddpg, "ddpg", "1.0.0",
+          "DDPG as the TD3 paper's \"our DDPG\": one critic, actor and targets updated every step")
