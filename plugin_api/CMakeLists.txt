@@ -6,6 +6,9 @@ target_include_directories(vn_plugin_api PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(vn_plugin_api PUBLIC Eigen3::Eigen Boost::headers)
 target_compile_features(vn_plugin_api PUBLIC cxx_std_20)
+# Linked into every plugin: hidden, so plugins never export the SDK's symbols or bind to
+# another plugin's copy of them.
+set_target_properties(vn_plugin_api PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 if(VN_NATIVE)
   # Part of the interface: host and plugins must agree on Eigen's alignment (see Descriptor).
   target_compile_options(vn_plugin_api PUBLIC -march=native)

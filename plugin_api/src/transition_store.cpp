@@ -150,9 +150,9 @@ TransitionStore::TransitionStore(const ObservationSpec& observation, int action_
 
 TransitionStore::Block TransitionStore::allocate(std::size_t bytes) {
   auto* p = static_cast<std::byte*>(::operator new(bytes, BlockDelete::kAlign));
-  // Transitions and frames are read at random: with 4 KiB pages, a buffer of a few tens
-  // of megabytes misses the TLB on nearly every read; 2 MiB pages cover it. A hint only:
-  // where the kernel has none to give, the memory works the same, more slowly.
+  // Transitions and frames are read at random: over tens of megabytes in 4 KiB pages most
+  // reads also miss the TLB, which 2 MiB pages avoid. A hint only: where the kernel has
+  // none to give, the memory works the same.
   constexpr std::uintptr_t kPage = 4096, kHugePage = std::uintptr_t{2} << 20;
   if (bytes >= kHugePage) {
     const auto start = (reinterpret_cast<std::uintptr_t>(p) + kPage - 1) & ~(kPage - 1);

@@ -1,5 +1,7 @@
 #include "run_vnhost.hpp"
 
+#include "plugin_test_support.hpp"
+
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -11,14 +13,7 @@
 namespace vn::test {
 namespace fs = std::filesystem;
 
-fs::path test_dir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::temp_directory_path() / ("vn_e2e_" + std::to_string(::getpid()) + "_" +
-                                                    info->test_suite_name() + "_" + info->name());
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path test_dir() { return fresh_dir("e2e"); }
 
 std::string read_file(const fs::path& file) {
   std::ifstream in(file);

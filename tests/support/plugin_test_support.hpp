@@ -7,6 +7,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 #include <vn/plugin.hpp>
 
 #include <vn/loader.hpp>
@@ -45,12 +46,37 @@ inline std::string error_of(const std::function<void()>& f) {
   return "(no error)";
 }
 
+// Removes the folders a test made with fresh_dir() when it passed; a failed test keeps
+// them to look into.
+class RemoveFoldersOfPassedTests : public ::testing::EmptyTestEventListener {
+ public:
+  static RemoveFoldersOfPassedTests& instance() {
+    static RemoveFoldersOfPassedTests* listener = [] {
+      auto* l = new RemoveFoldersOfPassedTests;
+      ::testing::UnitTest::GetInstance()->listeners().Append(l);  // gtest owns it
+      return l;
+    }();
+    return *listener;
+  }
+  void OnTestEnd(const ::testing::TestInfo& info) override {
+    if (info.result()->Passed()) {
+      for (const auto& dir : folders) std::filesystem::remove_all(dir);
+    }
+    folders.clear();
+  }
+  std::vector<std::filesystem::path> folders;
+};
+
+// An empty temporary folder named after the running test and `name`.
 inline std::filesystem::path fresh_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("vn_test_" + std::to_string(::getpid()) + "_" + name + "_" +
-                    ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string test = std::string(info->test_suite_name()) + "_" + info->name();
+  for (char& c : test) c = c == '/' ? '_' : c;
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("vn_test_" + std::to_string(::getpid()) + "_" + name + "_" + test);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
+  RemoveFoldersOfPassedTests::instance().folders.push_back(dir);
   return dir;
 }
 
