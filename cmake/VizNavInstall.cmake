@@ -7,10 +7,15 @@ include(CMakePackageConfigHelpers)
 
 set(VN_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/VizNav)
 
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/plugin_api/include/vn DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The headers (vn/ with the compact transition store, vn/nn/ the NN toolkit) and the
+# libraries: plugin_api (every plugin), hosting (programs that load plugins), nn (agents).
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/plugin_api/include/vn
+                  ${PROJECT_SOURCE_DIR}/plugins/agents/nn/include/vn
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 set_target_properties(vn_plugin_api PROPERTIES EXPORT_NAME plugin_api)
 set_target_properties(vn_hosting PROPERTIES EXPORT_NAME hosting)
-install(TARGETS vn_plugin_api vn_hosting EXPORT VizNavTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+set_target_properties(vn_nn PROPERTIES EXPORT_NAME nn)
+install(TARGETS vn_plugin_api vn_hosting vn_nn EXPORT VizNavTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(EXPORT VizNavTargets NAMESPACE VizNav:: DESTINATION ${VN_CMAKE_INSTALL_DIR})
 
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/VizNavConfig.cmake.in

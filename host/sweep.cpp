@@ -99,10 +99,11 @@ Sweep plan_sweep(const fs::path& file) {
         for (const auto& value : entry.second) {
           Variant next = v;
           if (key == "config") {
-            // A grid over experiment files: the variant is named by the file, without .yaml.
+            // A grid over experiment files: the variant is named by the file's folder and
+            // name (paper/city/td3_per_drgb.yaml -> city/td3_per_drgb).
             const fs::path file = fs::path(value.Scalar());
             next.config = (config.directory() / file).lexically_normal();
-            next.name += (next.name.empty() ? "" : ",") + (file.parent_path() / file.stem()).string();
+            next.name += (next.name.empty() ? "" : ",") + (file.parent_path().filename() / file.stem()).string();
           } else {
             next.name += (next.name.empty() ? "" : ",") + short_key(key) + "=" + flow(value);
             next.sets.push_back(key + "=" + flow(value));

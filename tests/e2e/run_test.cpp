@@ -1,4 +1,5 @@
-// vnhost run on the quickstart config, checked through the files it writes.
+// vnhost run end to end, checked through the files it writes: pendulum with the random
+// agent, whose numbers are known in closed form, and the quickstart as `make run` runs it.
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
@@ -16,9 +17,12 @@ using vn::test::split;
 
 constexpr double kWorstStepReward = -16.2736044;  // -(π² + 0.1·8² + 0.001·2²)
 
-TEST(Quickstart, RunsAndWritesEveryOutputWithSaneNumbers) {
+TEST(PendulumRun, WritesEveryOutputWithSaneNumbers) {
   const fs::path dir = vn::test::test_dir() / "run";
-  const auto outcome = run_vnhost("run " VN_SOURCE_DIR "/configs/quickstart.yaml --out " + dir.string());
+  const auto outcome = run_vnhost("run " VN_SOURCE_DIR "/configs/pendulum.yaml --set run.episodes=50 "
+                                  "--set run.eval_episodes=5 --set exploration.epsilon.schedule=linear "
+                                  "--set exploration.epsilon.decay_episodes=40 --set exploration.epsilon.end=0.05 "
+                                  "--out " + dir.string());
   ASSERT_EQ(outcome.exit_code, 0) << outcome.err;
   EXPECT_EQ(outcome.err, "");
   EXPECT_NE(outcome.out.find("outputs in " + dir.string()), std::string::npos) << outcome.out;
@@ -62,9 +66,9 @@ TEST(Quickstart, RunsAndWritesEveryOutputWithSaneNumbers) {
   EXPECT_NEAR(summary["eval_return_mean"].as<double>(), eval_sum / 5, 1e-3);
 }
 
-TEST(Quickstart, TheResolvedConfigRepeatsTheRunExactly) {
+TEST(PendulumRun, TheResolvedConfigRepeatsTheRunExactly) {
   const fs::path dir = vn::test::test_dir();
-  ASSERT_EQ(run_vnhost("run " VN_SOURCE_DIR "/configs/quickstart.yaml --set run.episodes=6 --out " +
+  ASSERT_EQ(run_vnhost("run " VN_SOURCE_DIR "/configs/pendulum.yaml --set run.episodes=6 --out " +
                        (dir / "a").string())
                 .exit_code,
             0);

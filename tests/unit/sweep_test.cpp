@@ -114,3 +114,23 @@ TEST_F(SweepFiles, ReportNumbersEqualAHandComputation) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ShippedSweeps, TheRewardAblationDropsEachPaperTermInTurn) {
+  const Sweep s = vn::host::plan_sweep(VN_SOURCE_DIR "/configs/sweeps/reward_ablation.yaml");
+  EXPECT_EQ(s.variants, (std::vector<std::string>{"full_reward", "no_collision", "no_distance", "no_orientation",
+                                                   "no_time_step"}));
+  EXPECT_EQ(s.runs.size(), 15u);
+}
+
+TEST(ShippedSweeps, ThePaperGridHoldsTheSixteenExperimentsTimesThreeSeeds) {
+  const Sweep s = vn::host::plan_sweep(VN_SOURCE_DIR "/configs/sweeps/paper_grid.yaml");
+  ASSERT_EQ(s.variants.size(), 16u);
+  EXPECT_EQ(s.variants.front(), "neighborhood/td3_er_rgb");
+  EXPECT_EQ(s.variants.back(), "city/ddpg_per_drgb");
+  EXPECT_EQ(s.runs.size(), 48u);
+  EXPECT_EQ(s.runs[0].config.filename(), "td3_er_rgb.yaml");
+}
+
+}  // namespace

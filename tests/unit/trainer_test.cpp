@@ -106,7 +106,7 @@ TEST(Trainer, EpsilonFollowsItsSchedulePerEpisode) {
 
 TEST(Trainer, SameSeedSameRunOtherSeedOtherRun) {
   auto run = [](int seed) {
-    Config config = Config::load(VN_SOURCE_DIR "/configs/quickstart.yaml");
+    Config config = Config::load(VN_SOURCE_DIR "/configs/pendulum.yaml");
     config.set("run.episodes=3");
     config.set("run.seed=" + std::to_string(seed));
     auto ex = build(config);

@@ -1,0 +1,6 @@
+# DDPG + PER on RGB and depth (DRGB) in the city with moving cars and pedestrians (Section 6.2, Figure 10).
+base: ../common.yaml
+run: {name: city_ddpg_per_drgb}
+env: {plugin: city}
+agent: {plugin: ddpg}
+buffer: {plugin: per, params: {alpha: 0.6, beta0: 0.4}}

@@ -1,0 +1,6 @@
+# DDPG + PER on RGB only in the static neighbourhood (Section 6.2, Figure 10).
+base: ../common.yaml
+run: {name: neighborhood_ddpg_per_rgb}
+env: {plugin: neighborhood, params: {depth: false}}
+agent: {plugin: ddpg}
+buffer: {plugin: per, params: {alpha: 0.6, beta0: 0.4}}

@@ -1,0 +1,6 @@
+# TD3 + ER on RGB only in the static neighbourhood (Section 6.2, Figure 9).
+base: ../common.yaml
+run: {name: neighborhood_td3_er_rgb}
+env: {plugin: neighborhood, params: {depth: false}}
+agent: {plugin: td3}
+buffer: {plugin: er}
