@@ -1,17 +1,13 @@
-# The quickstart (make run): a random agent swinging Gymnasium's pendulum, end to end
-# through the same host, plugins and outputs as a drone run. Change `agent:` to learn.
+# The quickstart (make run): TD3 with prioritised replay learning to fly 100 m through the
+# neighbourhood on RGB and depth — the paper's best experiment (configs/paper/), cut to
+# about a minute on two cores. 200 episodes is far from the paper's 5000: expect the drone
+# to crash often; the point is the whole path, from camera to learning curve, and where its
+# outputs go. configs/pendulum_td3.yaml shows an agent that learns in a few minutes.
+base: paper/neighborhood/td3_per_drgb.yaml
 run:
   name: quickstart
-  seed: 1
-  episodes: 50
-  max_steps: 200          # Gymnasium's Pendulum-v1 time limit
-  learn_start: 1000
+  episodes: 200
+  learn_start: 128
   eval_episodes: 5
 exploration:
-  epsilon: {start: 1.0, end: 0.05, decay_episodes: 40, schedule: linear}
-  noise_sigma: 0.1
-env: {plugin: pendulum}
-agent: {plugin: random}
-buffer: {plugin: er, params: {capacity: 100000}}
-rewards:
-  - {plugin: env_reward, weight: 1.0}
+  epsilon: {decay_episodes: 150}

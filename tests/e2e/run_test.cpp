@@ -94,3 +94,38 @@ TEST(PendulumRun, TheResolvedConfigRepeatsTheRunExactly) {
 }
 
 }  // namespace
+
+namespace {
+
+// The quickstart as `make run` runs it, shortened: a drone run with every paper term.
+TEST(Quickstart, FliesTheDroneAndWritesEveryOutput) {
+  const fs::path dir = vn::test::test_dir() / "run";
+  const auto outcome = run_vnhost("run " VN_SOURCE_DIR "/configs/quickstart.yaml --set run.episodes=12 "
+                                  "--set run.learn_start=16 --set agent.params.batch_size=8 --out " + dir.string());
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.err;
+  EXPECT_NE(outcome.out.find("outputs in " + dir.string()), std::string::npos) << outcome.out;
+  const auto rows = lines_of(read_file(dir / "episodes.csv"));
+  ASSERT_EQ(rows.size(), 13u);
+  EXPECT_EQ(rows[0],
+            "episode,steps,return,discounted_return,success,collided,epsilon,wall_time_s,r_collision,r_distance,"
+            "r_orientation,r_time_step");
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const auto f = split(rows[i], ',');
+    const int steps = std::stoi(f[1]);
+    EXPECT_GE(steps, 1);
+    EXPECT_LE(steps, 10);  // the paper's step limit
+    EXPECT_TRUE(f[4] == "0" || f[4] == "1");
+    EXPECT_TRUE(f[5] == "0" || f[5] == "1");
+    // Weights 1: the return is the sum of the four terms (Eq. 12).
+    const double sum = std::stod(f[8]) + std::stod(f[9]) + std::stod(f[10]) + std::stod(f[11]);
+    EXPECT_NEAR(std::stod(f[2]), sum, 1e-4 * std::max(1.0, std::abs(sum)));
+  }
+  const auto learn = lines_of(read_file(dir / "learn.csv"));
+  ASSERT_EQ(learn.size(), 13u);
+  EXPECT_EQ(learn[0].rfind("episode,", 0), 0u);
+  const YAML::Node summary = YAML::LoadFile((dir / "summary.json").string());
+  EXPECT_GT(summary["learn_calls"].as<int>(), 0);
+  EXPECT_EQ(summary["eval_episodes"].as<int>(), 5);
+}
+
+}  // namespace
