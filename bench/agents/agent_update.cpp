@@ -178,9 +178,10 @@ void BM_Td3UpdateSfujimMlp(benchmark::State& state) { learn(state, sfujim_mlp("t
 void BM_DdpgUpdateSfujimMlp(benchmark::State& state) { learn(state, sfujim_mlp("ddpg")); }
 void BM_Td3UpdatePaperNetwork(benchmark::State& state) { learn(state, paper_network("td3")); }
 
-// A plain Eigen product C = A·B (M×K times K×N), split over the same threads as the
-// toolkit's products; the sizes are the first two RGB conv layers' im2col products over a
-// batch of 64 (32×192 by 192×14400, 64×512 by 512×2304) and the MLP's 256³.
+// A plain Eigen product C = A·B (M×K times K×N), split over threads as the toolkit splits
+// its products (vn::nn::gemm; the MLP's 256³ is below the size worth splitting and stays on
+// one thread); the sizes are the first two RGB conv layers' im2col products over a batch
+// of 64 (32×192 by 192×14400, 64×512 by 512×2304) and the MLP's 256³.
 void BM_EigenGemm(benchmark::State& state) {
   const Eigen::Index m = state.range(0), k = state.range(1), n = state.range(2);
   vn::nn::set_threads(static_cast<int>(state.range(3)));

@@ -86,19 +86,20 @@ TEST(Init, UniformInPlusMinusOneOverRootFanInAsPyTorch) {
 
 TEST(Gemm, SplitOverThreadsGivesTheWholeProduct) {
   vn::Rng rng(22);
-  const Matrix a = vn::test::random_matrix(70, 130, rng), b = vn::test::random_matrix(130, 53, rng);
-  const Matrix tall_a = vn::test::random_matrix(300, 90, rng), tall_b = vn::test::random_matrix(90, 20, rng);
+  // Each above kParallelProductWork multiply-adds, so each is split.
+  const Matrix a = vn::test::random_matrix(250, 400, rng), b = vn::test::random_matrix(400, 371, rng);
+  const Matrix tall_a = vn::test::random_matrix(1500, 400, rng), tall_b = vn::test::random_matrix(400, 90, rng);
   vn::nn::set_threads(2);
-  Matrix wide(70, 53), tall(300, 20), acc = Matrix::Ones(300, 20);
+  Matrix wide(250, 371), tall(1500, 90), acc = Matrix::Ones(1500, 90);
   vn::nn::gemm(wide, a, b);
   vn::nn::gemm(tall, tall_a, tall_b);  // split by rows
   vn::nn::gemm(acc, tall_a, tall_b, true);
   vn::nn::set_threads(0);
   const Eigen::MatrixXd exact = a.cast<double>() * b.cast<double>();
   const Eigen::MatrixXd exact_tall = tall_a.cast<double>() * tall_b.cast<double>();
-  EXPECT_LT((wide.cast<double>() - exact).cwiseAbs().maxCoeff(), 1e-4);
-  EXPECT_LT((tall.cast<double>() - exact_tall).cwiseAbs().maxCoeff(), 1e-4);
-  EXPECT_LT(((acc.cast<double>() - exact_tall).array() - 1).abs().maxCoeff(), 1e-4);
+  EXPECT_LT((wide.cast<double>() - exact).cwiseAbs().maxCoeff(), 1e-3);
+  EXPECT_LT((tall.cast<double>() - exact_tall).cwiseAbs().maxCoeff(), 1e-3);
+  EXPECT_LT(((acc.cast<double>() - exact_tall).array() - 1).abs().maxCoeff(), 1e-3);
 }
 
 std::string checkpoint(const Matrix& m, std::uint64_t counter) {

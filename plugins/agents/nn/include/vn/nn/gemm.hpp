@@ -8,8 +8,11 @@
 
 namespace vn::nn {
 
-// Below this many multiply-adds a product is not worth waking a second thread for.
-inline constexpr double kParallelProductWork = 1 << 17;
+// Below this many multiply-adds (about half a millisecond of one core) a product is not
+// split: between products a second thread sleeps, and waking it takes tens of
+// microseconds, far more on a busy or virtual machine. An MLP's products (256³ and less)
+// stay on one thread; a conv layer's chunks are split by parallel_for instead.
+inline constexpr double kParallelProductWork = 1 << 25;
 
 // Splits dst along its longer side into one block per thread, each an ordinary Eigen
 // product (which packs into stack buffers); blocks are multiples of the kernel's
