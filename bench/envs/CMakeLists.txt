@@ -1,3 +1,3 @@
-# Benchmarks of the envs plugins.
-vn_add_bench(bench_envs neighborhood_throughput.cpp)
+# Benchmarks of the drone worlds (neighborhood, city).
+vn_add_bench(bench_envs drone_worlds.cpp)
 target_link_libraries(bench_envs PRIVATE vn_uav)

@@ -1,3 +1,4 @@
 add_subdirectory(pendulum)
 add_subdirectory(uav)
 add_subdirectory(neighborhood)
+add_subdirectory(city)

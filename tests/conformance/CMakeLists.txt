@@ -22,6 +22,9 @@ vn_conform_test(reward time_step)
 # The start is fixed unless start_jitter > 0: checked both ways.
 vn_conform_test(env neighborhood --deterministic)
 vn_conform_test(env neighborhood AS neighborhood_jitter --set start_jitter=2)
+# The city's traffic varies with the episode seed unless vary_traffic=false: checked both ways.
+vn_conform_test(env city)
+vn_conform_test(env city AS city_fixed_traffic --set vary_traffic=false --deterministic)
 # The learning agents on synthetic features, and on the drone world's images (64x64 RGB and
 # depth through the conv streams; the 300-update task is left to the features run, for time).
 foreach(agent td3 ddpg)

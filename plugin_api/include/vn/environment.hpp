@@ -19,6 +19,20 @@ struct EnvStep {
   bool terminated = false;
 };
 
+// A picture of a world from above, for snapshots and flight-path maps: north up, east to
+// the right, square pixels; the top row's upper edge lies at north_max and the left
+// column's left edge at east_min (m, the env's frame). `legend` says what the colours mean
+// (building, road, car, start, destination, ...): the classes the picture shows.
+struct TopDownMap {
+  struct Key {
+    std::string label;
+    std::uint8_t r, g, b;
+  };
+  RgbImage image;
+  double north_min = 0, north_max = 0, east_min = 0, east_max = 0;
+  std::vector<Key> legend;
+};
+
 class Environment : public Plugin {
  public:
   virtual const ObservationSpec& observation_spec() const = 0;
@@ -35,6 +49,11 @@ class Environment : public Plugin {
   // Applies `action` (within action_spec's bounds). Stepping a terminated episode without
   // a reset throws vn::Error.
   virtual void step(const Eigen::VectorXf& action, EnvStep& out) = 0;
+
+  // Optional: the world seen from above at this moment (moving bodies where they are now)
+  // with the episode's start and destination, `width` × `height` pixels covering the whole
+  // world, for snapshots and flight-path maps. False: this env has no map.
+  virtual bool top_down_map(int /*width*/, int /*height*/, TopDownMap& /*out*/) const { return false; }
 
   // Sizes `out` for this env's specs and signals.
   void prepare_step(EnvStep& out) const {

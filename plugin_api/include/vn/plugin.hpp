@@ -21,7 +21,8 @@
 #include <vn/reward_term.hpp>
 
 // Bumped whenever a type a plugin shares with the host changes layout or meaning.
-#define VN_PLUGIN_ABI_VERSION 1
+// 2: Environment::top_down_map (a new virtual, so every env's vtable changed).
+#define VN_PLUGIN_ABI_VERSION 2
 
 namespace vn {
 

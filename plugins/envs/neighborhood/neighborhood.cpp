@@ -5,43 +5,25 @@
 // file (see uav/world_file.hpp) that a researcher can edit; save_world writes the world in
 // use, generated or read, to start such a file from. The drone, camera, features, signals
 // and the end of an episode are uav::DroneEnv's.
-#include <filesystem>
 #include <uav/drone_env.hpp>
-#include <uav/world_file.hpp>
+#include <uav/world_builder.hpp>
 #include <vn/plugin.hpp>
 
 #include "neighborhood_world.hpp"
 
 namespace {
 
-uav::World make_world(const vn::Params& p, vn::Logger& log) {
-  uav::World world;
-  if (const std::string& file = p.string("world_file"); !file.empty()) {
-    world = uav::read_world(file);
-    log.info("world read from " + file);
-  } else {
-    const neighborhood::Layout layout{
-        p.number("size"),  p.number("block"),        p.number("road_width"), p.number("house_probability"),
-        p.number("trees"), p.number("route_length"), p.number("altitude")};
-    world = neighborhood::generate(layout, static_cast<std::uint64_t>(p.integer("world_seed")));
-    log.info("world generated from world_seed " + std::to_string(p.integer("world_seed")));
-  }
-  if (const std::string& file = p.string("save_world"); !file.empty()) {
-    uav::write_world(world, file);
-    log.info("world written to " + std::filesystem::absolute(file).string());
-  }
-  return world;
+neighborhood::Layout layout_of(const vn::Params& p) {
+  return {p.number("size"),  p.number("block"),        p.number("road_width"), p.number("house_probability"),
+          p.number("trees"), p.number("route_length"), p.number("altitude")};
 }
 
 class Neighborhood final : public uav::DroneEnv {
  public:
   static vn::Schema schema() {
     vn::Schema s = uav::DroneEnv::schema();
-    s.string("world_file", "",
-             "read the world from this YAML file (relative to the working folder); empty: generate it")
-        .string("save_world", "", "write the world in use to this YAML file, to edit and read back with world_file")
-        .integer("world_seed", 1, "seed of the generated world: its houses, trees and route", {.min = 0})
-        .number("size", 200, "side of the square world (m)", {.min = 50})
+    uav::add_world_source(s, "its houses, trees and route");
+    s.number("size", 200, "side of the square world (m)", {.min = 50})
         .number("block", 50, "distance between roads (m)", {.min = 10})
         .number("road_width", 8, "road width (m)", {.min = 1})
         .number("house_probability", 0.85, "chance that a lot has a house", {.min = 0, .max = 1})
@@ -52,7 +34,10 @@ class Neighborhood final : public uav::DroneEnv {
   }
 
   Neighborhood(const vn::Params& p, const vn::Context& context)
-      : DroneEnv(p, context, make_world(p, context.log), "neighborhood") {}
+      : DroneEnv(p, context,
+                 uav::world_from(p, context.log,
+                                 [&](std::uint64_t seed) { return neighborhood::generate(layout_of(p), seed); }),
+                 "neighborhood") {}
 };
 
 }  // namespace

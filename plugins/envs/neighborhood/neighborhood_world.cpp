@@ -1,9 +1,8 @@
 #include "neighborhood_world.hpp"
 
 #include <cmath>
-#include <numbers>
 #include <string>
-#include <uav/physics.hpp>
+#include <uav/world_builder.hpp>
 #include <vn/error.hpp>
 #include <vn/params.hpp>
 #include <vn/rng.hpp>
@@ -11,27 +10,14 @@
 namespace neighborhood {
 namespace {
 
-constexpr double kLotMargin = 1.5;     // m kept free along a lot's edges
-constexpr double kRouteMargin = 10;    // m between the route's ends and the world's edge
-constexpr double kRouteClearance = 3;  // m around the start and the destination
-constexpr int kRouteTries = 2000;
+using uav::add_body;
+using uav::metres;
 
-std::string metres(double x) { return vn::to_string(vn::ParamValue(x)) + " m"; }
+constexpr double kLotMargin = 1.5;  // m kept free along a lot's edges
 
 struct Rect {
   double n0, n1, e0, e1;
 };
-
-void add(uav::World& w, uav::Shape shape, const char* kind, const Eigen::Vector3d& position,
-         const Eigen::Vector3d& size, double yaw = 0) {
-  uav::Body b;
-  b.shape = shape;
-  b.kind = kind;
-  b.size = size;
-  b.pose = {position, yaw};
-  b.colour = uav::class_colour(kind);
-  w.bodies.push_back(std::move(b));
-}
 
 struct Footprint {
   double n, e, radius;
@@ -47,8 +33,8 @@ void fill_lot(uav::World& w, vn::Rng& rng, const Rect& lot, const Layout& layout
     const double n = lot.n0 + kLotMargin + length / 2 + rng.uniform() * (side_n - length - 2 * kLotMargin);
     const double e = lot.e0 + kLotMargin + width / 2 + rng.uniform() * (side_e - width - 2 * kLotMargin);
     const double yaw = rng.uniform(-0.15, 0.15);
-    add(w, uav::Shape::box, "house", {n, e, -height / 2}, {length, width, height}, yaw);
-    add(w, uav::Shape::box, "roof", {n, e, -height - 0.25}, {length + 0.6, width + 0.6, 0.5}, yaw);
+    add_body(w, uav::Shape::box, "house", {n, e, -height / 2}, {length, width, height}, yaw);
+    add_body(w, uav::Shape::box, "roof", {n, e, -height - 0.25}, {length + 0.6, width + 0.6, 0.5}, yaw);
     taken.push_back({n, e, std::hypot(length, width) / 2 + 0.5});
   }
   const auto count = static_cast<int>(rng.below(static_cast<std::uint64_t>(2 * layout.trees) + 1));
@@ -63,8 +49,8 @@ void fill_lot(uav::World& w, vn::Rng& rng, const Rect& lot, const Layout& layout
       bool fits = true;
       for (const Footprint& f : taken) fits = fits && std::hypot(n - f.n, e - f.e) > f.radius + r;
       if (!fits) continue;
-      add(w, uav::Shape::cylinder, "trunk", {n, e, -trunk / 2}, {0.4, 0.4, trunk});
-      add(w, conifer ? uav::Shape::cone : uav::Shape::sphere, "foliage", {n, e, -trunk - crown_height / 2 + 0.2},
+      add_body(w, uav::Shape::cylinder, "trunk", {n, e, -trunk / 2}, {0.4, 0.4, trunk});
+      add_body(w, conifer ? uav::Shape::cone : uav::Shape::sphere, "foliage", {n, e, -trunk - crown_height / 2 + 0.2},
           {crown, crown, crown_height});
       taken.push_back({n, e, r});
       break;
@@ -72,26 +58,6 @@ void fill_lot(uav::World& w, vn::Rng& rng, const Rect& lot, const Layout& layout
   }
 }
 
-void draw_route(uav::World& w, vn::Rng& rng, const Layout& layout) {
-  const uav::Physics probe(w);
-  const double half = layout.size / 2 - kRouteMargin;
-  for (int attempt = 0; attempt < kRouteTries; ++attempt) {
-    const Eigen::Vector3d start(rng.uniform(-half, half), rng.uniform(-half, half), -layout.altitude);
-    const double bearing = rng.uniform(0, 2 * std::numbers::pi);
-    const Eigen::Vector3d destination =
-        start + layout.route_length * Eigen::Vector3d(std::cos(bearing), std::sin(bearing), 0);
-    if (std::abs(destination.x()) > half || std::abs(destination.y()) > half) continue;
-    if (!probe.clear(start, kRouteClearance) || !probe.clear(destination, kRouteClearance)) continue;
-    if (!probe.first_hit(start, destination)) continue;  // a free straight line is no task
-    w.start = start;
-    w.destination = destination;
-    w.start_yaw = bearing;
-    return;
-  }
-  throw vn::Error("neighborhood: no start and destination " + metres(layout.route_length) +
-                  " apart fit this layout (both clear of bodies, the line between them blocked, " +
-                  metres(kRouteMargin) + " inside the edges); raise size or lower route_length");
-}
 
 }  // namespace
 
@@ -102,15 +68,7 @@ uav::World generate(const Layout& layout, std::uint64_t seed) {
   }
   vn::Rng rng(seed);
   uav::World w;
-  w.size = {layout.size, layout.size};
-  // The ground reaches past the bounds, so the camera sees no edge of the world.
-  add(w, uav::Shape::box, "ground", {0, 0, 0.5}, {layout.size + 200, layout.size + 200, 1});
-  std::vector<double> roads;
-  for (double c = -layout.size / 2; c <= layout.size / 2 + 1e-9; c += layout.block) roads.push_back(c);
-  for (double c : roads) {
-    add(w, uav::Shape::box, "road", {0, c, -0.02}, {layout.size, layout.road_width, 0.04});
-    add(w, uav::Shape::box, "road", {c, 0, -0.02}, {layout.road_width, layout.size, 0.04});
-  }
+  const std::vector<double> roads = uav::lay_roads(w, layout.size, layout.block, layout.road_width);
   const double half_road = layout.road_width / 2;
   for (std::size_t i = 0; i + 1 < roads.size(); ++i) {
     for (std::size_t j = 0; j + 1 < roads.size(); ++j) {
@@ -121,7 +79,7 @@ uav::World generate(const Layout& layout, std::uint64_t seed) {
         fill_lot(w, rng, lot, layout);
     }
   }
-  draw_route(w, rng, layout);
+  draw_route(w, rng, layout.route_length, layout.altitude, "neighborhood");
   return w;
 }
 

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "uav/navigation.hpp"
+#include "uav/top_down_map.hpp"
 
 namespace uav {
 namespace {
@@ -93,7 +94,8 @@ DroneEnv::DroneEnv(const vn::Params& p, const vn::Context& context, World world,
       reach_radius_(p.number("reach_radius")),
       max_altitude_(p.number("max_altitude")),
       start_jitter_(p.number("start_jitter")),
-      observe_depth_(p.boolean("depth")) {
+      observe_depth_(p.boolean("depth")),
+      start_(world_.start) {
   const double apart = (world_.destination - world_.start).norm();
   if (apart <= reach_radius_) {
     throw vn::Error(name_ + ": the start lies within reach_radius (" + text(reach_radius_) +
@@ -154,7 +156,8 @@ void DroneEnv::reset(std::uint64_t seed, vn::EnvStep& out) {
     const double r = start_jitter_ * std::sqrt(rng.uniform()), a = rng.uniform(0, 2 * std::numbers::pi);
     start += Eigen::Vector3d(r * std::cos(a), r * std::sin(a), 0);
   }
-  physics_.restart();
+  physics_.restart(traffic_start(seed));
+  start_ = start;
   drone_.place(start, world_.start_yaw);
   command_ = {0, 0, 0, drone_.hover_throttle()};
   steps_ = 0;
@@ -193,6 +196,12 @@ void DroneEnv::step(const Eigen::VectorXf& action, vn::EnvStep& out) {
   ++steps_;
   ended_ = collided_ || out_of_bounds_ || reached_;
   observe(out);
+}
+
+bool DroneEnv::top_down_map(int width, int height, vn::TopDownMap& out) const {
+  draw_top_down_map(world_, physics_.time(), {start_, world_.start_yaw, world_.destination, reach_radius_}, width,
+                    height, out);
+  return true;
 }
 
 void DroneEnv::observe(vn::EnvStep& out) {

@@ -2,13 +2,32 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
 namespace uav {
 namespace {
 
+// m: how far beyond its bounding sphere a dynamic body is looked for. One physics step
+// moves a drone a few centimetres; Bullet keeps contact points within a few centimetres more.
+constexpr double kReachMargin = 1;
+// m: how far a dynamic body goes before the moving bodies are sorted again; until then, the
+// reach looked for is this much larger. Only a moving body that enters a new stretch of its
+// path is looked at between two sortings.
+constexpr double kSlack = 2;
+// m: the longest stretch of a path looked at as one: a body is simulated while the stretch
+// it is on comes within reach of a dynamic body.
+constexpr double kPiece = 10;
+
 btVector3 bt(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+Eigen::Vector3d eigen(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
+
+// The box from `low` to `high`, grown by `by` on every side.
+Eigen::AlignedBox3d around(const Eigen::Vector3d& low, const Eigen::Vector3d& high, double by) {
+  const Eigen::Vector3d margin = Eigen::Vector3d::Constant(by);
+  return {low - margin, high + margin};
+}
 
 std::unique_ptr<btCollisionShape> make_shape(const Body& body) {
   const Eigen::Vector3d half = body.size / 2;
@@ -53,34 +72,144 @@ Physics::Physics(const World& world)
     if (body.moving()) {
       rigid.setCollisionFlags(rigid.getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
       rigid.setActivationState(DISABLE_DEACTIVATION);
-      moving_.push_back({body, &rigid});
+      Moving m{body, &rigid};
+      m.reach = body.size.norm() / 2;
+      const auto& w = body.path.waypoints;
+      m.arc.push_back(0);
+      for (std::size_t i = 0; i < w.size(); ++i) {
+        const Eigen::Vector3d& a = w[i];
+        const Eigen::Vector3d& b = w[(i + 1) % w.size()];
+        const double length = (b - a).norm();
+        const int pieces = std::max(1, static_cast<int>(std::ceil(length / kPiece)));
+        for (int k = 0; k < pieces; ++k) {
+          const Eigen::Vector3d from = a + (b - a) * (double(k) / pieces), to = a + (b - a) * (double(k + 1) / pieces);
+          m.arc.push_back(m.arc.back() + length / pieces);
+          m.stretches.push_back(around(from.cwiseMin(to), from.cwiseMax(to), m.reach));
+        }
+      }
+      m.perimeter = m.arc.back();
+      moving_.push_back(std::move(m));
+    } else {
+      world_->addRigidBody(&rigid);
     }
-    world_->addRigidBody(&rigid);
+  }
+  // The moving bodies after every static one, where the world has them at time 0, for the
+  // queries; the first step or restart() takes out those out of reach.
+  for (Moving& m : moving_) {
+    world_->addRigidBody(m.rigid);
+    m.awake = true;
+    find_stretch(m);
   }
 }
 
 Physics::~Physics() {
-  for (auto& body : bodies_) world_->removeRigidBody(body.get());
+  for (auto& body : bodies_)
+    if (body->isInWorld()) world_->removeRigidBody(body.get());
 }
 
-void Physics::add(btRigidBody& body) { world_->addRigidBody(&body); }
-void Physics::remove(btRigidBody& body) { world_->removeRigidBody(&body); }
-
-void Physics::place_moving(double t) {
-  for (Moving& m : moving_) m.rigid->setWorldTransform(transform(m.body, m.body.pose_at(t)));
+void Physics::add(btRigidBody& body) {
+  world_->addRigidBody(&body);
+  dynamic_.push_back(&body);
 }
 
-void Physics::restart() {
-  time_ = 0;
-  place_moving(0);
-  // Bullet derives a kinematic body's velocity from its last two transforms: start at rest.
-  for (Moving& m : moving_) m.rigid->setInterpolationWorldTransform(m.rigid->getWorldTransform());
+void Physics::remove(btRigidBody& body) {
+  world_->removeRigidBody(&body);
+  std::erase(dynamic_, &body);
+}
+
+void Physics::find_stretch(Moving& m) const {
+  if (m.perimeter == 0) {
+    m.stretch_until = INFINITY;
+    return;
+  }
+  const double s = std::fmod(m.body.path.speed * time_, m.perimeter);
+  m.stretch = static_cast<std::size_t>(std::upper_bound(m.arc.begin() + 1, m.arc.end() - 1, s) - m.arc.begin() - 1);
+  m.stretch_until = time_ + (m.arc[m.stretch + 1] - s) / m.body.path.speed;
+}
+
+void Physics::place(Moving& m) { m.rigid->setWorldTransform(transform(m.body, m.body.pose_at(time_))); }
+
+// Whether a dynamic body moved more than kSlack from its anchor (or came or went); then
+// every dynamic body is anchored afresh where it is.
+bool Physics::anchor_dynamic() {
+  const auto centre = [](const btRigidBody& body, double* radius = nullptr) {
+    btVector3 local;
+    btScalar r;
+    body.getCollisionShape()->getBoundingSphere(local, r);
+    if (radius) *radius = r;
+    return eigen(body.getWorldTransform() * local);
+  };
+  bool moved = anchors_.size() != dynamic_.size();
+  for (std::size_t i = 0; i < dynamic_.size() && !moved; ++i)
+    moved = (centre(*dynamic_[i]) - anchors_[i]).norm() > kSlack;
+  if (!moved) return false;
+  anchors_.clear();
+  radii_.clear();
+  for (const btRigidBody* body : dynamic_) {
+    double radius;
+    anchors_.push_back(centre(*body, &radius));
+    radii_.push_back(radius);
+  }
+  return true;
+}
+
+// Whether `m` may come within reach of a dynamic body on its stretch of path before they
+// are sorted again.
+bool Physics::within_reach(const Moving& m) const {
+  for (std::size_t i = 0; i < anchors_.size(); ++i) {
+    const double reach = radii_[i] + kReachMargin + kSlack;
+    if (m.stretches[m.stretch].squaredExteriorDistance(anchors_[i]) <= reach * reach) return true;
+  }
+  return false;
+}
+
+void Physics::enter_or_leave(Moving& m, bool near) {
+  if (near && !m.awake) {
+    world_->addRigidBody(m.rigid);
+    place(m);
+    // Bullet derives a kinematic body's velocity from its last two transforms: from rest,
+    // not from where it left the world.
+    m.rigid->setInterpolationWorldTransform(m.rigid->getWorldTransform());
+    m.awake = true;
+  } else if (!near && m.awake) {
+    // Out of reach: out of the Bullet world, whose every step goes over all its bodies.
+    world_->removeRigidBody(m.rigid);
+    m.awake = false;
+  }
+}
+
+void Physics::place_moving() {
+  if (moving_.empty()) return;
+  const bool sort = anchor_dynamic();
+  for (Moving& m : moving_) {
+    const bool new_stretch = time_ >= m.stretch_until;
+    if (new_stretch) find_stretch(m);
+    if (sort || new_stretch) enter_or_leave(m, within_reach(m));
+    if (m.awake) place(m);
+  }
+}
+
+void Physics::restart(double start) {
+  time_ = start;
+  // Every moving body out of the world; the first step brings back in those within reach,
+  // in the order they were given. So the order Bullet goes over its bodies in (and so the
+  // order of its contacts) is the same in every episode, whatever the one before did:
+  // static bodies come first and stay put (Bullet fills the place of a removed body with
+  // the last one), then the dynamic ones, then the moving ones.
+  for (Moving& m : moving_) {
+    if (m.awake) world_->removeRigidBody(m.rigid);
+    m.awake = false;
+    find_stretch(m);
+  }
+  for (btRigidBody* body : dynamic_) world_->removeRigidBody(body);
+  for (btRigidBody* body : dynamic_) world_->addRigidBody(body);
+  anchors_.clear();  // sorted afresh at the first step
   solver_->reset();
 }
 
 void Physics::step(double dt) {
   time_ += dt;
-  place_moving(time_);
+  place_moving();
   // One step of exactly dt: no sub-stepping, no interpolation.
   world_->stepSimulation(dt, 0);
 }

@@ -51,11 +51,20 @@ class DroneEnv : public vn::Environment {
   const vn::ActionSpec& action_spec() const override { return action_; }
   const std::vector<std::string>& signal_names() const override { return signal_names_; }
 
-  // The seed only matters with start_jitter > 0: the world and its route are fixed.
+  // The seed draws the start with start_jitter > 0, and the moment the moving bodies start
+  // at where a world overrides traffic_start(); the world and its route are fixed.
   void reset(std::uint64_t seed, vn::EnvStep& out) override;
   void step(const Eigen::VectorXf& action, vn::EnvStep& out) override;
 
+  // The world as it is now, moving bodies included, with this episode's start.
+  bool top_down_map(int width, int height, vn::TopDownMap& out) const override;
+
   const World& world() const { return world_; }
+
+ protected:
+  // The moment of the moving bodies' loops an episode starts at (s). 0, where the world
+  // puts them, unless a world draws it from the episode's seed.
+  virtual double traffic_start(std::uint64_t /*seed*/) const { return 0; }
 
  private:
   void observe(vn::EnvStep& out);
@@ -78,6 +87,7 @@ class DroneEnv : public vn::Environment {
   std::vector<float> range_;  // the depth map when it is not observed
 
   // The episode.
+  Eigen::Vector3d start_;
   Command command_;
   int steps_ = 0;
   bool collided_ = false, out_of_bounds_ = false, reached_ = false, ended_ = true;

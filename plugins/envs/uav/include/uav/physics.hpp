@@ -2,9 +2,17 @@
 // along their paths as kinematic bodies, plus the dynamic bodies added to it (the drone),
 // stepped at a fixed rate, with the contact and ray queries the envs and world generators
 // need. Gravity points down: +z in NED.
+//
+// Moving bodies only touch dynamic ones (Bullet does not collide kinematic bodies with
+// static or kinematic ones), so only those that can reach a dynamic body are simulated: a
+// moving body whose stretch of path (10 m at most) passes nowhere near one is taken out of
+// the Bullet world until it comes near again, and costs nothing. Contacts are the same as
+// if every body were moved at every step; a city's traffic then costs a few bodies' worth,
+// not all of it, 240 times per agent step.
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -35,16 +43,22 @@ class Physics {
   void add(btRigidBody& body);
   void remove(btRigidBody& body);
 
-  // Back to the start of an episode: time 0, moving bodies at their first waypoints, the
-  // solver's state cleared, so an episode repeats bit for bit.
-  void restart();
+  // Back to the start of an episode: time `start` (s) of the moving bodies' loops — 0 puts
+  // them at their first waypoints — the solver's state cleared, so an episode repeats bit
+  // for bit.
+  void restart(double start = 0);
 
-  // Moves the moving bodies to where they are at time() + dt, then one Bullet step of dt.
+  // Moves the moving bodies within reach of a dynamic body to where they are at
+  // time() + dt, then one Bullet step of dt.
   void step(double dt);
   double time() const { return time_; }
 
   // Whether `body` touches (or penetrates) any other body after the last step.
   bool touching(const btCollisionObject& body) const;
+
+  // The queries below are for a world as it is built, moving bodies where they are at time
+  // 0, as world generators and envs ask them: after restart() or step(), the moving bodies
+  // out of reach of every dynamic body are not in it.
 
   // Distance from `from` to the first surface on the segment to `to`; nothing if it is free.
   std::optional<double> first_hit(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const;
@@ -56,8 +70,22 @@ class Physics {
   struct Moving {
     Body body;
     btRigidBody* rigid;
+    double perimeter;
+    // The loop in stretches of at most 10 m: arc[i] is where stretch i starts along it (m),
+    // arc.back() the perimeter; stretches[i] what the body sweeps along stretch i.
+    std::vector<double> arc;
+    std::vector<Eigen::AlignedBox3d> stretches;
+    double reach;              // its bounding radius (m)
+    std::size_t stretch = 0;   // the stretch it is on
+    double stretch_until = 0;  // the time (s) it leaves that stretch
+    bool awake = false;        // in the Bullet world
   };
-  void place_moving(double t);
+  void find_stretch(Moving& m) const;
+  void place(Moving& m);
+  bool anchor_dynamic();
+  bool within_reach(const Moving& m) const;
+  void enter_or_leave(Moving& m, bool near);
+  void place_moving();
 
   std::unique_ptr<btCollisionConfiguration> configuration_;
   std::unique_ptr<btCollisionDispatcher> dispatcher_;
@@ -67,6 +95,11 @@ class Physics {
   std::vector<std::unique_ptr<btCollisionShape>> shapes_;
   std::vector<std::unique_ptr<btRigidBody>> bodies_;
   std::vector<Moving> moving_;
+  std::vector<btRigidBody*> dynamic_;
+  // Where each dynamic body's centre was when the moving bodies were last sorted into those
+  // within its reach and the rest, and its bounding radius.
+  std::vector<Eigen::Vector3d> anchors_;
+  std::vector<double> radii_;
   double time_ = 0;
 };
 

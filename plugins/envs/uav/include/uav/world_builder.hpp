@@ -1,0 +1,48 @@
+// What the generated drone worlds (neighborhood, city) share: adding bodies, drawing the
+// route of a flight, and the parameters that say where a world comes from — a seed, or a
+// world file a researcher can edit.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+#include <uav/world.hpp>
+#include <vn/logger.hpp>
+#include <vn/params.hpp>
+#include <vn/rng.hpp>
+
+namespace uav {
+
+// m kept clear of every body round the start and the destination.
+inline constexpr double kRouteClearance = 3;
+
+// m: a road's surface stands this high above the ground.
+inline constexpr double kRoadTop = 0.04;
+
+// "12.5 m", for error messages.
+std::string metres(double x);
+
+// Adds a body in its kind's class colour; returns it, so a moving body can be given a path.
+Body& add_body(World& w, Shape shape, const char* kind, const Eigen::Vector3d& position,
+               const Eigen::Vector3d& size, double yaw = 0);
+
+// Makes w a square world `size` across: the ground, reaching past the bounds so that the
+// camera sees no edge of the world, and a grid of roads `block` apart, from edge to edge.
+// Returns the roads' centre lines (the same north and east), from -size/2 up.
+std::vector<double> lay_roads(World& w, double size, double block, double road_width);
+
+// Draws the start and the destination route_length apart at `altitude`, both
+// kRouteClearance clear of every body and 10 m or more inside the world's edges, with the
+// straight line between them blocked (a free line is no task); the drone starts facing the
+// destination. Throws vn::Error naming `env` when no such route fits.
+void draw_route(World& w, vn::Rng& rng, double route_length, double altitude, const std::string& env);
+
+// Declares world_file, save_world and world_seed; `seed_draws` says what the seed decides.
+void add_world_source(vn::Schema& s, const std::string& seed_draws);
+
+// The world p names: read from world_file, else generate(world_seed); also written to
+// save_world when that is set.
+World world_from(const vn::Params& p, vn::Logger& log, const std::function<World(std::uint64_t seed)>& generate);
+
+}  // namespace uav

@@ -1,0 +1,86 @@
+#include <uav/world_builder.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <uav/physics.hpp>
+#include <uav/world_file.hpp>
+#include <vn/error.hpp>
+
+namespace uav {
+namespace {
+
+constexpr double kRouteMargin = 10;  // m between the route's ends and the world's edge
+constexpr int kRouteTries = 2000;
+
+}  // namespace
+
+std::string metres(double x) { return vn::to_string(vn::ParamValue(x)) + " m"; }
+
+Body& add_body(World& w, Shape shape, const char* kind, const Eigen::Vector3d& position,
+               const Eigen::Vector3d& size, double yaw) {
+  Body b;
+  b.shape = shape;
+  b.kind = kind;
+  b.size = size;
+  b.pose = {position, yaw};
+  b.colour = class_colour(kind);
+  w.bodies.push_back(std::move(b));
+  return w.bodies.back();
+}
+
+std::vector<double> lay_roads(World& w, double size, double block, double road_width) {
+  w.size = {size, size};
+  add_body(w, Shape::box, "ground", {0, 0, 0.5}, {size + 200, size + 200, 1});
+  std::vector<double> roads;
+  for (double c = -size / 2; c <= size / 2 + 1e-9; c += block) roads.push_back(c);
+  for (double c : roads) {
+    add_body(w, Shape::box, "road", {0, c, -kRoadTop / 2}, {size, road_width, kRoadTop});
+    add_body(w, Shape::box, "road", {c, 0, -kRoadTop / 2}, {road_width, size, kRoadTop});
+  }
+  return roads;
+}
+
+void draw_route(World& w, vn::Rng& rng, double route_length, double altitude, const std::string& env) {
+  const Physics probe(w);
+  const double half_n = w.size.x() / 2 - kRouteMargin, half_e = w.size.y() / 2 - kRouteMargin;
+  for (int attempt = 0; attempt < kRouteTries; ++attempt) {
+    const Eigen::Vector3d start(rng.uniform(-half_n, half_n), rng.uniform(-half_e, half_e), -altitude);
+    const double bearing = rng.uniform(0, 2 * std::numbers::pi);
+    const Eigen::Vector3d destination = start + route_length * Eigen::Vector3d(std::cos(bearing), std::sin(bearing), 0);
+    if (std::abs(destination.x()) > half_n || std::abs(destination.y()) > half_e) continue;
+    if (!probe.clear(start, kRouteClearance) || !probe.clear(destination, kRouteClearance)) continue;
+    if (!probe.first_hit(start, destination)) continue;  // a free straight line is no task
+    w.start = start;
+    w.destination = destination;
+    w.start_yaw = bearing;
+    return;
+  }
+  throw vn::Error(env + ": no start and destination " + metres(route_length) +
+                  " apart fit this layout (both clear of bodies, the line between them blocked, " +
+                  metres(kRouteMargin) + " inside the edges); raise size or lower route_length");
+}
+
+void add_world_source(vn::Schema& s, const std::string& seed_draws) {
+  s.string("world_file", "", "read the world from this YAML file (relative to the working folder); empty: generate it")
+      .string("save_world", "", "write the world in use to this YAML file, to edit and read back with world_file")
+      .integer("world_seed", 1, "seed of the generated world: " + seed_draws, {.min = 0});
+}
+
+World world_from(const vn::Params& p, vn::Logger& log, const std::function<World(std::uint64_t seed)>& generate) {
+  World world;
+  if (const std::string& file = p.string("world_file"); !file.empty()) {
+    world = read_world(file);
+    log.info("world read from " + file);
+  } else {
+    world = generate(static_cast<std::uint64_t>(p.integer("world_seed")));
+    log.info("world generated from world_seed " + std::to_string(p.integer("world_seed")));
+  }
+  if (const std::string& file = p.string("save_world"); !file.empty()) {
+    write_world(world, file);
+    log.info("world written to " + std::filesystem::absolute(file).string());
+  }
+  return world;
+}
+
+}  // namespace uav
