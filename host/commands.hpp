@@ -52,6 +52,28 @@ struct PlotCommandOptions {
 // vnhost plot RUN_DIR...: one learning curve per run.
 void plot_command(const PlotCommandOptions& options);
 
+struct SnapshotOptions {
+  std::filesystem::path config;  // a config file, or a run folder (its config.yaml)
+  std::vector<std::string> sets;
+  std::filesystem::path out;
+  int scale = 0;  // picture pixels per camera pixel; 0: the longer side at least 512
+  std::string map_size = "900x700";
+};
+
+// vnhost snapshot: rgb.png, depth.png and map.png of the env at the start of the run's
+// first training episode, in options.out.
+void snapshot_command(const SnapshotOptions& options);
+
+struct TrajectoriesOptions {
+  std::filesystem::path run;         // a run folder
+  std::optional<std::int64_t> last;  // episodes drawn; default: its run.trajectories
+  std::string size = "900x700";
+  std::optional<std::filesystem::path> out;  // default: RUN/trajectories.png
+};
+
+// vnhost trajectories RUN_DIR: trajectories.png again, from the run's trajectories.csv.
+void trajectories_command(const TrajectoriesOptions& options);
+
 // vnhost plugins [show NAME]
 void plugins_command(const std::vector<std::filesystem::path>& plugin_path);
 void plugins_show_command(const std::string& name, const std::vector<std::filesystem::path>& plugin_path);

@@ -22,6 +22,9 @@ YAML::Node resolved_section(const Params& params, const Schema& schema) {
   return node;
 }
 
+// The env's seed stream of a run (see vn::derive_seed).
+constexpr std::uint64_t kEnvSeed = 1;
+
 struct Built {
   const LoadedPlugin* plugin;
   Params params;
@@ -91,6 +94,13 @@ std::vector<fs::path> config_plugin_path(const Config& config) {
 
 PluginFinder plugin_finder(const Config& config) { return PluginFinder::standard(config_plugin_path(config)); }
 
+std::shared_ptr<Environment> build_env(const Config& config, Logger& log) {
+  check_top_level(config);
+  const RunSettings run = read_run(config);
+  const Built env = load_component(config, plugin_finder(config), Kind::env, read_component(config, "env"));
+  return make<Environment>(env, log, derive_seed(run.seed, kEnvSeed), {}, {}, "env");
+}
+
 Experiment build_experiment(const Config& config, Logger& log) {
   check_top_level(config);
   Experiment ex;
@@ -112,7 +122,7 @@ Experiment build_experiment(const Config& config, Logger& log) {
   for (const auto& r : reward_configs) terms.push_back(load_component(config, finder, Kind::reward, r.component));
 
   const std::uint64_t seed = ex.run.seed;
-  ex.env = make<Environment>(env, log, derive_seed(seed, 1), {}, {}, "env");
+  ex.env = make<Environment>(env, log, derive_seed(seed, kEnvSeed), {}, {}, "env");
   const ObservationSpec& obs = ex.env->observation_spec();
   const ActionSpec& action = ex.env->action_spec();
   if (action.low.size() != action.size() || action.high.size() != action.size() ||

@@ -36,6 +36,10 @@ struct Experiment {
 // signals). `log` receives the plugins' messages.
 Experiment build_experiment(const Config& config, Logger& log);
 
+// Only the env of `config`, as build_experiment builds it (the same seed), for pictures of
+// its world: the rest of the config is not looked at beyond its run section.
+std::shared_ptr<Environment> build_env(const Config& config, Logger& log);
+
 // The config's plugin_path as absolute folders (entries are relative to the config file).
 std::vector<std::filesystem::path> config_plugin_path(const Config& config);
 

@@ -49,6 +49,25 @@ int main(int argc, char** argv) {
   plot_cmd->add_option("--metric", plot.metric, "discounted_return, return, success, collided or steps");
   plot_cmd->add_option("--smooth", plot.smooth, "moving-average window in episodes (default 10)");
 
+  vn::host::SnapshotOptions snapshot;
+  auto* snapshot_cmd =
+      app.add_subcommand("snapshot", "pictures of a config's env at the start of training: camera RGB, depth, map");
+  snapshot_cmd->add_option("config", snapshot.config, "experiment config (or run folder)")->required();
+  snapshot_cmd->add_option("--set", snapshot.sets, "override a config value (repeatable)");
+  snapshot_cmd->add_option("--out", snapshot.out, "folder for rgb.png, depth.png and map.png")->required();
+  snapshot_cmd->add_option("--scale", snapshot.scale, "picture pixels per camera pixel (default: 512 px or more)");
+  snapshot_cmd->add_option("--map-size", snapshot.map_size, "map.png size, WIDTHxHEIGHT (default 900x700)");
+
+  vn::host::TrajectoriesOptions trajectories;
+  std::int64_t trajectories_last = 0;
+  std::string trajectories_out;
+  auto* trajectories_cmd =
+      app.add_subcommand("trajectories", "draw a run's trajectories.png again from its trajectories.csv");
+  trajectories_cmd->add_option("run_dir", trajectories.run, "the run folder")->required();
+  trajectories_cmd->add_option("--last", trajectories_last, "the last N episodes (default: its run.trajectories)");
+  trajectories_cmd->add_option("--size", trajectories.size, "WIDTHxHEIGHT (default 900x700)");
+  trajectories_cmd->add_option("-o,--out", trajectories_out, "PNG file (default: RUN_DIR/trajectories.png)");
+
   std::vector<std::filesystem::path> plugin_path;
   auto* plugins_cmd = app.add_subcommand("plugins", "list the plugins found, or show one's parameters");
   plugins_cmd->add_option("--plugin-path", plugin_path, "extra plugin folder, searched first (repeatable)");
@@ -83,6 +102,12 @@ int main(int argc, char** argv) {
       vn::host::report_command(report_folder);
     } else if (*plot_cmd) {
       vn::host::plot_command(plot);
+    } else if (*snapshot_cmd) {
+      vn::host::snapshot_command(snapshot);
+    } else if (*trajectories_cmd) {
+      if (trajectories_cmd->count("--last") > 0) trajectories.last = trajectories_last;
+      if (!trajectories_out.empty()) trajectories.out = trajectories_out;
+      vn::host::trajectories_command(trajectories);
     } else if (*show_cmd) {
       vn::host::plugins_show_command(show_name, plugin_path);
     } else if (*plugins_cmd) {

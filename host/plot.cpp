@@ -2,19 +2,18 @@
 
 #include <algorithm>
 #include <array>
-#include <cerrno>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
-#include <fstream>
 #include <limits>
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <vn/error.hpp>
 
+#include "figure.hpp"
+
 namespace vn::host {
 namespace {
+
+using namespace figure;
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
@@ -31,21 +30,12 @@ constexpr std::array<Rgb, curve_palette_size> palette{{{31, 119, 180},
                                                        {188, 189, 34},
                                                        {23, 190, 207}}};
 
-const cv::Scalar background(255, 255, 255);
-const cv::Scalar ink(30, 30, 30);
 const cv::Scalar grid(225, 225, 225);
-const cv::Scalar legend_border(170, 170, 170);
-constexpr int font = cv::FONT_HERSHEY_SIMPLEX;
-constexpr double tick_scale = 0.45, label_scale = 0.55, title_scale = 0.7;
-constexpr int margin = 14;          // around the figure
-constexpr int tick_length = 5;      // tick marks, outside the frame
-constexpr int gap = 8;              // between a tick label or axis label and its neighbour
+constexpr double title_scale = 0.7;
 constexpr int line_thickness = 2;   // mean lines
 constexpr double band_alpha = 0.2;  // light enough to see the lines and other bands through
 constexpr int legend_padding = 8, legend_sample = 28, legend_column_gap = 14;
 // Sub-pixel vertex positions, so that antialiased lines through many episodes stay smooth.
-constexpr int shift = 4;
-constexpr double subpixel = 1 << shift;
 
 bool finite(double v) { return std::isfinite(v); }
 
@@ -59,17 +49,17 @@ cv::Scalar bgr(std::size_t curve) {
 enum class Dash { solid, dashed, dotted };
 Dash dash_of(std::size_t curve) { return static_cast<Dash>((curve / curve_palette_size) % 3); }
 
-cv::Point fixed(cv::Point2d p) { return {cvRound(p.x * subpixel), cvRound(p.y * subpixel)}; }
+cv::Point fixed(cv::Point2d p) { return {cvRound(p.x * kSubpixel), cvRound(p.y * kSubpixel)}; }
 
 void draw_line(cv::Mat& img, const std::vector<cv::Point2d>& points, const cv::Scalar& colour, Dash dash) {
   if (points.size() == 1) {
-    cv::circle(img, fixed(points[0]), cvRound(1.5 * line_thickness * subpixel), colour, cv::FILLED, cv::LINE_AA, shift);
+    cv::circle(img, fixed(points[0]), cvRound(1.5 * line_thickness * kSubpixel), colour, cv::FILLED, cv::LINE_AA, kShift);
     return;
   }
   if (dash == Dash::solid) {
     std::vector<cv::Point> pts;
     for (const auto& p : points) pts.push_back(fixed(p));
-    cv::polylines(img, pts, false, colour, line_thickness, cv::LINE_AA, shift);
+    cv::polylines(img, pts, false, colour, line_thickness, cv::LINE_AA, kShift);
     return;
   }
   const double on = dash == Dash::dashed ? 10 : 2, off = dash == Dash::dashed ? 6 : 5;
@@ -84,7 +74,7 @@ void draw_line(cv::Mat& img, const std::vector<cv::Point2d>& points, const cv::S
       const double piece = std::min((drawing ? on : off) - done, length - t);
       if (drawing) {
         cv::line(img, fixed(a + (b - a) * (t / length)), fixed(a + (b - a) * ((t + piece) / length)), colour,
-                 line_thickness, cv::LINE_AA, shift);
+                 line_thickness, cv::LINE_AA, kShift);
       }
       t += piece;
       done += piece;
@@ -102,45 +92,6 @@ void translucent(cv::Mat& img, const cv::Scalar& colour, Draw draw) {
   cv::Mat overlay = img.clone();
   draw(overlay, colour);
   cv::addWeighted(overlay, band_alpha, img, 1 - band_alpha, 0, img);
-}
-
-struct TextBox {
-  cv::Size size;  // width, and height from the baseline up
-  int baseline;   // below the baseline
-};
-
-TextBox measure(const std::string& text, double scale, int thickness = 1) {
-  TextBox box;
-  box.size = cv::getTextSize(text, font, scale, thickness, &box.baseline);
-  return box;
-}
-
-// The scale at which text fits into max_width: long titles and labels shrink instead of clipping.
-double fitted(const std::string& text, double scale, int thickness, int max_width) {
-  const int width = measure(text, scale, thickness).size.width;
-  return width <= max_width ? scale : scale * max_width / width;
-}
-
-// org is the left end of the baseline, as for cv::putText.
-void put_text(cv::Mat& img, const std::string& text, cv::Point org, double scale, int thickness = 1) {
-  cv::putText(img, text, org, font, scale, ink, thickness, cv::LINE_AA);
-}
-
-// Text that does not fit into max_width loses characters at the end, marked by "...".
-std::string shortened(const std::string& text, double scale, int max_width) {
-  if (measure(text, scale).size.width <= max_width) return text;
-  std::string cut = text;
-  while (!cut.empty() && measure(cut + "...", scale).size.width > max_width) cut.pop_back();
-  return cut + "...";
-}
-
-// Enough decimals to tell neighbouring ticks apart, and no more.
-std::string tick_label(double value, double step) {
-  const int decimals = std::max(0, static_cast<int>(std::ceil(-std::log10(step) - 1e-9)));
-  if (std::abs(value) < step * 1e-6) value = 0;  // no "-0.0" from rounding
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f", decimals, value);
-  return text;
 }
 
 struct Range {
@@ -300,22 +251,22 @@ void write_learning_curves(const std::vector<Curve>& curves, const PlotOptions& 
   const Range xr = padded(1, double(episodes)), yr = padded(y_low, y_high);
 
   // Layout, from the outside in: the text sizes fix the margins, the plot takes the rest.
-  const int text_height = measure("0123456789", tick_scale).size.height;
-  const int label_height = measure("Agy", label_scale).size.height + measure("Agy", label_scale).baseline;
-  int top = margin + text_height / 2;  // room for the top tick label, centred on its tick
+  const int text_height = measure("0123456789", kTickScale).size.height;
+  const int label_height = measure("Agy", kLabelScale).size.height + measure("Agy", kLabelScale).baseline;
+  int top = kMargin + text_height / 2;  // room for the top tick label, centred on its tick
   double title_fit = title_scale;
   if (!options.title.empty()) {
-    title_fit = fitted(options.title, title_scale, 2, options.width - 2 * margin);
+    title_fit = fitted(options.title, title_scale, 2, options.width - 2 * kMargin);
     const TextBox title = measure(options.title, title_fit, 2);
-    top = margin + title.size.height + title.baseline + 2 * gap;
+    top = kMargin + title.size.height + title.baseline + 2 * kGap;
   }
-  const int bottom = options.height - (margin + label_height + gap + text_height + gap + tick_length);
+  const int bottom = options.height - (kMargin + label_height + kGap + text_height + kGap + kTickLength);
   const int plot_height = bottom - top;
 
   const auto y_ticks = labelled(nice_ticks(yr.low, yr.high, std::max(2, plot_height / 45)), false);
   int y_tick_width = 0;
-  for (const auto& t : y_ticks) y_tick_width = std::max(y_tick_width, measure(t.label, tick_scale).size.width);
-  const int left = margin + label_height + gap + y_tick_width + gap + tick_length;
+  for (const auto& t : y_ticks) y_tick_width = std::max(y_tick_width, measure(t.label, kTickScale).size.width);
+  const int left = kMargin + label_height + kGap + y_tick_width + kGap + kTickLength;
 
   // The legend sits right of the plot, where it never hides a line, in as many columns as
   // the plot's height needs.
@@ -323,19 +274,19 @@ void write_learning_curves(const std::vector<Curve>& curves, const PlotOptions& 
   int entry_width = 0;
   for (std::size_t i = 0; i < curves.size(); ++i) {
     const std::string label = curves[i].label + (has_data[i] ? "" : " (no data)");
-    entries.push_back(shortened(label, tick_scale, options.width / 4));
-    entry_width = std::max(entry_width, measure(entries.back(), tick_scale).size.width);
+    entries.push_back(shortened(label, kTickScale, options.width / 4));
+    entry_width = std::max(entry_width, measure(entries.back(), kTickScale).size.width);
   }
   const int row_height = text_height + 10;
   const int rows = std::max(1, std::min<int>(entries.size(), (plot_height - 2 * legend_padding) / row_height));
   const int columns = (int(entries.size()) + rows - 1) / rows;
-  const int column_width = legend_sample + gap + entry_width;
+  const int column_width = legend_sample + kGap + entry_width;
   const int legend_width = 2 * legend_padding + columns * column_width + (columns - 1) * legend_column_gap;
   const int legend_height = 2 * legend_padding + rows * row_height;
   // The last x tick label may stand out half its width beyond the frame.
-  const int x_label_width = measure(tick_label(double(episodes), 1), tick_scale).size.width;
-  const int legend_gap = std::max(2 * gap, x_label_width / 2 + gap);
-  const int right = options.width - (margin + legend_width + legend_gap);
+  const int x_label_width = measure(tick_label(double(episodes), 1), kTickScale).size.width;
+  const int legend_gap = std::max(2 * kGap, x_label_width / 2 + kGap);
+  const int right = options.width - (kMargin + legend_width + legend_gap);
   const int plot_width = right - left;
   constexpr int min_plot = 80;
   if (plot_width < min_plot || plot_height < min_plot) {
@@ -348,7 +299,7 @@ void write_learning_curves(const std::vector<Curve>& curves, const PlotOptions& 
   const auto px = [&](double x) { return left + (x - xr.low) / (xr.high - xr.low) * plot_width; };
   const auto py = [&](double y) { return bottom - (y - yr.low) / (yr.high - yr.low) * plot_height; };
 
-  cv::Mat img(options.height, options.width, CV_8UC3, background);
+  cv::Mat img(options.height, options.width, CV_8UC3, kBackground);
   for (const auto& t : y_ticks) cv::line(img, {left, cvRound(py(t.value))}, {right, cvRound(py(t.value))}, grid);
   for (const auto& t : x_ticks) cv::line(img, {cvRound(px(t.value)), top}, {cvRound(px(t.value)), bottom}, grid);
 
@@ -376,7 +327,7 @@ void write_learning_curves(const std::vector<Curve>& curves, const PlotOptions& 
       polygons.push_back(std::move(polygon));
     }
     translucent(img, bgr(i), [&](cv::Mat& overlay, const cv::Scalar& colour) {
-      cv::fillPoly(overlay, polygons, colour, cv::LINE_AA, shift);
+      cv::fillPoly(overlay, polygons, colour, cv::LINE_AA, kShift);
     });
   }
   for (std::size_t i = 0; i < curves.size(); ++i) {
@@ -388,42 +339,36 @@ void write_learning_curves(const std::vector<Curve>& curves, const PlotOptions& 
     }
   }
 
-  cv::rectangle(img, {left, top}, {right, bottom}, ink);
+  cv::rectangle(img, {left, top}, {right, bottom}, kInk);
   for (const auto& t : y_ticks) {
     const int y = cvRound(py(t.value));
-    cv::line(img, {left - tick_length, y}, {left, y}, ink);
-    const int w = measure(t.label, tick_scale).size.width;
-    put_text(img, t.label, {left - tick_length - gap / 2 - w, y + text_height / 2}, tick_scale);
+    cv::line(img, {left - kTickLength, y}, {left, y}, kInk);
+    const int w = measure(t.label, kTickScale).size.width;
+    put_text(img, t.label, {left - kTickLength - kGap / 2 - w, y + text_height / 2}, kTickScale);
   }
   for (const auto& t : x_ticks) {
     const int x = cvRound(px(t.value));
-    cv::line(img, {x, bottom}, {x, bottom + tick_length}, ink);
-    const int w = measure(t.label, tick_scale).size.width;
-    put_text(img, t.label, {x - w / 2, bottom + tick_length + gap + text_height}, tick_scale);
+    cv::line(img, {x, bottom}, {x, bottom + kTickLength}, kInk);
+    const int w = measure(t.label, kTickScale).size.width;
+    put_text(img, t.label, {x - w / 2, bottom + kTickLength + kGap + text_height}, kTickScale);
   }
 
-  const double x_label_fit = fitted(options.x_label, label_scale, 1, plot_width);
+  const double x_label_fit = fitted(options.x_label, kLabelScale, 1, plot_width);
   const TextBox x_label = measure(options.x_label, x_label_fit);
   put_text(img, options.x_label,
-           {left + (plot_width - x_label.size.width) / 2, options.height - margin - x_label.baseline}, x_label_fit);
+           {left + (plot_width - x_label.size.width) / 2, options.height - kMargin - x_label.baseline}, x_label_fit);
   if (!options.y_label.empty()) {
-    // cv::putText writes only horizontally: the label is written on its own and turned.
-    const double fit = fitted(options.y_label, label_scale, 1, plot_height);
-    const TextBox box = measure(options.y_label, fit);
-    cv::Mat patch(box.size.height + box.baseline + 2, box.size.width + 2, CV_8UC3, background);
-    put_text(patch, options.y_label, {1, box.size.height + 1}, fit);
-    cv::rotate(patch, patch, cv::ROTATE_90_COUNTERCLOCKWISE);
-    patch.copyTo(img(cv::Rect(margin, top + (plot_height - patch.rows) / 2, patch.cols, patch.rows)));
+    put_upwards(img, options.y_label, kMargin, top + plot_height / 2, fitted(options.y_label, kLabelScale, 1, plot_height));
   }
   if (!options.title.empty()) {
     const TextBox title = measure(options.title, title_fit, 2);
     const int x =
-        std::clamp(left + (plot_width - title.size.width) / 2, margin, options.width - margin - title.size.width);
-    put_text(img, options.title, {x, margin + title.size.height}, title_fit, 2);
+        std::clamp(left + (plot_width - title.size.width) / 2, kMargin, options.width - kMargin - title.size.width);
+    put_text(img, options.title, {x, kMargin + title.size.height}, title_fit, 2);
   }
 
   const cv::Rect legend(right + legend_gap, top, legend_width, legend_height);
-  cv::rectangle(img, legend, legend_border);
+  cv::rectangle(img, legend, kLegendBorder);
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const int x = legend.x + legend_padding + int(i) / rows * (column_width + legend_column_gap);
     const int y = legend.y + legend_padding + int(i) % rows * row_height + row_height / 2;
@@ -433,18 +378,10 @@ void write_learning_curves(const std::vector<Curve>& curves, const PlotOptions& 
       });
     }
     draw_line(img, {{double(x), double(y)}, {double(x + legend_sample), double(y)}}, bgr(i), dash_of(i));
-    put_text(img, entries[i], {x + legend_sample + gap, y + text_height / 2}, tick_scale);
+    put_text(img, entries[i], {x + legend_sample + kGap, y + text_height / 2}, kTickScale);
   }
 
-  std::vector<unsigned char> bytes;
-  cv::imencode(".png", img, bytes);
-  std::ofstream out(png, std::ios::binary);
-  if (out) out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
-  if (out) out.close();
-  if (!out) {
-    throw Error(where + ": cannot write the file (" + std::strerror(errno) +
-                "); check that its folder exists and can be written");
-  }
+  write_png(img, png, where);
 }
 
 }  // namespace vn::host

@@ -10,9 +10,12 @@
 #include "commands.hpp"
 #include "config.hpp"
 #include "console.hpp"
+#include "episode_video.hpp"
 #include "experiment.hpp"
 #include "run_files.hpp"
+#include "settings.hpp"
 #include "trainer.hpp"
+#include "trajectories.hpp"
 
 namespace vn::host {
 namespace fs = std::filesystem;
@@ -115,6 +118,20 @@ void run_command(const RunOptions& options) {
     write_config(folder / "config.yaml", ex.resolved);
   }
   log.add_file(folder / "log.txt");
+
+  // Where the drone flew in the last run.trajectories episodes, and the filmed ones.
+  const Params run_params = read_params(config, "run", run_schema(), "the run", "see docs/config.md");
+  TrajectoryRecorder paths(*ex.env, static_cast<std::size_t>(run_params.integer("trajectories")));
+  if (resumed && paths.records() && fs::exists(folder / "trajectories.csv")) {
+    std::vector<Trajectory> earlier = read_trajectories(folder / "trajectories.csv");
+    std::erase_if(earlier, [&](const Trajectory& t) { return t.episode > static_cast<std::int64_t>(kept.size()); });
+    paths.restore(earlier);
+  }
+  EpisodeVideo video(folder, ex.env->observation_spec(), run_params.integer("video_every"), log);
+  trainer.set_step_hook([&](std::int64_t episode, std::int64_t step, const EnvStep& out, bool last) {
+    paths.on_step(episode, step, out, last);
+    video.on_step(episode, step, out, last);
+  });
   log.info(fmt::format("run {}: env {}, agent {}, buffer {}, {} reward term(s); seed {}{}", ex.run.name,
                        ex.resolved["env"]["plugin"].Scalar(), ex.resolved["agent"]["plugin"].Scalar(),
                        ex.resolved["buffer"]["plugin"].Scalar(), ex.rewards.size(), ex.run.seed,
@@ -138,6 +155,7 @@ void run_command(const RunOptions& options) {
       if (last_training.size() > 10) last_training.erase(last_training.begin());
       if (ex.run.checkpoint_every > 0 && e.episode % ex.run.checkpoint_every == 0) {
         write_checkpoint(folder, trainer.state(), *ex.agent, *ex.buffer);
+        if (paths.records()) write_trajectories(folder / "trajectories.csv", paths.trajectories());
       }
     });
     progress.finish();
@@ -146,6 +164,20 @@ void run_command(const RunOptions& options) {
 
   std::vector<EpisodeResult> eval;
   if (ex.run.eval_episodes > 0) evaluate_into(trainer, ex, ex.run.eval_episodes, folder / "eval.csv", eval);
+
+  std::string pictures;
+  if (paths.records()) {
+    write_trajectories(folder / "trajectories.csv", paths.trajectories());
+    pictures += " trajectories.csv";
+    if (draw_trajectories(*ex.env, ex.run.seed, paths.trajectories(),
+                          trajectories_title(ex.run.name, paths.trajectories()), 900, 700, folder / "trajectories.png",
+                          log)) {
+      pictures += " trajectories.png";
+    }
+  } else if (run_params.integer("trajectories") > 0) {
+    log.info("the env publishes no position_n and position_e features: no flight paths (trajectories.csv, .png)");
+  }
+  if (video.filmed() > 0) pictures += " video_episode_*.avi";
 
   const Stats last = stats_of(last_training);
   const Stats evaluated = stats_of(eval);
@@ -174,9 +206,9 @@ void run_command(const RunOptions& options) {
                          eval.size(), evaluated.mean, evaluated.std, 100 * evaluated.success_rate,
                          100 * evaluated.collision_rate));
   }
-  log.info(fmt::format("outputs in {}/: config.yaml episodes.csv{}{} summary.json log.txt checkpoint.bin",
+  log.info(fmt::format("outputs in {}/: config.yaml episodes.csv{}{} summary.json log.txt checkpoint.bin{}",
                        folder.string(), ex.agent->stat_names().empty() ? "" : " learn.csv",
-                       eval.empty() ? "" : " eval.csv"));
+                       eval.empty() ? "" : " eval.csv", pictures));
 }
 
 void eval_command(const EvalOptions& options) {

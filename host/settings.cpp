@@ -59,11 +59,18 @@ const Schema& run_schema() {
                    {.min = 0})
           .integer("max_steps", 1000, "steps per episode before it is truncated (the paper's tau)", {.min = 1})
           .integer("learn_start", 256, "transitions in the buffer before agent.learn() is called", {.min = 1})
-          .integer("eval_episodes", 0, "deterministic episodes after training, reported in summary.json",
-                   {.min = 0})
+          .integer("eval_episodes", 0, "deterministic episodes after training, reported in summary.json", {.min = 0})
           .number("discount", 0.99, "gamma of the discounted_return column (Eq. 1)", {.min = 0, .max = 1})
           .integer("checkpoint_every", 100,
                    "episodes between checkpoints (agent, buffer, counters) in the run folder; 0: only at the end",
+                   {.min = 0})
+          .integer(
+              "trajectories", 20,
+              "the last N training episodes whose flight paths trajectories.png and trajectories.csv show; 0: none",
+              {.min = 0})
+          .integer("video_every", 0,
+                   "film every N-th training episode's camera (RGB and depth side by side) into "
+                   "video_episode_<n>.avi; 0: none",
                    {.min = 0});
   return schema;
 }

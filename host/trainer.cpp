@@ -17,6 +17,10 @@ std::ptrdiff_t position(const std::vector<std::string>& names, const std::string
 
 }  // namespace
 
+std::uint64_t train_episode_seed(std::uint64_t run_seed, std::int64_t index) {
+  return derive_seed(run_seed, kTrainEpisodes, static_cast<std::uint64_t>(index));
+}
+
 Trainer::Trainer(Experiment& experiment)
     : ex_(experiment),
       exploration_(experiment.exploration, experiment.env->action_spec()),
@@ -71,6 +75,9 @@ EpisodeResult Trainer::run_episode(std::uint64_t seed, double epsilon, Mode mode
   EnvStep* next = &steps_[1];
   env.reset(seed, *now);  // lines 10-12
   for (auto& w : ex_.rewards) w.term->reset();
+  const std::int64_t episode = totals_.episodes + 1;
+  const bool hooked = training && step_hook_;
+  if (hooked) step_hook_(episode, 0, *now, false);
 
   const std::int64_t limit = std::min(ex_.run.max_steps, step_budget);
   double discount = 1;
@@ -88,6 +95,7 @@ EpisodeResult Trainer::run_episode(std::uint64_t seed, double epsilon, Mode mode
 
     const bool terminated = next->terminated;
     const bool truncated = !terminated && t >= limit;
+    if (hooked) step_hook_(episode, t, *next, terminated || truncated);
     if (training) {
       ex_.buffer->add({now->obs, action_, static_cast<float>(r), next->obs, terminated, truncated});  // line 20
       ++totals_.steps;
@@ -118,7 +126,7 @@ TrainingTotals Trainer::train(const EpisodeCallback& on_episode) {
   auto more_steps = [&] { return run.total_steps == 0 || totals_.steps < run.total_steps; };
   while (more_episodes() && more_steps()) {  // line 9
     const std::int64_t budget = run.total_steps == 0 ? run.max_steps : run.total_steps - totals_.steps;
-    EpisodeResult result = run_episode(derive_seed(run.seed, kTrainEpisodes, static_cast<std::uint64_t>(totals_.episodes)),
+    EpisodeResult result = run_episode(train_episode_seed(run.seed, totals_.episodes),
                                        exploration_.epsilon(totals_.episodes), Mode::train, budget);
     result.episode = ++totals_.episodes;
     if (on_episode) on_episode(result);

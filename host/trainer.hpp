@@ -42,11 +42,20 @@ struct TrainerState {
   Rng::State learn_rng;
 };
 
+// The env seed of training episode `index` (0-based) of a run seeded `run_seed`.
+std::uint64_t train_episode_seed(std::uint64_t run_seed, std::int64_t index);
+
 class Trainer {
  public:
   using EpisodeCallback = std::function<void(const EpisodeResult&)>;
+  // What the env wrote at `step` of training episode `episode` (1-based): step 0 is the
+  // reset; `last` marks the step that ends the episode (terminated or truncated).
+  using StepHook = std::function<void(std::int64_t episode, std::int64_t step, const EnvStep& out, bool last)>;
 
   explicit Trainer(Experiment& experiment);
+
+  // Called at every training step, for recording what the drone saw and where it flew.
+  void set_step_hook(StepHook hook) { step_hook_ = std::move(hook); }
 
   // Algorithm 1: episodes of ε-greedy, noisy actions, every transition stored, and
   // agent.learn() after every step once the buffer holds run.learn_start transitions.
@@ -74,6 +83,7 @@ class Trainer {
   EnvStep steps_[2];
   Eigen::VectorXf action_;
   std::vector<double> stats_;
+  StepHook step_hook_;
   std::ptrdiff_t reached_signal_ = -1;
   std::ptrdiff_t collided_signal_ = -1;
   TrainingTotals totals_;

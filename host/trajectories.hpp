@@ -1,0 +1,74 @@
+// Flight paths of training episodes: where the drone was after each step, recorded from the
+// observation features position_n and position_e (Eq. 5) for the last N episodes, with how
+// each episode ended, and trajectories.csv, the file they are kept in:
+//   episode,step,north,east,outcome
+// one row per step from the reset (step 0) on, outcome repeated on every row of an episode.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+#include <vn/environment.hpp>
+#include <vn/logger.hpp>
+
+namespace vn::host {
+
+// How an episode ended: the env's reached, collided or out_of_bounds signal on its last
+// step, terminated without any of them (ended), or cut off at the step limit (timed_out).
+enum class Outcome { reached, collided, out_of_bounds, ended, timed_out };
+
+std::string_view to_string(Outcome outcome);  // "reached", "timed_out", ...
+std::optional<Outcome> outcome_named(std::string_view name);
+std::string_view outcome_label(Outcome outcome);  // for a legend: "reached", "timed out", ...
+
+struct Trajectory {
+  std::int64_t episode = 0;  // 1-based training episode
+  Outcome outcome = Outcome::timed_out;
+  std::vector<std::pair<double, double>> points;  // north, east (m) after each step, the reset first
+};
+
+class TrajectoryRecorder {
+ public:
+  // Keeps the last `keep` episodes of `env`, which must outlive the recorder.
+  TrajectoryRecorder(const Environment& env, std::size_t keep);
+
+  // Whether the env publishes position_n and position_e (and keep > 0): otherwise nothing
+  // is recorded.
+  bool records() const { return north_ >= 0 && east_ >= 0 && keep_ > 0; }
+
+  // Trainer::StepHook's arguments.
+  void on_step(std::int64_t episode, std::int64_t step, const EnvStep& out, bool last);
+
+  // Episodes recorded before (a resumed run's), oldest first; only the last `keep` stay.
+  void restore(const std::vector<Trajectory>& earlier);
+
+  // The finished episodes, oldest first.
+  std::vector<Trajectory> trajectories() const { return {kept_.begin(), kept_.end()}; }
+
+ private:
+  std::size_t keep_;
+  std::ptrdiff_t north_ = -1, east_ = -1;
+  std::ptrdiff_t reached_ = -1, collided_ = -1, out_of_bounds_ = -1;
+  std::deque<Trajectory> kept_;
+  Trajectory current_;
+};
+
+void write_trajectories(const std::filesystem::path& csv, const std::vector<Trajectory>& trajectories);
+
+// "run NAME: flight paths of training episodes A to B", the title of trajectories.png.
+std::string trajectories_title(const std::string& run_name, const std::vector<Trajectory>& trajectories);
+
+// trajectories.png: `trajectories` over the map of `env` as it is at the first training
+// episode of a run seeded `run_seed`, a figure of width × height pixels. When there is no
+// path to draw or the env has no map, says so in `log` instead and returns false.
+bool draw_trajectories(Environment& env, std::uint64_t run_seed, const std::vector<Trajectory>& trajectories,
+                       const std::string& title, int width, int height, const std::filesystem::path& png, Logger& log);
+
+// Throws vn::Error naming the file and line when it is not a trajectories.csv.
+std::vector<Trajectory> read_trajectories(const std::filesystem::path& csv);
+
+}  // namespace vn::host

@@ -1,0 +1,55 @@
+// The paper's 16 experiment configs (configs/paper/<env>/<agent>_<buffer>_<image>.yaml) all
+// load and train as they are, for two episodes each, learning from the first steps.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include "run_vnhost.hpp"
+
+namespace {
+namespace fs = std::filesystem;
+using vn::test::lines_of;
+using vn::test::read_file;
+using vn::test::run_vnhost;
+
+std::vector<std::string> paper_configs() {
+  std::vector<std::string> names;
+  for (const char* env : {"neighborhood", "city"})
+    for (const char* agent : {"td3", "ddpg"})
+      for (const char* buffer : {"er", "per"})
+        for (const char* image : {"rgb", "drgb"})
+          names.push_back(std::string(env) + "/" + agent + "_" + buffer + "_" + image);
+  return names;
+}
+
+class PaperConfig : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(PaperConfig, TrainsTwoEpisodesAsItIs) {
+  const std::string name = GetParam();
+  const fs::path out = vn::test::test_dir() / "run";
+  const auto outcome = run_vnhost("run " VN_SOURCE_DIR "/configs/paper/" + name +
+                                  ".yaml --set run.episodes=2 --set run.eval_episodes=1 --set run.learn_start=4 "
+                                  "--set agent.params.batch_size=4 --out " + out.string());
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.err;
+  EXPECT_EQ(lines_of(read_file(out / "episodes.csv")).size(), 3u);
+
+  // The merged config says what the file's name says, and keeps the shared constants.
+  const YAML::Node c = YAML::LoadFile((out / "config.yaml").string());
+  const std::string env = name.substr(0, name.find('/'));
+  const std::string rest = name.substr(name.find('/') + 1);
+  EXPECT_EQ(c["env"]["plugin"].as<std::string>(), env);
+  EXPECT_EQ(c["agent"]["plugin"].as<std::string>(), rest.substr(0, rest.find('_')));
+  EXPECT_EQ(c["buffer"]["plugin"].as<std::string>(), rest.find("_per_") != std::string::npos ? "per" : "er");
+  EXPECT_EQ(c["env"]["params"]["depth"].as<bool>(), rest.ends_with("_drgb"));
+  EXPECT_EQ(c["run"]["max_steps"].as<int>(), 10);
+  EXPECT_DOUBLE_EQ(c["rewards"][1]["params"]["beta"].as<double>(), -0.1);
+  const YAML::Node summary = YAML::LoadFile((out / "summary.json").string());
+  EXPECT_GT(summary["learn_calls"].as<int>(), 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Grid, PaperConfig, ::testing::ValuesIn(paper_configs()), [](const auto& info) {
+  std::string n = info.param;
+  for (char& ch : n) ch = ch == '/' ? '_' : ch;
+  return n;
+});
+
+}  // namespace
