@@ -2,6 +2,8 @@
 // them, the specs they run with, and buffers filled as the trainer fills them.
 #pragma once
 
+#include <benchmark/benchmark.h>
+
 #include <memory>
 #include <string>
 #include <vn/loader.hpp>
@@ -71,6 +73,34 @@ inline void fill(ReplayBuffer& buffer, const ObservationSpec& spec, int action_s
     buffer.add({*obs, action, static_cast<float>(rng.normal()), *next, false, last});
     if (last) randomise(*next);
     std::swap(obs, next);
+  }
+}
+
+// add() of small transitions into `buffer`, alternating two observations so that each add
+// continues an episode and shares the frame before, as the trainer's adds do.
+inline void add_small_transitions(benchmark::State& state, ReplayBuffer& buffer) {
+  const ObservationSpec spec = small_spec();
+  Observation obs, next;
+  obs.resize(spec);
+  next.resize(spec);
+  obs.features.setConstant(0.5f);
+  next.features.setConstant(0.25f);
+  const Eigen::VectorXf action = Eigen::VectorXf::Constant(1, 0.1f);
+  bool odd = false;
+  for (auto _ : state) {
+    buffer.add({odd ? next : obs, action, 1.0f, odd ? obs : next, false, false});
+    odd = !odd;
+  }
+}
+
+// sample(batch_size) from `buffer` into one reused batch.
+inline void sample_batches(benchmark::State& state, ReplayBuffer& buffer, int batch_size) {
+  Rng rng(2);
+  Batch batch;
+  for (auto _ : state) {
+    buffer.sample(batch_size, rng, batch);
+    benchmark::DoNotOptimize(batch.rewards.data());
+    benchmark::DoNotOptimize(batch.weights.data());
   }
 }
 

@@ -22,32 +22,10 @@ vn::ReplayBuffer& full_er() {
   return *buffer;
 }
 
-void BM_ErAdd(benchmark::State& state) {
-  vn::ReplayBuffer& buffer = full_er();
-  const vn::ObservationSpec spec = vn::bench::small_spec();
-  vn::Observation obs, next;
-  obs.resize(spec);
-  next.resize(spec);
-  obs.features.setConstant(0.5f);
-  next.features.setConstant(0.25f);
-  const Eigen::VectorXf action = Eigen::VectorXf::Constant(1, 0.1f);
-  bool odd = false;
-  for (auto _ : state) {
-    buffer.add({odd ? next : obs, action, 1.0f, odd ? obs : next, false, false});
-    odd = !odd;
-  }
-}
+void BM_ErAdd(benchmark::State& state) { vn::bench::add_small_transitions(state, full_er()); }
 BENCHMARK(BM_ErAdd);
 
-void BM_ErSample256(benchmark::State& state) {
-  vn::ReplayBuffer& buffer = full_er();
-  vn::Rng rng(2);
-  vn::Batch batch;
-  for (auto _ : state) {
-    buffer.sample(kBatch, rng, batch);
-    benchmark::DoNotOptimize(batch.rewards.data());
-  }
-}
+void BM_ErSample256(benchmark::State& state) { vn::bench::sample_batches(state, full_er(), kBatch); }
 BENCHMARK(BM_ErSample256)->Unit(benchmark::kMicrosecond);
 
 // 8192 transitions of 64x64 RGB + depth in 10-step episodes (190 MB of frames, far more

@@ -36,33 +36,10 @@ vn::ReplayBuffer& full_per() {
   return *buffer;
 }
 
-void BM_PerAdd(benchmark::State& state) {
-  vn::ReplayBuffer& buffer = full_per();
-  const vn::ObservationSpec spec = vn::bench::small_spec();
-  vn::Observation obs, next;
-  obs.resize(spec);
-  next.resize(spec);
-  obs.features.setConstant(0.5f);
-  next.features.setConstant(0.25f);
-  const Eigen::VectorXf action = Eigen::VectorXf::Constant(1, 0.1f);
-  bool odd = false;
-  for (auto _ : state) {
-    // Alternate so each add continues an episode and shares the frame before.
-    buffer.add({odd ? next : obs, action, 1.0f, odd ? obs : next, false, false});
-    odd = !odd;
-  }
-}
+void BM_PerAdd(benchmark::State& state) { vn::bench::add_small_transitions(state, full_per()); }
 BENCHMARK(BM_PerAdd);
 
-void BM_PerSample256(benchmark::State& state) {
-  vn::ReplayBuffer& buffer = full_per();
-  vn::Rng rng(2);
-  vn::Batch batch;
-  for (auto _ : state) {
-    buffer.sample(kBatch, rng, batch);
-    benchmark::DoNotOptimize(batch.weights.data());
-  }
-}
+void BM_PerSample256(benchmark::State& state) { vn::bench::sample_batches(state, full_per(), kBatch); }
 BENCHMARK(BM_PerSample256)->Unit(benchmark::kMicrosecond);
 
 // Updates of batches sampled beforehand, cycling through them.
