@@ -31,7 +31,12 @@ buffer:
   params: {capacity: 100000}
 
 # r = r_collision + r_distance + r_orient + r_step (Eq. 12), with the constants of
-# Section 6.1.3. The plugins' defaults are the constants exactly as printed; four are read
+# Section 6.1.3. What they add up to over the paper's 10 steps: a crash at the second step
+# returns about -126 (+1 - 100 collision, -20 orientation, -7 time); a flight that times out
+# facing away about -240 (-100 orientation, -151 time, +10 collision), one facing the
+# destination about -55; reaching it pays 200 more. So until a policy keeps its heading,
+# crashing early pays better than flying on, and early policies learn to crash: judge a
+# run by its success rate, not by its return alone. The plugins' defaults are the constants exactly as printed; four are read
 # differently here, each one --set away from the printed value:
 rewards:
   - plugin: collision     # Eq. (8), as printed
