@@ -24,16 +24,26 @@ inline Logger& null_logger() {
   return logger;
 }
 
+// Keeps what a plugin logs, one "LEVEL message" line each (LEVEL: debug, info, warn).
+class RecordingLogger final : public Logger {
+ public:
+  void log(Level level, std::string_view message) override {
+    const char* names[] = {"debug", "info", "warn"};
+    lines.push_back(std::string(names[static_cast<int>(level)]) + " " + std::string(message));
+  }
+  std::vector<std::string> lines;
+};
+
 // The shipped plugin of `kind` called `name`, built with its defaults overridden by `set`.
 template <class Interface>
 std::shared_ptr<Interface> make_plugin(const std::string& name, const std::function<void(Params&)>& set = {},
                                        const ObservationSpec& obs = {}, const ActionSpec& action = {},
-                                       std::uint64_t seed = 1) {
+                                       std::uint64_t seed = 1, Logger& log = null_logger()) {
   const auto finder = PluginFinder::standard({VN_FIXTURE_DIR});
   const LoadedPlugin& plugin = finder.find(kind_of_interface<Interface>(), name);
   Params params = plugin.schema.defaults();
   if (set) set(params);
-  return create<Interface>(plugin, params, Context{null_logger(), seed, obs, action});
+  return create<Interface>(plugin, params, Context{log, seed, obs, action});
 }
 
 // The message of the vn::Error `f` throws, or "(no error)".

@@ -27,6 +27,7 @@ class Plugin {
 
 // What the host hands a plugin's factory besides its parameters. Agents and buffers get
 // the specs of the env they work with; an env or a reward term gets them empty.
+// `log` outlives the plugin: a plugin may keep it.
 struct Context {
   Logger& log;
   std::uint64_t seed;  // derived from run.seed, different for every component

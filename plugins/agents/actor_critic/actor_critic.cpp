@@ -9,7 +9,12 @@
 namespace vn::agents {
 namespace {
 
-constexpr std::uint32_t kCheckpointVersion = 1;
+// 2: actor_saturation_ kept, so a resumed run reports what an uninterrupted one does.
+constexpr std::uint32_t kCheckpointVersion = 2;
+// |tanh| from which an actor output counts as saturated: tanh′ = 1 − tanh² < 0.02.
+constexpr float kSaturated = 0.99f;
+// Actor updates in a row with every action saturated before the agent says so.
+constexpr std::uint64_t kStuckUpdates = 200;
 
 std::vector<int> sizes(const IntList& list) { return {list.begin(), list.end()}; }
 
@@ -87,6 +92,7 @@ Learner::Learner(const nn::NetworkInputs& inputs, const nn::Architecture& arch, 
 
 ActorCritic::ActorCritic(const Params& p, const Context& context, int critics, std::string name)
     : name_(std::move(name)),
+      log_(context.log),
       batch_size_(static_cast<int>(p.integer("batch_size"))),
       gamma_(p.number("gamma")),
       tau_(p.number("tau")),
@@ -176,6 +182,16 @@ void ActorCritic::update_priorities(ReplayBuffer& buffer, nn::View q, nn::View t
 
 double ActorCritic::update_actor(Learner& critic) {
   const nn::View mu = actor_->net.forward(state_);
+  actor_saturation_ = (mu.array().abs() >= kSaturated).cast<double>().mean();
+  // A policy pinned at its limits gets under 2% of its gradient through tanh, and may stay
+  // there whatever the critic learns later: a user should hear of it, not find it in a CSV.
+  saturated_updates_ = actor_saturation_ == 1 ? saturated_updates_ + 1 : 0;
+  if (saturated_updates_ == kStuckUpdates) {
+    log_.warn(name_ + ": every action of the actor has been within 1% of its bounds for " +
+              std::to_string(kStuckUpdates) +
+              " updates (actor_saturation 1 in learn.csv): its tanh outputs are saturated and it learns at under 2% "
+              "of its rate, so the policy may stay at its limits; a lower agent.params.actor_lr slows the drift there");
+  }
   const nn::View q = critic.net.forward(with_action(state_, mu, policy_state_action_));
   const double loss = -q.mean();
   dq_.resize(1, q.cols()).setConstant(-1.0f / static_cast<float>(q.cols()));
@@ -216,6 +232,7 @@ void ActorCritic::save(std::ostream& out) const {
   nn::CheckpointWriter w;
   w.put(total_it_);
   w.put(actor_loss_);
+  w.put(actor_saturation_);
   const auto learner = [&](const Learner& l) {
     w.put(l.net.parameters());
     w.put(l.target.parameters());
@@ -230,6 +247,7 @@ void ActorCritic::load(std::istream& in) {
   nn::CheckpointReader r(in, name_, kCheckpointVersion);
   total_it_ = r.u64();
   actor_loss_ = r.f64();
+  actor_saturation_ = r.f64();
   const auto learner = [&](Learner& l) {
     r.get(l.net.parameters());
     r.get(l.target.parameters());

@@ -77,12 +77,19 @@ class ActorCritic : public Agent {
 
   std::uint64_t total_it_ = 0;  // learn() calls that learned
   double actor_loss_ = 0;       // of the last actor update, reported until the next
+  // Of the last actor update, reported until the next: the share of μ(s) over the batch
+  // within 1% of a bound of its action, where tanh′ < 0.02 and the actor hardly learns.
+  // Near 1, the policy sits at its limits (too high an actor_lr, or a critic that pays for
+  // the limits) and may stay there.
+  double actor_saturation_ = 0;
 
  private:
   State state_of(const Eigen::MatrixXf& rgb, const Eigen::MatrixXf& depth, const Eigen::MatrixXf& features,
                  nn::Buffer& depth_scaled) const;
 
   std::string name_;
+  Logger& log_;
+  std::uint64_t saturated_updates_ = 0;  // actor updates in a row with every action at a bound
   int batch_size_;
   double gamma_, tau_;
   Eigen::VectorXf low_, high_;

@@ -15,7 +15,7 @@ class Ddpg final : public ActorCritic {
   Ddpg(const vn::Params& p, const vn::Context& context) : ActorCritic(p, context, 1, "ddpg") {}
 
   std::vector<std::string> stat_names() const override {
-    return {"critic_loss", "actor_loss", "q_mean", "target_mean"};
+    return {"critic_loss", "actor_loss", "q_mean", "target_mean", "actor_saturation"};
   }
 
   void learn(vn::ReplayBuffer& buffer, vn::Rng& rng, std::span<double> stats) override {
@@ -43,6 +43,7 @@ class Ddpg final : public ActorCritic {
     actor_loss_ = update_actor(q);
     soft_update_targets();
     stats[1] = actor_loss_;
+    stats[4] = actor_saturation_;
   }
 
  private:

@@ -28,7 +28,7 @@ class Td3 final : public ActorCritic {
         policy_freq_(static_cast<std::uint64_t>(p.integer("policy_freq"))) {}
 
   std::vector<std::string> stat_names() const override {
-    return {"critic_loss", "actor_loss", "q1_mean", "target_mean"};
+    return {"critic_loss", "actor_loss", "q1_mean", "target_mean", "actor_saturation"};
   }
 
   void learn(vn::ReplayBuffer& buffer, vn::Rng& rng, std::span<double> stats) override {
@@ -69,6 +69,7 @@ class Td3 final : public ActorCritic {
       soft_update_targets();
     }
     stats[1] = actor_loss_;
+    stats[4] = actor_saturation_;
   }
 
  private:

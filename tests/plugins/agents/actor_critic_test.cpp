@@ -238,7 +238,7 @@ TEST(Td3, UpdatesTheActorEveryPolicyFreqCriticUpdates) {
   const vn::Observation obs = probe(features_only(), 12);
   const Eigen::VectorXf start = act(*agent, obs);
   vn::Rng learn_rng(13);
-  std::vector<double> stats(4);
+  std::vector<double> stats(agent->stat_names().size());
   for (int update = 1; update <= 6; ++update) {
     const Eigen::VectorXf before = act(*agent, obs);
     agent->learn(buffer, learn_rng, stats);
@@ -257,13 +257,78 @@ TEST(Ddpg, UpdatesTheActorOnEveryStep) {
   auto agent = make("ddpg", features_only());
   const vn::Observation obs = probe(features_only(), 15);
   vn::Rng learn_rng(16);
-  std::vector<double> stats(4);
+  std::vector<double> stats(agent->stat_names().size());
   for (int update = 1; update <= 3; ++update) {
     const Eigen::VectorXf before = act(*agent, obs);
     agent->learn(buffer, learn_rng, stats);
     EXPECT_NE(act(*agent, obs), before) << "update " << update;
     EXPECT_NE(stats[1], 0.0);
   }
+}
+
+// actor_saturation is the share of μ(s) over the batch within 1% of a bound, at the actor
+// update: recomputed here from the policy on the batch's states just before each update.
+// A large actor_lr drives the actor to its limits within a few dozen updates.
+TEST_P(BothAgents, ActorSaturationIsTheShareOfTheBatchsActionsAtTheirBounds) {
+  vn::Rng rng(31);
+  const vn::Batch batch = random_batch(features_only(), kUnit, rng);
+  FixedBuffer buffer(batch, false);
+  const bool td3 = GetParam() == "td3";
+  auto agent = make(GetParam(), features_only(), kUnit, [td3](vn::Params& p) {
+    p.set("actor_lr", 0.02);
+    if (td3) p.set("policy_freq", std::int64_t{1});
+  });
+  const auto saturation = [&] {
+    int at_bounds = 0;
+    vn::Observation o;
+    o.resize(features_only());
+    for (int i = 0; i < kBatch; ++i) {
+      o.features = batch.features.col(i);
+      at_bounds += static_cast<int>((act(*agent, o).array().abs() >= 0.99f).count());
+    }
+    return at_bounds / (2.0 * kBatch);
+  };
+  vn::Rng learn_rng(32);
+  std::vector<double> stats(agent->stat_names().size());
+  ASSERT_EQ(agent->stat_names().back(), "actor_saturation");
+  double first = -1, last = -1;
+  for (int update = 0; update < 60; ++update) {
+    const double expected = saturation();
+    agent->learn(buffer, learn_rng, stats);
+    // One action either side of the threshold: a batch product rounds unlike one column's.
+    ASSERT_NEAR(stats[4], expected, 1.0 / (2 * kBatch)) << "update " << update;
+    if (first < 0) first = expected;
+    last = expected;
+  }
+  EXPECT_EQ(first, 0.0) << "a fresh actor's outputs are near 0";
+  EXPECT_GT(last, 0.5) << "actor_lr 0.02 should have driven most actions to a bound";
+}
+
+TEST_P(BothAgents, AnActorStuckAtItsBoundsIsWarnedOfOnce) {
+  vn::Rng rng(33);
+  FixedBuffer buffer(random_batch(features_only(), kUnit, rng), false);
+  const bool td3 = GetParam() == "td3";
+  vn::test::RecordingLogger log;
+  auto agent = vn::test::make_plugin<vn::Agent>(
+      GetParam(), small([td3](vn::Params& p) {
+        p.set("actor_lr", 0.05);
+        if (td3) p.set("policy_freq", std::int64_t{1});
+      }),
+      features_only(), kUnit, 1, log);
+  vn::Rng learn_rng(34);
+  std::vector<double> stats(agent->stat_names().size());
+  int saturated_in_a_row = 0, warned_at = -1;
+  for (int update = 1; update <= 600 && warned_at < 0; ++update) {
+    agent->learn(buffer, learn_rng, stats);
+    saturated_in_a_row = stats[4] == 1.0 ? saturated_in_a_row + 1 : 0;
+    if (!log.lines.empty()) warned_at = saturated_in_a_row;
+  }
+  ASSERT_EQ(log.lines.size(), 1u) << "no warning in 600 updates";
+  EXPECT_EQ(warned_at, 200) << "warned after that many fully saturated updates in a row";
+  EXPECT_TRUE(log.lines[0].starts_with("warn " + GetParam() + ": every action of the actor")) << log.lines[0];
+  EXPECT_NE(log.lines[0].find("agent.params.actor_lr"), std::string::npos) << log.lines[0];
+  for (int update = 0; update < 100; ++update) agent->learn(buffer, learn_rng, stats);
+  EXPECT_EQ(log.lines.size(), 1u) << "warned again while still stuck";
 }
 
 // Lines 9-10: noise clipped to ±noise_clip (a clip of 0 removes it, whatever its std), then ã
