@@ -26,10 +26,10 @@ vn_conform_test(env neighborhood AS neighborhood_jitter --set start_jitter=2)
 vn_conform_test(env city)
 vn_conform_test(env city AS city_fixed_traffic --set vary_traffic=false --deterministic)
 # The learning agents on synthetic features, and on the drone world's images (64x64 RGB and
-# depth through the conv streams; the 300-update task is left to the features run, for time).
+# depth through the paper's conv streams).
 foreach(agent td3 ddpg)
   vn_conform_test(agent ${agent})
-  vn_conform_test(agent ${agent} AS ${agent}_images --env neighborhood --gtest_filter=-Agent.LearnMoves*)
+  vn_conform_test(agent ${agent} AS ${agent}_images --env neighborhood)
 endforeach()
 # Not a learning agent: its policy draws afresh each call and learn() does nothing.
 vn_conform_test(agent random --gtest_filter=-Agent.Deterministic*:Agent.Learn*:Agent.MovesToward*:Agent.Sends*)

@@ -33,6 +33,7 @@ nn::Architecture architecture(const Params& p) {
   arch.image_fc = sizes(p.integer_list("image_fc"));
   arch.feature_fc = sizes(p.integer_list("feature_fc"));
   arch.hidden = sizes(p.integer_list("hidden"));
+  arch.tanh_penalty = static_cast<float>(p.number("preactivation_penalty"));  // the critics have no tanh
   return arch;
 }
 
@@ -61,6 +62,16 @@ Schema actor_critic_schema() {
       .number("tau", 0.005, "target update rate τ: θ′ ← τθ + (1 − τ)θ′", {.min = 0, .max = 1})
       .number("actor_lr", 3e-4, "Adam learning rate of the actor", {.min = 0})
       .number("critic_lr", 3e-4, "Adam learning rate of the critics", {.min = 0})
+      // Not in the paper nor in sfujim/TD3 (0 is their reading). Without it the paper's image
+      // network drives every action to a bound within a few dozen updates, where tanh′ ≈ 0
+      // and the actor stops learning (learn.csv: actor_saturation 1 from episode ~70 of the
+      // quickstart); 0.1 keeps it at 0 there, lets the one-step conformance task through the
+      // conv streams pass, and leaves pendulum TD3 where it was (eval −119.5 against −120.5).
+      .number("preactivation_penalty", 0.1,
+              "λ of λ·mean‖z‖² on the actor's outputs z before their tanh, added to the actor's loss: keeps "
+              "actions out of tanh's flat ends, where the actor stops learning; 0: none, as in the paper and "
+              "sfujim/TD3",
+              {.min = 0})
       .integer_table("conv", {{32, 8, 4}, {64, 4, 2}, {64, 3, 1}, {64, 3, 1}},
                      "conv layers of the RGB and the depth stream, each [out_channels, kernel, stride] or "
                      "[out_channels, kernel, stride, padding], each followed by ReLU (unused without images)",
@@ -190,7 +201,8 @@ double ActorCritic::update_actor(Learner& critic) {
     log_.warn(name_ + ": every action of the actor has been within 1% of its bounds for " +
               std::to_string(kStuckUpdates) +
               " updates (actor_saturation 1 in learn.csv): its tanh outputs are saturated and it learns at under 2% "
-              "of its rate, so the policy may stay at its limits; a lower agent.params.actor_lr slows the drift there");
+              "of its rate, so the policy may stay at its limits; a larger agent.params.preactivation_penalty keeps it "
+              "off them");
   }
   const nn::View q = critic.net.forward(with_action(state_, mu, policy_state_action_));
   const double loss = -q.mean();

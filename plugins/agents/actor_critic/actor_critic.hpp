@@ -64,7 +64,8 @@ class ActorCritic : public Agent {
   // Line 16: the new priorities |q′* − q̃| for the sampled transitions.
   void update_priorities(ReplayBuffer& buffer, nn::View q, nn::View target);
 
-  // Line 23: an Adam step of the actor on −N⁻¹ Σ Q(s, μ(s)), through `critic`. Returns the loss.
+  // Line 23: an Adam step of the actor on −N⁻¹ Σ Q(s, μ(s)), through `critic`, plus the
+  // preactivation_penalty its tanh layer adds. Returns −N⁻¹ Σ Q(s, μ(s)).
   double update_actor(Learner& critic);
 
   // Lines 24-27: θ′ ← τθ + (1 − τ)θ′ for the actor and every critic.

@@ -276,6 +276,7 @@ TEST_P(BothAgents, ActorSaturationIsTheShareOfTheBatchsActionsAtTheirBounds) {
   const bool td3 = GetParam() == "td3";
   auto agent = make(GetParam(), features_only(), kUnit, [td3](vn::Params& p) {
     p.set("actor_lr", 0.02);
+    p.set("preactivation_penalty", 0.0);
     if (td3) p.set("policy_freq", std::int64_t{1});
   });
   const auto saturation = [&] {
@@ -312,6 +313,7 @@ TEST_P(BothAgents, AnActorStuckAtItsBoundsIsWarnedOfOnce) {
   auto agent = vn::test::make_plugin<vn::Agent>(
       GetParam(), small([td3](vn::Params& p) {
         p.set("actor_lr", 0.05);
+        p.set("preactivation_penalty", 0.0);
         if (td3) p.set("policy_freq", std::int64_t{1});
       }),
       features_only(), kUnit, 1, log);
@@ -326,7 +328,7 @@ TEST_P(BothAgents, AnActorStuckAtItsBoundsIsWarnedOfOnce) {
   ASSERT_EQ(log.lines.size(), 1u) << "no warning in 600 updates";
   EXPECT_EQ(warned_at, 200) << "warned after that many fully saturated updates in a row";
   EXPECT_TRUE(log.lines[0].starts_with("warn " + GetParam() + ": every action of the actor")) << log.lines[0];
-  EXPECT_NE(log.lines[0].find("agent.params.actor_lr"), std::string::npos) << log.lines[0];
+  EXPECT_NE(log.lines[0].find("agent.params.preactivation_penalty"), std::string::npos) << log.lines[0];
   for (int update = 0; update < 100; ++update) agent->learn(buffer, learn_rng, stats);
   EXPECT_EQ(log.lines.size(), 1u) << "warned again while still stuck";
 }

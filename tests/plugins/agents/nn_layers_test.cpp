@@ -168,6 +168,25 @@ TEST(Activations, ReluAndTanhMatchTheirFormulasAndFiniteDifferences) {
   EXPECT_EQ(r.mismatches, 0) << "worst " << r.worst;
 }
 
+// The penalty λ·N⁻¹·Σₙ‖xₙ‖² joins the loss; N is the batch's 5 columns. Inputs as large as
+// 4 have tanh′ < 0.0014: there the gradient is almost all penalty.
+TEST(Activations, TanhsInputPenaltyAddsItsGradientOutsideTanhPrime) {
+  vn::Rng rng(5);
+  Matrix x = 4 * random_matrix(6, 5, rng);
+  const Matrix c = random_matrix(6, 5, rng);
+  const float lambda = 0.3f;
+  vn::nn::Tanh penalised({6, 1, 1}, lambda), plain({6, 1, 1});
+  EXPECT_EQ(Matrix(penalised.forward(vn::nn::view(x))), Matrix(plain.forward(vn::nn::view(x))));
+  const Matrix dx = penalised.backward(vn::nn::view(c), true, true);
+  const Matrix dx_plain = plain.backward(vn::nn::view(c), true, true);
+  for (Eigen::Index i = 0; i < x.size(); ++i) EXPECT_NEAR(dx(i) - dx_plain(i), 2 * lambda * x(i) / 5, 1e-6);
+  auto loss = [&] {
+    return weighted_sum(penalised.forward(vn::nn::view(x)), c) + lambda * x.cast<double>().squaredNorm() / 5;
+  };
+  const auto r = check_gradient(x, dx, loss, 1e-2f, 1e-4, 1e-3);
+  EXPECT_EQ(r.mismatches, 0) << "worst " << r.worst;
+}
+
 TEST(Flatten, PassesValuesAndGradientsThroughAndRenamesTheShape) {
   vn::Rng rng(5);
   vn::nn::Flatten flatten({4, 3, 2});

@@ -16,6 +16,7 @@ View ReLU::backward(View dy, bool, bool input_grad) {
 }
 
 View Tanh::forward(View x) {
+  if (input_penalty_ > 0) x_.resize(x.rows(), x.cols()) = x;
   y_.resize(x.rows(), x.cols()) = x.array().tanh();
   return y_.view();
 }
@@ -24,6 +25,7 @@ View Tanh::backward(View dy, bool, bool input_grad) {
   if (!input_grad) return none();
   const View y = y_.view();
   dx_.resize(dy.rows(), dy.cols()) = dy.array() * (1.0f - y.array().square());  // tanh' = 1 − tanh²
+  if (input_penalty_ > 0) dx_.map() += (2 * input_penalty_ / static_cast<float>(dy.cols())) * x_.view();
   return dx_.view();
 }
 

@@ -55,7 +55,7 @@ MultiStreamNet::MultiStreamNet(const NetworkInputs& inputs, const Architecture& 
     add_fc(*head_, std::vector<int>(arch.hidden.begin() + 1, arch.hidden.end()));
     head_->add(std::make_unique<Linear>(head_->output_shape().size(), outputs));
   }
-  if (activation == OutputActivation::tanh) head_->add(std::make_unique<Tanh>(head_->output_shape()));
+  if (activation == OutputActivation::tanh) head_->add(std::make_unique<Tanh>(head_->output_shape(), arch.tanh_penalty));
 
   for (Branch& b : branches_) {
     for (Parameter* p : b.layers.parameters()) parameters_.push_back(p);

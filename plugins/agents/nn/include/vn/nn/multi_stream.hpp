@@ -19,6 +19,7 @@ struct Architecture {
   std::vector<int> image_fc;    // sizes of each image stream's FC layers after the flatten
   std::vector<int> feature_fc;  // sizes of the feature stream's FC layers; none: features go to FC4 as they are
   std::vector<int> hidden;      // FC4 and the layers after it; then the output layer
+  float tanh_penalty = 0;       // a tanh output's input_penalty (see Tanh)
 };
 
 // Per-sample inputs: images absent when their channels are 0; features may be 0 too.
