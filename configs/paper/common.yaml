@@ -35,12 +35,17 @@ buffer:
 # returns about -126 (+1 - 100 collision, -20 orientation, -7 time); a flight that times out
 # facing away about -240 (-100 orientation, -151 time, +10 collision), one facing the
 # destination about -55; reaching it pays 200 more. So until a policy keeps its heading,
-# crashing early pays better than flying on, and early policies learn to crash: judge a
-# run by its success rate, not by its return alone. The plugins' defaults are the constants exactly as printed; four are read
-# differently here, each one --set away from the printed value:
+# ending an episode early pays better than flying on: judge a run by its success rate, not
+# by its return alone.
+# The plugins' defaults are the constants exactly as printed, except that leaving the world
+# counts as a collision; four constants are read differently here, and each of the five is
+# one --set away from the printed reading:
 rewards:
-  - plugin: collision     # Eq. (8), as printed
-    params: {lambda: 1, rho: -100, zeta: 2}
+  - plugin: collision     # Eq. (8)
+    # Leaving the world (above max_altitude, past the edges) pays rho as a crash does: Eq. (8)
+    # names only collisions, and a free exit let TD3 learn to climb out in two steps.
+    # Printed: --set rewards.0.params.out_of_bounds=false
+    params: {lambda: 1, rho: -100, zeta: 2, out_of_bounds: true}
   - plugin: distance      # Eq. (9)
     # βd is printed +0.1. Then approaching pays 100·e^(0.1·D): 2.2·10⁶ at the start (100 m),
     # 448 at 15 m — it dwarfs every other term, λd = 200 for arriving included, and pays

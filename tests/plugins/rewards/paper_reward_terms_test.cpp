@@ -40,13 +40,14 @@ struct Term {
 
 // The drone env's signal order, with the ones a term reads not first, to catch a term
 // that reads by position rather than by name.
-const std::vector<std::string> kDroneSignals = {"altitude",      "min_depth",         "step",
-                                                "angle_to_goal", "collided",          "prev_remaining_distance",
-                                                "reached",       "remaining_distance"};
+const std::vector<std::string> kDroneSignals = {"altitude", "min_depth",     "step",
+                                                "angle_to_goal", "collided", "prev_remaining_distance",
+                                                "reached",  "out_of_bounds", "remaining_distance"};
 
 TEST(CollisionReward, IsEquationEight) {
   Term collision("collision", kDroneSignals);
-  EXPECT_EQ(collision.term->required_signals(), (std::vector<std::string>{"collided", "min_depth"}));
+  EXPECT_EQ(collision.term->required_signals(),
+            (std::vector<std::string>{"collided", "min_depth", "out_of_bounds"}));
   EXPECT_EQ(collision({{"collided", 1}, {"min_depth", 0.3}}), -100);  // ρc
   EXPECT_DOUBLE_EQ(collision({{"min_depth", 0.5}}), -2);              // −1/0.5
   EXPECT_DOUBLE_EQ(collision({{"min_depth", 1.6}}), -0.625);          // −1/1.6
@@ -61,6 +62,17 @@ TEST(CollisionReward, IsEquationEight) {
   EXPECT_EQ(custom({{"collided", 1}, {"min_depth", 9}}), -7);
   EXPECT_DOUBLE_EQ(custom({{"min_depth", 3.2}}), -0.3125);
   EXPECT_EQ(custom({{"min_depth", 4}}), 0.5);
+}
+
+// Leaving the world pays ρc by default; out_of_bounds=false is Eq. (8) as printed, which
+// then needs no out_of_bounds signal.
+TEST(CollisionReward, LeavingTheWorldPaysAsACrashUnlessAskedNotTo) {
+  Term collision("collision", kDroneSignals);
+  EXPECT_EQ(collision({{"out_of_bounds", 1}, {"min_depth", 80}}), -100);
+  Term printed("collision", kDroneSignals, [](Params& p) { p.set("out_of_bounds", false); });
+  EXPECT_EQ(printed.term->required_signals(), (std::vector<std::string>{"collided", "min_depth"}));
+  EXPECT_EQ(printed({{"out_of_bounds", 1}, {"min_depth", 80}}), 1);
+  EXPECT_EQ(printed({{"collided", 1}, {"min_depth", 80}}), -100);
 }
 
 TEST(CollisionReward, ASurfaceTouchingTheCameraIsACollisionNotAnInfiniteReward) {
