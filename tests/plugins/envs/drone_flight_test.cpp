@@ -184,4 +184,61 @@ TEST(DroneFlight, ReachingTheDestinationRadiusEndsTheEpisode) {
   EXPECT_GT(f.signal("prev_remaining_distance"), f.signal("remaining_distance"));
 }
 
+// The observation extras and absolute actions of the learnable recipe (configs/learnable/).
+TEST(DroneFlight, AbsoluteActionsAreTheCommandWhichIsObservedWithTheVelocity) {
+  Flight f(drone_env("open_field", [](vn::Params& p) {
+    p.set("action_mode", std::string("absolute"));
+    p.set("observe_velocity", true);
+    p.set("observe_command", true);
+  }));
+  const vn::ActionSpec& a = f.env->action_spec();
+  EXPECT_EQ(a.names, (std::vector<std::string>{"pitch", "roll", "yaw", "throttle"}));
+  EXPECT_FLOAT_EQ(a.low[3], 0);
+  EXPECT_FLOAT_EQ(a.high[3], 1);
+  EXPECT_FLOAT_EQ(a.high[0], 0.785398f);
+  ASSERT_EQ(f.env->observation_spec().features(), 18 + 3 + 4);
+  // Reset: level at hover throttle, 1 / thrust_to_weight, at rest.
+  EXPECT_DOUBLE_EQ(f.feature("command_pitch"), 0);
+  EXPECT_NEAR(f.feature("command_throttle"), 1 / 1.7, 1e-6);
+  EXPECT_DOUBLE_EQ(f.feature("velocity_n"), 0);
+
+  const float hover = 1 / 1.7f;
+  f.step(0.2f, 0, 0, hover);
+  f.step(0.2f, 0, 0, hover);  // the same command again, not another 0.2 on top
+  f.step(0.2f, 0, 0, hover);
+  ASSERT_FALSE(f.now.terminated);
+  EXPECT_NEAR(f.feature("command_pitch"), 0.2, 1e-6);
+  EXPECT_NEAR(f.feature("command_throttle"), hover, 1e-6);
+  // Newton with drag from rest for 3 s under m·g·sin(0.2): v = F/c·(1 − e^(−c·t/m)).
+  const double force = kMass * kG * std::sin(0.2);
+  const double v = force / kDrag * (1 - std::exp(-kDrag * 3.0 / kMass));
+  EXPECT_NEAR(f.feature("velocity_n"), v, 0.12 * v);
+  EXPECT_NEAR(f.feature("velocity_e"), 0, 0.05);
+  EXPECT_NEAR(f.position().x(), distance_under_drag(force, 3.0), 0.12 * distance_under_drag(force, 3.0));
+}
+
+TEST(DroneFlight, DeltaActionsAddUpInTheObservedCommand) {
+  Flight f(drone_env("open_field", [](vn::Params& p) { p.set("observe_command", true); }));
+  EXPECT_EQ(f.env->action_spec().names[0], "delta_pitch");
+  f.step(0.2f, -0.1f, 0, 0);
+  f.step(0.2f, -0.1f, 0, 0);
+  EXPECT_NEAR(f.feature("command_pitch"), 0.4, 1e-6);  // Eq. (7)
+  EXPECT_NEAR(f.feature("command_roll"), -0.2, 1e-6);
+  EXPECT_THROW(f.feature("velocity_n"), vn::Error);  // not observed unless asked
+}
+
+TEST(DroneFlight, WithoutImagesTheCameraStillMeasuresMinDepth) {
+  Flight f(drone_env("wall_ahead", [](vn::Params& p) { p.set("images", false); }));
+  const vn::ObservationSpec& spec = f.env->observation_spec();
+  EXPECT_FALSE(spec.rgb.present());
+  EXPECT_FALSE(spec.depth.present());
+  EXPECT_TRUE(f.now.obs.rgb.data.empty());
+  EXPECT_EQ(spec.features(), 18);
+  // The same reading as with the camera observed: the ground at the bottom edge of the
+  // 90° view, 5 m below: 5 / sin 45° ≈ 7.07 m.
+  const Flight seen(drone_env("wall_ahead"));
+  EXPECT_EQ(f.signal("min_depth"), seen.signal("min_depth"));
+  EXPECT_NEAR(f.signal("min_depth"), 5 / std::sin(0.785398), 0.1);
+}
+
 }  // namespace

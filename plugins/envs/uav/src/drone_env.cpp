@@ -11,6 +11,8 @@
 namespace uav {
 namespace {
 
+constexpr int kPaperFeatures = 18;  // Eq. (5)
+
 QuadrotorParams quadrotor_params(const vn::Params& p) {
   QuadrotorParams q;
   q.mass = p.number("mass");
@@ -54,6 +56,9 @@ vn::Schema DroneEnv::schema() {
       .integer("width", 64, "camera image width (pixels)", {.min = 1, .max = 4096})
       .integer("height", 64, "camera image height (pixels)", {.min = 1, .max = 4096})
       .number("fov", 90, "camera's horizontal field of view (degrees)", {.min = 1, .max = 170})
+      .boolean("images", true,
+               "observe the camera (RGB, and depth unless depth is false); false: the features alone, for fast "
+               "agents on features (the camera still renders, for min_depth)")
       .boolean("depth", true,
                "observe the depth map (DMI) besides RGB; false: RGB only (min_depth is measured either way)")
       .number("depth_max", 100, "range of the depth map (m): farther surfaces and the sky read this", {.min = 0.1})
@@ -78,7 +83,17 @@ vn::Schema DroneEnv::schema() {
       .number("max_altitude", 10, "above this altitude (m) the episode ends out of bounds; Section 6.1.3", {.min = 0})
       .number("start_jitter", 0,
               "start drawn from the episode seed within this horizontal radius (m) of the world's start; 0: fixed",
-              {.min = 0});
+              {.min = 0})
+      // The paper's action (Eq. 7) and state (Eq. 5) are the defaults. Under them the state
+      // is not Markov: the command the next delta is added to is not observed, nor is the
+      // velocity (FINDINGS.md; the drone_learns config turns all three on).
+      .string("action_mode", "delta",
+              "delta: an action changes the flight command, Eq. (7); absolute: an action is the command itself "
+              "(pitch, roll, yaw within their limits, throttle in [0, 1])",
+              {"delta", "absolute"})
+      .boolean("observe_velocity", false, "append the linear velocity (NED, m/s) to the Eq. (5) features")
+      .boolean("observe_command", false,
+               "append the flight command the drone holds (pitch, roll, yaw, throttle) to the Eq. (5) features");
 }
 
 DroneEnv::DroneEnv(const vn::Params& p, const vn::Context& context, World world, std::string name)
@@ -94,7 +109,11 @@ DroneEnv::DroneEnv(const vn::Params& p, const vn::Context& context, World world,
       reach_radius_(p.number("reach_radius")),
       max_altitude_(p.number("max_altitude")),
       start_jitter_(p.number("start_jitter")),
-      observe_depth_(p.boolean("depth")),
+      observe_rgb_(p.boolean("images")),
+      observe_depth_(observe_rgb_ && p.boolean("depth")),
+      absolute_actions_(p.string("action_mode") == "absolute"),
+      observe_velocity_(p.boolean("observe_velocity")),
+      observe_command_(p.boolean("observe_command")),
       start_(world_.start) {
   const double apart = (world_.destination - world_.start).norm();
   if (apart <= reach_radius_) {
@@ -111,7 +130,10 @@ DroneEnv::DroneEnv(const vn::Params& p, const vn::Context& context, World world,
   }
 
   const int w = static_cast<int>(p.integer("width")), h = static_cast<int>(p.integer("height"));
-  observation_.rgb = {w, h, 3};
+  if (observe_rgb_)
+    observation_.rgb = {w, h, 3};
+  else
+    rgb_.resize(static_cast<std::size_t>(w) * h * 3);
   if (observe_depth_)
     observation_.depth = {w, h, 1};
   else
@@ -135,12 +157,21 @@ DroneEnv::DroneEnv(const vn::Params& p, const vn::Context& context, World world,
                                 "destination_d",
                                 "remaining_distance",
                                 "angle_to_destination"};
+  std::vector<std::string>& names = observation_.feature_names;
+  if (observe_velocity_) names.insert(names.end(), {"velocity_n", "velocity_e", "velocity_d"});
+  if (observe_command_) names.insert(names.end(), {"command_pitch", "command_roll", "command_yaw", "command_throttle"});
 
-  action_.names = {"delta_pitch", "delta_roll", "delta_yaw", "delta_throttle"};
   action_.high.resize(4);
   action_.high << static_cast<float>(limits_.pitch), static_cast<float>(limits_.roll), static_cast<float>(limits_.yaw),
       0.5f;
   action_.low = -action_.high;
+  if (absolute_actions_) {
+    action_.names = {"pitch", "roll", "yaw", "throttle"};
+    action_.low[3] = 0;
+    action_.high[3] = 1;
+  } else {
+    action_.names = {"delta_pitch", "delta_roll", "delta_yaw", "delta_throttle"};
+  }
 
   signal_names_ = {
       "collided",      "min_depth", "remaining_distance", "prev_remaining_distance", "angle_to_goal", "step", "reached",
@@ -177,8 +208,8 @@ void DroneEnv::step(const Eigen::VectorXf& action, vn::EnvStep& out) {
     throw vn::Error(name_ + ": an action has 4 entries (delta_pitch, delta_roll, delta_yaw, delta_throttle), not " +
                     std::to_string(action.size()));
   }
-  const Eigen::Vector4d delta = action.cwiseMax(action_.low).cwiseMin(action_.high).cast<double>();
-  command_ = advance(command_, delta, limits_);  // Eq. (7)
+  const Eigen::Vector4d a = action.cwiseMax(action_.low).cwiseMin(action_.high).cast<double>();
+  command_ = absolute_actions_ ? Command{a[0], a[1], a[2], a[3]} : advance(command_, a, limits_);  // Eq. (7)
   prev_remaining_ = remaining_;
   for (int tick = 0; tick < ticks_per_step_; ++tick) {
     const Eigen::Vector3d velocity = drone_.velocity();
@@ -209,16 +240,26 @@ void DroneEnv::observe(vn::EnvStep& out) {
   Eigen::Quaterniond q = drone_.orientation();
   if (q.w() < 0) q.coeffs() = -q.coeffs();  // q and −q are one attitude: keep the features continuous
   std::span<float> range = observe_depth_ ? std::span<float>(out.obs.depth.data) : std::span<float>(range_);
-  camera_.render(physics_.time(), position, q, out.obs.rgb.data, range);
+  std::span<std::uint8_t> rgb = observe_rgb_ ? std::span<std::uint8_t>(out.obs.rgb.data) : std::span<std::uint8_t>(rgb_);
+  camera_.render(physics_.time(), position, q, rgb, range);
   const double min_depth = *std::min_element(range.begin(), range.end());
   const double angle = angle_to_destination(position, q, world_.destination);
 
   // Eq. (5)
   const Eigen::Vector3d w = drone_.angular_velocity();
   const Eigen::Vector3d& d = world_.destination;
-  out.obs.features << w.cast<float>(), acceleration_.cast<float>(), static_cast<float>(q.w()),
+  out.obs.features.head<kPaperFeatures>() << w.cast<float>(), acceleration_.cast<float>(), static_cast<float>(q.w()),
       static_cast<float>(q.x()), static_cast<float>(q.y()), static_cast<float>(q.z()), position.cast<float>(),
       d.cast<float>(), static_cast<float>(remaining_), static_cast<float>(angle);
+  Eigen::Index f = kPaperFeatures;
+  if (observe_velocity_) {
+    out.obs.features.segment<3>(f) = drone_.velocity().cast<float>();
+    f += 3;
+  }
+  if (observe_command_) {
+    out.obs.features.segment<4>(f) << static_cast<float>(command_.pitch), static_cast<float>(command_.roll),
+        static_cast<float>(command_.yaw), static_cast<float>(command_.throttle);
+  }
 
   out.signals[0] = collided_;
   out.signals[1] = min_depth;

@@ -9,11 +9,14 @@
 // One agent step holds the command for step_seconds, with the attitude controller and the
 // physics at physics_hz.
 //
-// Observation, Eqs. (5)-(6): the front camera's RGB and, unless depth is false, its depth
+// Observation, Eqs. (5)-(6): the front camera's RGB (unless images is false) and, unless
+// depth is false, its depth
 // map in metres; 18 features, all in NED: angular velocity (3, rad/s), linear acceleration
 // (3, m/s², of the last physics step, gravity not included), orientation quaternion (4:
 // w, x, y, z, body FRD to NED, w ≥ 0), position (3), destination (3), remaining distance
-// (m) and angle to the destination (rad, Eqs. 3-4).
+// (m) and angle to the destination (rad, Eqs. 3-4). observe_velocity appends the velocity
+// (velocity_n/e/d, m/s) and observe_command the command held (command_pitch/roll/yaw/throttle);
+// action_mode absolute makes an action the command itself rather than its change.
 //
 // Signals: collided, min_depth (m, the depth map's minimum, measured with depth off too),
 // remaining_distance, prev_remaining_distance (before this step), angle_to_goal (rad),
@@ -79,12 +82,13 @@ class DroneEnv : public vn::Environment {
   double dt_;
   int ticks_per_step_;
   double reach_radius_, max_altitude_, start_jitter_;
-  bool observe_depth_;
+  bool observe_rgb_, observe_depth_, absolute_actions_, observe_velocity_, observe_command_;
 
   vn::ObservationSpec observation_;
   vn::ActionSpec action_;
   std::vector<std::string> signal_names_;
-  std::vector<float> range_;  // the depth map when it is not observed
+  std::vector<std::uint8_t> rgb_;  // the RGB image when it is not observed
+  std::vector<float> range_;       // the depth map when it is not observed
 
   // The episode.
   Eigen::Vector3d start_;
