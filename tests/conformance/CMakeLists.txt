@@ -19,6 +19,7 @@ vn_conform_test(reward collision)
 vn_conform_test(reward distance)
 vn_conform_test(reward orientation)
 vn_conform_test(reward time_step)
+vn_conform_test(reward progress)
 # The start is fixed unless start_jitter > 0: checked both ways.
 vn_conform_test(env neighborhood --deterministic)
 vn_conform_test(env neighborhood AS neighborhood_jitter --set start_jitter=2)

@@ -148,4 +148,21 @@ TEST(PaperRewardTerms, AnEnvWithoutTheirSignalsIsRefusedBeforeTheRunStarts) {
   EXPECT_NE(m.find("needs the signal 'collided', which env 'pendulum' does not publish"), std::string::npos) << m;
 }
 
+// Not one of the paper's terms: potential-based shaping with Φ = −k·D.
+TEST(ProgressReward, PaysKPerMetreGainedAndTheDiscountedPotentialDifference) {
+  Term progress("progress", kDroneSignals, [](Params& p) { p.set("k", 2.0); });
+  EXPECT_EQ(progress.term->required_signals(),
+            (std::vector<std::string>{"remaining_distance", "prev_remaining_distance"}));
+  // γ = 1: 2 per metre closer, −2 per metre farther, 0 standing still.
+  EXPECT_DOUBLE_EQ(progress({{"prev_remaining_distance", 100}, {"remaining_distance", 92.5}}), 15.0);
+  EXPECT_DOUBLE_EQ(progress({{"prev_remaining_distance", 40}, {"remaining_distance", 43}}), -6.0);
+  EXPECT_DOUBLE_EQ(progress({{"prev_remaining_distance", 60}, {"remaining_distance", 60}}), 0.0);
+  // γ = 0.9: F = γΦ(s′) − Φ(s) = 2·(100 − 0.9·95) = 29.
+  Term discounted("progress", kDroneSignals, [](Params& p) {
+    p.set("k", 2.0);
+    p.set("gamma", 0.9);
+  });
+  EXPECT_DOUBLE_EQ(discounted({{"prev_remaining_distance", 100}, {"remaining_distance", 95}}), 29.0);
+}
+
 }  // namespace

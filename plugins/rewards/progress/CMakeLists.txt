@@ -1,0 +1,1 @@
+vn_add_plugin(progress reward progress.cpp)
