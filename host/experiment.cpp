@@ -112,12 +112,16 @@ Experiment build_experiment(const Config& config, Logger& log) {
   const ComponentConfig agent_config = read_component(config, "agent");
   const ComponentConfig buffer_config = read_component(config, "buffer");
   const std::vector<RewardConfig> reward_configs = read_rewards(config);
+  const YAML::Node& root = config.root();
+  const bool guided = root["exploration"] && root["exploration"]["guide"] && !root["exploration"]["guide"].IsNull();
+  const ComponentConfig guide_config = guided ? read_component(config, "exploration.guide") : ComponentConfig{};
 
   // Load and validate every plugin before building any, so a typo anywhere is found
   // before the (possibly slow) env is built.
   const Built env = load_component(config, finder, Kind::env, env_config);
   const Built agent = load_component(config, finder, Kind::agent, agent_config);
   const Built buffer = load_component(config, finder, Kind::buffer, buffer_config);
+  const Built guide = guided ? load_component(config, finder, Kind::agent, guide_config) : Built{};
   std::vector<Built> terms;
   for (const auto& r : reward_configs) terms.push_back(load_component(config, finder, Kind::reward, r.component));
 
@@ -132,6 +136,7 @@ Experiment build_experiment(const Config& config, Logger& log) {
   }
   ex.agent = make<Agent>(agent, log, derive_seed(seed, 2), obs, action, "agent");
   ex.buffer = make<ReplayBuffer>(buffer, log, derive_seed(seed, 3), obs, action, "buffer");
+  if (guided) ex.guide = make<Agent>(guide, log, derive_seed(seed, 9), obs, action, "exploration.guide");
 
   const std::vector<std::string>& signals = ex.env->signal_names();
   std::set<std::string> names;
@@ -167,7 +172,8 @@ Experiment build_experiment(const Config& config, Logger& log) {
   run.set("name", ex.run.name);
   out["run"] = resolved_section(run, run_schema());
   out["exploration"] = resolved_section(
-      read_params(config, "exploration", exploration_schema(), "exploration", "", {"epsilon"}), exploration_schema());
+      read_params(config, "exploration", exploration_schema(), "exploration", "", {"epsilon", "guide"}),
+      exploration_schema());
   out["exploration"]["epsilon"] =
       resolved_section(read_params(config, "exploration.epsilon", epsilon_schema(), "", ""), epsilon_schema());
   auto component = [](const Built& b, const std::string& named) {
@@ -179,6 +185,7 @@ Experiment build_experiment(const Config& config, Logger& log) {
   out["env"] = component(env, env_config.plugin);
   out["agent"] = component(agent, agent_config.plugin);
   out["buffer"] = component(buffer, buffer_config.plugin);
+  if (guided) out["exploration"]["guide"] = component(guide, guide_config.plugin);
   for (std::size_t i = 0; i < terms.size(); ++i) {
     YAML::Node node = component(terms[i], reward_configs[i].component.plugin);
     node["name"] = ex.rewards[i].name;

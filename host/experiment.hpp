@@ -26,6 +26,7 @@ struct Experiment {
   ExplorationSettings exploration;
   std::shared_ptr<Environment> env;
   std::shared_ptr<Agent> agent;
+  std::shared_ptr<Agent> guide;  // exploration.guide: acts on ε-steps instead of uniform actions; may be null
   std::shared_ptr<ReplayBuffer> buffer;
   std::vector<WeightedTerm> rewards;
   YAML::Node resolved;  // the merged config with every default filled in: config.yaml

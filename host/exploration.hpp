@@ -21,7 +21,8 @@ class Exploration {
   // Line 14: true when this step takes a random action instead of the policy's.
   bool explores(double epsilon, Rng& rng) const { return epsilon > 0 && rng.uniform() < epsilon; }
 
-  // A uniform random action within the bounds.
+  // A uniform random action within the middle of the bounds ± random_scale × half the range
+  // (the whole range at 1, drawn exactly as before the setting existed).
   void random_action(Eigen::VectorXf& action, Rng& rng) const;
 
   // Lines 15-16: adds N(0, σ·(high−low)/2) to each entry, then clips to [low, high].

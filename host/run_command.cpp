@@ -22,24 +22,26 @@ namespace fs = std::filesystem;
 namespace {
 
 struct Stats {
-  double mean = NAN, std = NAN, success_rate = NAN, collision_rate = NAN;
+  double mean = NAN, std = NAN, success_rate = NAN, collision_rate = NAN, out_of_bounds_rate = NAN;
 };
 
 Stats stats_of(const std::vector<EpisodeResult>& episodes) {
   Stats s;
   if (episodes.empty()) return s;
   const double n = static_cast<double>(episodes.size());
-  double sum = 0, squares = 0, successes = 0, collisions = 0;
+  double sum = 0, squares = 0, successes = 0, collisions = 0, exits = 0;
   for (const auto& e : episodes) {
     sum += e.total_return;
     successes += e.success;
     collisions += e.collided;
+    exits += e.out_of_bounds;
   }
   s.mean = sum / n;
   for (const auto& e : episodes) squares += (e.total_return - s.mean) * (e.total_return - s.mean);
   s.std = std::sqrt(squares / n);
   s.success_rate = successes / n;
   s.collision_rate = collisions / n;
+  s.out_of_bounds_rate = exits / n;
   return s;
 }
 
@@ -197,14 +199,16 @@ void run_command(const RunOptions& options) {
       .number("eval_return_std", evaluated.std)
       .number("eval_success_rate", evaluated.success_rate)
       .number("eval_collision_rate", evaluated.collision_rate)
+      .number("eval_out_of_bounds_rate", evaluated.out_of_bounds_rate)
       .write(folder / "summary.json");
 
   log.info(fmt::format("trained {} episodes, {} steps in {:.1f} s ({:.0f} steps/s), {} learn() calls", totals.episodes,
                        totals.steps, totals.wall_time_s, steps_per_s, totals.learn_calls));
   if (!eval.empty()) {
-    log.info(fmt::format("evaluated {} episodes: return {:.2f} ± {:.2f}, success {:.0f}%, collisions {:.0f}%",
-                         eval.size(), evaluated.mean, evaluated.std, 100 * evaluated.success_rate,
-                         100 * evaluated.collision_rate));
+    log.info(fmt::format(
+        "evaluated {} episodes: return {:.2f} ± {:.2f}, success {:.0f}%, collisions {:.0f}%, out of bounds {:.0f}%",
+        eval.size(), evaluated.mean, evaluated.std, 100 * evaluated.success_rate, 100 * evaluated.collision_rate,
+        100 * evaluated.out_of_bounds_rate));
   }
   log.info(fmt::format("outputs in {}/: config.yaml episodes.csv{}{} summary.json log.txt checkpoint.bin{}",
                        folder.string(), ex.agent->stat_names().empty() ? "" : " learn.csv",
@@ -237,6 +241,7 @@ void eval_command(const EvalOptions& options) {
       .number("return_std", s.std)
       .number("success_rate", s.success_rate)
       .number("collision_rate", s.collision_rate)
+      .number("out_of_bounds_rate", s.out_of_bounds_rate)
       .write(folder / "eval.json");
   log.info(fmt::format("evaluated {} episodes after {} trained: return {:.2f} ± {:.2f}, success {:.0f}%, "
                        "collisions {:.0f}%",

@@ -59,6 +59,10 @@ const Schema& run_schema() {
                    {.min = 0})
           .integer("max_steps", 1000, "steps per episode before it is truncated (the paper's tau)", {.min = 1})
           .integer("learn_start", 256, "transitions in the buffer before agent.learn() is called", {.min = 1})
+          // Stable-Baselines3's names and meaning; 1 and 1 are Algorithm 1's one update per step.
+          .integer("train_freq", 1, "learn every train_freq training steps (once the buffer holds learn_start)",
+                   {.min = 1})
+          .integer("gradient_steps", 1, "agent.learn() calls each time it learns", {.min = 1})
           .integer("eval_episodes", 0, "deterministic episodes after training, reported in summary.json", {.min = 0})
           .number("discount", 0.99, "gamma of the discounted_return column (Eq. 1)", {.min = 0, .max = 1})
           .integer("checkpoint_every", 100,
@@ -76,9 +80,15 @@ const Schema& run_schema() {
 }
 
 const Schema& exploration_schema() {
-  static const Schema schema = Schema{}.number(
-      "noise_sigma", 0.1, "std of the Gaussian noise added to every action, as a fraction of half the action range",
-      {.min = 0});
+  static const Schema schema =
+      Schema{}
+          .number("noise_sigma", 0.1,
+                  "std of the Gaussian noise added to every action, as a fraction of half the action range",
+                  {.min = 0})
+          .number("random_scale", 1.0,
+                  "an epsilon-random action is uniform within the middle of the bounds ± random_scale × half the "
+                  "range; 1: anywhere within the bounds (Algorithm 1)",
+                  {.min = 0, .max = 1});
   return schema;
 }
 
@@ -117,6 +127,8 @@ RunSettings read_run(const Config& config) {
       .total_steps = p.integer("total_steps"),
       .max_steps = p.integer("max_steps"),
       .learn_start = p.integer("learn_start"),
+      .train_freq = p.integer("train_freq"),
+      .gradient_steps = p.integer("gradient_steps"),
       .eval_episodes = p.integer("eval_episodes"),
       .discount = p.number("discount"),
       .checkpoint_every = p.integer("checkpoint_every"),
@@ -132,13 +144,14 @@ ExplorationSettings read_exploration(const Config& config) {
   const Params eps = read_params(config, "exploration.epsilon", epsilon_schema(), "the epsilon-greedy schedule",
                                  "see docs/config.md");
   const Params other =
-      read_params(config, "exploration", exploration_schema(), "exploration", "see docs/config.md", {"epsilon"});
+      read_params(config, "exploration", exploration_schema(), "exploration", "see docs/config.md", {"epsilon", "guide"});
   ExplorationSettings settings{
       .epsilon_start = eps.number("start"),
       .epsilon_end = eps.number("end"),
       .epsilon_decay_episodes = eps.integer("decay_episodes"),
       .epsilon_schedule = eps.string("schedule"),
       .noise_sigma = other.number("noise_sigma"),
+      .random_scale = other.number("random_scale"),
   };
   if (settings.epsilon_schedule == "exponential" && (settings.epsilon_end <= 0 || settings.epsilon_start <= 0)) {
     throw Error(config.where("exploration.epsilon") +

@@ -32,6 +32,8 @@ struct RunSettings {
   std::int64_t total_steps;  // 0: no limit
   std::int64_t max_steps;    // per episode (truncation)
   std::int64_t learn_start;  // buffer size before learn() is called
+  std::int64_t train_freq;      // learn every train_freq training steps
+  std::int64_t gradient_steps;  // learn() calls each time
   std::int64_t eval_episodes;
   double discount;                // γ of the discounted_return column (Eq. 1)
   std::int64_t checkpoint_every;  // episodes; 0: only at the end
@@ -42,7 +44,8 @@ struct ExplorationSettings {
   double epsilon_end;
   std::int64_t epsilon_decay_episodes;
   std::string epsilon_schedule;
-  double noise_sigma;  // fraction of half the action range
+  double noise_sigma;   // fraction of half the action range
+  double random_scale;  // ε-random actions within the middle ± random_scale × half the range
 };
 
 struct ComponentConfig {

@@ -29,7 +29,8 @@ Trainer::Trainer(Experiment& experiment)
       action_(experiment.env->action_spec().size()),
       stats_(experiment.agent->stat_names().size()),
       reached_signal_(position(experiment.env->signal_names(), "reached")),
-      collided_signal_(position(experiment.env->signal_names(), "collided")) {
+      collided_signal_(position(experiment.env->signal_names(), "collided")),
+      out_of_bounds_signal_(position(experiment.env->signal_names(), "out_of_bounds")) {
   for (EnvStep& step : steps_) experiment.env->prepare_step(step);
 }
 
@@ -83,8 +84,9 @@ EpisodeResult Trainer::run_episode(std::uint64_t seed, double epsilon, Mode mode
   double discount = 1;
   for (std::int64_t t = 1;; ++t) {
     // Lines 14-16: ε-greedy choice, noise, clipping.
-    if (training && exploration_.explores(epsilon, explore_rng_)) exploration_.random_action(action_, explore_rng_);
-    else agent.policy(now->obs, action_);
+    if (!training || !exploration_.explores(epsilon, explore_rng_)) agent.policy(now->obs, action_);
+    else if (ex_.guide) ex_.guide->policy(now->obs, action_);
+    else exploration_.random_action(action_, explore_rng_);
     if (training) exploration_.add_noise_and_clip(action_, explore_rng_);
 
     env.step(action_, *next);                                   // lines 17-18
@@ -99,11 +101,15 @@ EpisodeResult Trainer::run_episode(std::uint64_t seed, double epsilon, Mode mode
     if (training) {
       ex_.buffer->add({now->obs, action_, static_cast<float>(r), next->obs, terminated, truncated});  // line 20
       ++totals_.steps;
-      if (ex_.buffer->size() >= static_cast<std::size_t>(ex_.run.learn_start)) {  // line 22
-        agent.learn(*ex_.buffer, learn_rng_, stats_);
-        for (std::size_t i = 0; i < stats_.size(); ++i) result.learn_stats[i] += stats_[i];
-        ++learn_calls;
-        ++totals_.learn_calls;
+      // Line 22, every train_freq-th step, gradient_steps times.
+      if (ex_.buffer->size() >= static_cast<std::size_t>(ex_.run.learn_start) &&
+          totals_.steps % ex_.run.train_freq == 0) {
+        for (std::int64_t g = 0; g < ex_.run.gradient_steps; ++g) {
+          agent.learn(*ex_.buffer, learn_rng_, stats_);
+          for (std::size_t i = 0; i < stats_.size(); ++i) result.learn_stats[i] += stats_[i];
+          ++learn_calls;
+          ++totals_.learn_calls;
+        }
       }
     }
     std::swap(now, next);  // line 21
@@ -114,6 +120,9 @@ EpisodeResult Trainer::run_episode(std::uint64_t seed, double epsilon, Mode mode
   }
   if (reached_signal_ >= 0) result.success = now->signals[static_cast<std::size_t>(reached_signal_)] != 0;
   if (collided_signal_ >= 0) result.collided = now->signals[static_cast<std::size_t>(collided_signal_)] != 0;
+  if (out_of_bounds_signal_ >= 0) {
+    result.out_of_bounds = now->signals[static_cast<std::size_t>(out_of_bounds_signal_)] != 0;
+  }
   for (double& stat : result.learn_stats) stat = learn_calls > 0 ? stat / static_cast<double>(learn_calls) : NAN;
   result.wall_time_s = elapsed();
   return result;

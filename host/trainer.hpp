@@ -20,6 +20,7 @@ struct EpisodeResult {
   double discounted_return = 0;  // Σ γ^t r_t (Eq. 1), γ = run.discount
   bool success = false;          // the env's `reached` signal at the last step, if it has one
   bool collided = false;         // the env's `collided` signal at the last step, if it has one
+  bool out_of_bounds = false;    // the env's `out_of_bounds` signal at the last step, if it has one
   double epsilon = 0;
   double wall_time_s = 0;        // since training started
   std::vector<double> terms;     // Σ_t term_i, unweighted, in the config's order
@@ -86,6 +87,7 @@ class Trainer {
   StepHook step_hook_;
   std::ptrdiff_t reached_signal_ = -1;
   std::ptrdiff_t collided_signal_ = -1;
+  std::ptrdiff_t out_of_bounds_signal_ = -1;
   TrainingTotals totals_;
   std::chrono::steady_clock::time_point start_;
   double elapsed_before_ = 0;  // wall time of the run before it was resumed

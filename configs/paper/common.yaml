@@ -18,7 +18,13 @@ env:
     height: 64
     depth: true           # DRGB; the RGB experiments set false
     route_length: 100     # start to destination (Section 6.1.3)
-    max_altitude: 10      # Section 6.1.3
+    # Section 6.1.3 prints 10 m, but the neighbourhood's roofs reach 9.5 m and its trees 9 m:
+    # under a 10 m ceiling a straight flight has no height to pass over them, and the
+    # scripted pilot that flies straight at 8.5-9.8 m reaches the destination in 0 of 100
+    # episodes (it hits a roof or leaves through the ceiling); at 10.5 m under a 12 m ceiling,
+    # 100 of 100 (configs/pilot/neighborhood.yaml, docs/results.md).
+    # Printed: --set env.params.max_altitude=10
+    max_altitude: 12
     max_pitch: 0.785398   # command limits (Section 6.1.3)
     max_roll: 0.785398
     max_yaw: 0.785398

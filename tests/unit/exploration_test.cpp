@@ -18,7 +18,7 @@ vn::ActionSpec two_dims() {
 
 ExplorationSettings settings(const std::string& schedule, double sigma = 0.1) {
   return {.epsilon_start = 1.0, .epsilon_end = 0.1, .epsilon_decay_episodes = 100, .epsilon_schedule = schedule,
-          .noise_sigma = sigma};
+          .noise_sigma = sigma, .random_scale = 1.0};
 }
 
 TEST(Exploration, EpsilonSchedulesReachEndAtDecayEpisodes) {
@@ -66,6 +66,25 @@ TEST(Exploration, RandomActionsAreUniformWithinBounds) {
     sum_y += a[1];
   }
   EXPECT_NEAR(sum_y / n, 2.0, 0.03);  // uniform on [0, 4]: mean 2, standard error 0.005
+}
+
+TEST(Exploration, RandomScaleKeepsRandomActionsNearTheMiddle) {
+  ExplorationSettings s = settings("linear");
+  s.random_scale = 0.25;
+  const Exploration e(s, two_dims());
+  vn::Rng rng(5);
+  Eigen::VectorXf a;
+  double sum_y = 0;
+  const int n = 20000;
+  for (int i = 0; i < n; ++i) {
+    e.random_action(a, rng);
+    ASSERT_GE(a[0], -0.25);  // middle 0 ± 0.25 · 1
+    ASSERT_LE(a[0], 0.25);
+    ASSERT_GE(a[1], 1.5);  // middle 2 ± 0.25 · 2
+    ASSERT_LE(a[1], 2.5);
+    sum_y += a[1];
+  }
+  EXPECT_NEAR(sum_y / n, 2.0, 0.01);
 }
 
 TEST(Exploration, NoiseStdIsSigmaTimesHalfTheRangeThenClipped) {

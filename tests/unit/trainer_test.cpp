@@ -94,6 +94,17 @@ TEST(Trainer, StopsOnWhicheverLimitComesFirst) {
   EXPECT_EQ(train(ex2).size(), 2u);
 }
 
+TEST(Trainer, LearnsEveryTrainFreqStepsGradientStepsTimes) {
+  Config config = Config::parse(counter_config(), "counter.yaml");
+  config.set("run.train_freq=2");
+  config.set("run.gradient_steps=3");
+  auto ex = build(config);
+  vn::host::TrainingTotals totals;
+  train(ex, &totals);
+  // Steps 1..20, the buffer holding 3 from step 3: the even steps 4..20, 9 of them, × 3.
+  EXPECT_EQ(totals.learn_calls, 27);
+}
+
 TEST(Trainer, EpsilonFollowsItsSchedulePerEpisode) {
   Config config = Config::parse(counter_config(), "counter.yaml");
   config.set("exploration.epsilon={start: 1, end: 0, decay_episodes: 2}");

@@ -14,3 +14,6 @@ vn_add_test(agent_no_allocation_tests no_allocation_test.cpp)
 
 # Learning on pendulum, CI-sized, through the host's trainer.
 vn_add_test(agent_learning_tests pendulum_learning_test.cpp)
+
+# The scripted pilot through the host's trainer, and as the exploration guide.
+vn_add_test(pilot_tests pilot_test.cpp)

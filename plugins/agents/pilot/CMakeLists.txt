@@ -1,0 +1,1 @@
+vn_add_plugin(pilot agent pilot.cpp)

@@ -1,0 +1,168 @@
+// pilot: a scripted flight controller for the drone worlds, learning nothing — the
+// platform's reference for what a decent controller reaches, as PD controllers are in
+// control benchmarks. It flies from the features alone, blind to the camera:
+//
+//   heading   turn to face the destination, or the next of its waypoints (the yaw
+//             command moves by the heading error; the env bounds it)
+//   speed     v* toward the destination, cruise_speed, less within approach_distance and
+//             while more than climb_band below cruise_altitude
+//   tilt      pitch and roll that ask for a = velocity_gain·(v* − v) + drag·v*, in the
+//             heading's frame: angle = atan(a / g), within ±max_tilt
+//   height    a_up = climb_gain·(v_up* − v_up), v_up* = altitude_gain·(cruise_altitude − h)
+//             within ±max_climb, and the
+//             throttle that gives it at that tilt: hover·(1 + a_up/g) / (cos pitch · cos roll);
+//             height comes first: the tilt is cut to what full throttle can hold it at
+//
+// Each law holds for one agent step (step_seconds), so the gains are per step: a velocity
+// gain of 1 would ask to remove the whole error within it.
+//
+// A policy is a function of one observation, so the pilot needs what the Eq. (5) features
+// lack (FINDINGS.md: the state is not Markov): the velocity and the command the drone holds
+// (env params observe_velocity and observe_command). With action_mode delta its action is
+// the change from the held command to its own (Eq. 7); with absolute, its command.
+#include <algorithm>
+#include <cmath>
+#include <Eigen/Geometry>
+#include <numbers>
+#include <vn/plugin.hpp>
+
+namespace {
+
+constexpr double kGravity = 9.81;
+
+double wrap(double angle) { return std::remainder(angle, 2 * std::numbers::pi); }
+
+class Pilot final : public vn::Agent {
+ public:
+  static vn::Schema schema() {
+    return vn::Schema{}
+        .number("cruise_altitude", 10.5, "altitude to fly at (m): above the neighbourhood's roofs (≤ 9.5 m), under a 12 m ceiling",
+                {.min = 0})
+        .number("cruise_speed", 14, "horizontal speed toward the destination (m/s)", {.min = 0})
+        .number("approach_distance", 0, "within this distance (m) the speed falls linearly to 0; 0: never slows",
+                {.min = 0})
+        .number_list("waypoints", {},
+                     "points [n1, e1, n2, e2, ...] (m, NED) to fly through on the way, e.g. the corner of a street; "
+                     "it flies to the first that is nearer the destination than the drone is, then to the destination",
+                     {})
+        .number("climb_band", 5,
+                "the speed falls linearly from cruise_speed to 0 as the drone sinks this far (m) below "
+                "cruise_altitude: it climbs over the roofs before it flies on; 0: never",
+                {.min = 0})
+        .number("velocity_gain", 0.8, "horizontal acceleration asked per m/s of velocity error (1/s)", {.min = 0})
+        .number("drag", 0.3, "feed-forward of the drag at v* (1/s: linear drag over mass)", {.min = 0})
+        .number("altitude_gain", 1.0, "climb rate asked per m below cruise_altitude (1/s)", {.min = 0})
+        .number("max_climb", 4, "fastest climb or descent it asks for (m/s)", {.min = 0})
+        .number("climb_gain", 1.5, "vertical acceleration asked per m/s of climb-rate error (1/s)", {.min = 0})
+        .number("max_tilt", 0.785398, "largest pitch or roll it commands (rad)", {.min = 0, .max = 1.5})
+        .number("hover_throttle", 1 / 1.7, "the throttle that holds a level drone's weight (1 / thrust_to_weight)",
+                {.min = 0.01, .max = 1});
+  }
+
+  Pilot(const vn::Params& p, const vn::Context& context)
+      : cruise_altitude_(p.number("cruise_altitude")),
+        cruise_speed_(p.number("cruise_speed")),
+        approach_distance_(p.number("approach_distance")),
+        climb_band_(p.number("climb_band")),
+        velocity_gain_(p.number("velocity_gain")),
+        drag_(p.number("drag")),
+        altitude_gain_(p.number("altitude_gain")),
+        max_climb_(p.number("max_climb")),
+        climb_gain_(p.number("climb_gain")),
+        max_tilt_(p.number("max_tilt")),
+        hover_(p.number("hover_throttle")),
+        low_(context.action.low),
+        high_(context.action.high) {
+    const vn::NumberList& points = p.number_list("waypoints");
+    if (points.size() % 2 != 0) {
+      throw vn::Error("pilot: waypoints are pairs [n, e, n, e, ...]; " + std::to_string(points.size()) +
+                      " numbers leave one without its pair");
+    }
+    for (std::size_t i = 0; i < points.size(); i += 2) waypoints_.emplace_back(points[i], points[i + 1]);
+    const std::vector<std::string>& names = context.observation.feature_names;
+    auto at = [&](const std::string& name) {
+      const auto it = std::find(names.begin(), names.end(), name);
+      if (it == names.end()) {
+        throw vn::Error("pilot: the env has no feature '" + name +
+                        "'; the pilot flies drone worlds that observe their velocity and command (env params "
+                        "observe_velocity: true, observe_command: true)");
+      }
+      return static_cast<Eigen::Index>(it - names.begin());
+    };
+    position_ = at("position_n");
+    destination_ = at("destination_n");
+    orientation_ = at("orientation_w");
+    velocity_ = at("velocity_n");
+    command_ = at("command_pitch");
+    const std::vector<std::string>& actions = context.action.names;
+    if (actions == std::vector<std::string>{"pitch", "roll", "yaw", "throttle"}) absolute_ = true;
+    else if (actions != std::vector<std::string>{"delta_pitch", "delta_roll", "delta_yaw", "delta_throttle"}) {
+      throw vn::Error("pilot: it flies the drone's four commands (pitch, roll, yaw, throttle, or their deltas); this "
+                      "env's actions are others");
+    }
+  }
+
+  void policy(const vn::Observation& obs, Eigen::VectorXf& action) override {
+    const Eigen::VectorXd f = obs.features.cast<double>();
+    const Eigen::Vector3d position = f.segment<3>(position_), velocity = f.segment<3>(velocity_);
+    const Eigen::Vector3d to_goal = f.segment<3>(destination_) - position;
+    const Eigen::Quaterniond q(f[orientation_], f[orientation_ + 1], f[orientation_ + 2], f[orientation_ + 3]);
+    const Eigen::Vector4d held = f.segment<4>(command_);
+
+    // Heading: the nose's bearing, and the yaw command turned by its error to the goal's.
+    const Eigen::Vector3d nose = q * Eigen::Vector3d::UnitX();
+    const double heading = std::atan2(nose.y(), nose.x());
+    // The first waypoint nearer the destination than the drone, else the destination: a
+    // rule on the observation alone, so the pilot stays a function of what it sees.
+    Eigen::Vector2d horizontal = to_goal.head<2>();
+    const Eigen::Vector2d goal = f.segment<2>(destination_);
+    for (const Eigen::Vector2d& w : waypoints_) {
+      if ((goal - w).norm() < horizontal.norm()) {
+        horizontal = w - position.head<2>();
+        break;
+      }
+    }
+    const double distance = horizontal.norm();
+    const double bearing = distance > 0 ? std::atan2(horizontal.y(), horizontal.x()) : heading;
+    const double yaw = held[2] + wrap(bearing - heading);
+
+    // Speed and tilt, in the heading's frame (forward, right).
+    double speed = cruise_speed_;
+    if (approach_distance_ > 0) speed *= std::min(1.0, distance / approach_distance_);
+    if (climb_band_ > 0) speed *= std::clamp(1 - (cruise_altitude_ + position.z()) / climb_band_, 0.0, 1.0);
+    const Eigen::Vector2d wanted = distance > 0 ? Eigen::Vector2d(horizontal / distance * speed) : Eigen::Vector2d::Zero();
+    const Eigen::Vector2d a = velocity_gain_ * (wanted - velocity.head<2>()) + drag_ * wanted;
+    const double forward = a.x() * std::cos(heading) + a.y() * std::sin(heading);
+    const double right = -a.x() * std::sin(heading) + a.y() * std::cos(heading);
+    // Height first: NED's d points down. The thrust's vertical share, hover·(1 + a_up/g),
+    // bounds the tilt: cos(tilt) must leave it within full throttle.
+    const double climb_wanted = std::clamp(altitude_gain_ * (cruise_altitude_ + position.z()), -max_climb_, max_climb_);
+    const double climb = climb_gain_ * (climb_wanted + velocity.z());
+    const double lift = std::clamp(hover_ * (1 + climb / kGravity), 0.0, 1.0);
+    const double tilt = std::min(max_tilt_, std::acos(lift));
+    const double pitch = std::clamp(std::atan2(forward, kGravity), -tilt, tilt);
+    const double roll = std::clamp(std::atan2(right, kGravity), -tilt, tilt);
+    const double throttle = std::clamp(lift / (std::cos(pitch) * std::cos(roll)), 0.0, 1.0);
+
+    Eigen::Vector4d command(pitch, roll, yaw, throttle);
+    if (!absolute_) command -= held;  // Eq. (7): the change that makes the held command this one
+    action = command.cast<float>().cwiseMax(low_).cwiseMin(high_);
+  }
+
+  void learn(vn::ReplayBuffer&, vn::Rng&, std::span<double>) override {}
+  void save(std::ostream&) const override {}
+  void load(std::istream&) override {}
+
+ private:
+  double cruise_altitude_, cruise_speed_, approach_distance_, climb_band_, velocity_gain_, drag_, altitude_gain_, max_climb_,
+      climb_gain_, max_tilt_, hover_;
+  std::vector<Eigen::Vector2d> waypoints_;
+  Eigen::VectorXf low_, high_;
+  Eigen::Index position_ = 0, destination_ = 0, orientation_ = 0, velocity_ = 0, command_ = 0;
+  bool absolute_ = false;
+};
+
+}  // namespace
+
+VN_PLUGIN(Pilot, "pilot", "1.0.0",
+          "scripted drone controller on the features: face the destination, hold an altitude, fly at a set speed")

@@ -1,0 +1,85 @@
+// The scripted pilot: what it reaches in the shipped worlds through the host's trainer
+// (the figures of docs/results.md, on fewer episodes), the features it needs, and its use
+// as the exploration guide of the learnable recipe.
+#include <gtest/gtest.h>
+
+#include "plugin_test_support.hpp"
+#include "trainer.hpp"
+
+namespace {
+
+using vn::host::Config;
+using vn::host::EpisodeResult;
+
+double success_rate(const std::vector<EpisodeResult>& episodes) {
+  double reached = 0;
+  for (const EpisodeResult& e : episodes) reached += e.success;
+  return reached / static_cast<double>(episodes.size());
+}
+
+std::vector<EpisodeResult> evaluate(Config config, int episodes) {
+  auto ex = vn::host::build_experiment(config, vn::test::null_logger());
+  vn::host::Trainer trainer(ex);
+  return trainer.evaluate(episodes, {});
+}
+
+TEST(Pilot, ReachesTheNeighbourhoodsDestinationOverTheRoofs) {
+  Config config = Config::load(VN_SOURCE_DIR "/configs/pilot/neighborhood.yaml");
+  config.set("env.params.start_jitter=5");
+  const auto episodes = evaluate(config, 20);
+  EXPECT_GE(success_rate(episodes), 0.95);  // 100 of 100 in docs/results.md
+  for (const EpisodeResult& e : episodes) EXPECT_LE(e.steps, 10);
+}
+
+TEST(Pilot, CannotPassTheRoofsUnderThePrintedTenMetreCeiling) {
+  Config config = Config::load(VN_SOURCE_DIR "/configs/pilot/neighborhood.yaml");
+  config.set("env.params.max_altitude=10");
+  for (const char* cruise : {"9.0", "9.8"}) {
+    config.set(std::string("agent.params.cruise_altitude=") + cruise);
+    EXPECT_EQ(success_rate(evaluate(config, 5)), 0.0) << "cruising at " << cruise << " m";
+  }
+  // At its 10.5 m, above the ceiling: every flight ends out of bounds, none in a collision.
+  config.set("agent.params.cruise_altitude=10.5");
+  for (const EpisodeResult& e : evaluate(config, 3)) {
+    EXPECT_TRUE(e.out_of_bounds);
+    EXPECT_FALSE(e.collided);
+  }
+}
+
+TEST(Pilot, FliesTheCitysStreetThroughItsWaypoint) {
+  const auto episodes = evaluate(Config::load(VN_SOURCE_DIR "/configs/pilot/city.yaml"), 5);
+  EXPECT_EQ(success_rate(episodes), 1.0);
+  Config straight = Config::load(VN_SOURCE_DIR "/configs/pilot/city.yaml");
+  straight.set("agent.params.waypoints=[]");  // into the high-rises
+  EXPECT_EQ(success_rate(evaluate(straight, 5)), 0.0);
+}
+
+TEST(Pilot, SaysWhichFeatureItLacks) {
+  Config config = Config::load(VN_SOURCE_DIR "/configs/pilot/neighborhood.yaml");
+  config.set("env.params.observe_velocity=false");
+  const std::string message =
+      vn::test::error_of([&] { vn::host::build_experiment(config, vn::test::null_logger()); });
+  EXPECT_NE(message.find("no feature 'velocity_n'"), std::string::npos) << message;
+  EXPECT_NE(message.find("observe_velocity: true"), std::string::npos) << message;
+}
+
+// ε = 1 and no noise: every training step is the guide's, so a random agent's training
+// flights reach the destination as the pilot's do; without the guide they never do.
+TEST(Pilot, AsTheExplorationGuideItFliesTheEpsilonSteps) {
+  Config config = Config::load(VN_SOURCE_DIR "/configs/pilot/neighborhood.yaml");
+  config.set("agent={plugin: random}");
+  config.set("run.episodes=6");
+  config.set("exploration={epsilon: {start: 1, end: 1}, noise_sigma: 0}");
+  const auto train = [](Config c) {
+    auto ex = vn::host::build_experiment(c, vn::test::null_logger());
+    vn::host::Trainer trainer(ex);
+    std::vector<EpisodeResult> episodes;
+    trainer.train([&](const EpisodeResult& e) { episodes.push_back(e); });
+    return episodes;
+  };
+  EXPECT_EQ(success_rate(train(config)), 0.0);
+  config.set("exploration.guide={plugin: pilot}");
+  EXPECT_EQ(success_rate(train(config)), 1.0);
+}
+
+}  // namespace
