@@ -10,7 +10,8 @@ namespace vn::agents {
 namespace {
 
 // 2: actor_saturation_ kept, so a resumed run reports what an uninterrupted one does.
-constexpr std::uint32_t kCheckpointVersion = 2;
+// 3: the feature statistics of normalize_features.
+constexpr std::uint32_t kCheckpointVersion = 3;
 // |tanh| from which an actor output counts as saturated: tanh′ = 1 − tanh² < 0.02.
 constexpr float kSaturated = 0.99f;
 // Actor updates in a row with every action saturated before the agent says so.
@@ -72,6 +73,11 @@ Schema actor_critic_schema() {
               "actions out of tanh's flat ends, where the actor stops learning; 0: none, as in the paper and "
               "sfujim/TD3",
               {.min = 0})
+      // Not in the paper nor in sfujim/TD3, whose features enter raw (false). See
+      // feature_normalizer.hpp for why the drone's features need it.
+      .boolean("normalize_features", false,
+               "scale each state feature by its running mean and std (from the sampled batches; frozen when "
+               "learning stops, as in evaluation), clipped to ±10; false: the features enter the networks raw")
       .integer_table("conv", {{32, 8, 4}, {64, 4, 2}, {64, 3, 1}, {64, 3, 1}},
                      "conv layers of the RGB and the depth stream, each [out_channels, kernel, stride] or "
                      "[out_channels, kernel, stride, padding], each followed by ReLU (unused without images)",
@@ -119,6 +125,7 @@ ActorCritic::ActorCritic(const Params& p, const Context& context, int critics, s
   nn::set_threads(static_cast<int>(p.integer("threads")));
   const nn::Architecture arch = architecture(p);
   const int actions = context.action.size();
+  if (p.boolean("normalize_features")) normalizer_.emplace(obs.features());
   Rng rng(context.seed);
   // Actor: s → μ(s) in [−1, 1]; critics: (s, a) → Q, the action entering with the features.
   actor_ = std::make_unique<Learner>(network_inputs(obs, 0), arch, actions, nn::OutputActivation::tanh,
@@ -130,14 +137,15 @@ ActorCritic::ActorCritic(const Params& p, const Context& context, int critics, s
 }
 
 State ActorCritic::state_of(const Eigen::MatrixXf& rgb, const Eigen::MatrixXf& depth, const Eigen::MatrixXf& features,
-                            nn::Buffer& depth_scaled) const {
+                            nn::Buffer& depth_scaled, nn::Buffer& features_scaled) const {
   State s;
   nn::rebind(s.rgb, view_or_none(rgb));
   if (depth.size()) {
     depth_scaled.resize(depth.rows(), depth.cols()) = depth * depth_scale_;
     nn::rebind(s.depth, depth_scaled.view());
   }
-  nn::rebind(s.features, view_or_none(features));
+  if (normalizer_ && features.size()) nn::rebind(s.features, normalizer_->apply(nn::view(features), features_scaled));
+  else nn::rebind(s.features, view_or_none(features));
   return s;
 }
 
@@ -145,8 +153,10 @@ bool ActorCritic::sample(ReplayBuffer& buffer, Rng& rng) {
   if (buffer.size() < static_cast<std::size_t>(batch_size_)) return false;      // line 2
   buffer.sample(batch_size_, rng, batch_);                                      // line 3
   weighted_ = buffer.prioritized();                                             // lines 4-6: batch_.weights
-  rebind(state_, state_of(batch_.rgb, batch_.depth, batch_.features, depth_));  // line 7
-  rebind(next_state_, state_of(batch_.next_rgb, batch_.next_depth, batch_.next_features, next_depth_));
+  if (normalizer_ && batch_.features.size()) normalizer_->update(nn::view(batch_.features));
+  rebind(state_, state_of(batch_.rgb, batch_.depth, batch_.features, depth_, features_));  // line 7
+  rebind(next_state_,
+         state_of(batch_.next_rgb, batch_.next_depth, batch_.next_features, next_depth_, next_features_));
   actions_.resize(batch_.actions.rows(), batch_.actions.cols()) =
       ((batch_.actions.colwise() - low_).array().colwise() * to_unit_.array() - 1.0f).matrix();
   return true;
@@ -233,7 +243,10 @@ void ActorCritic::policy(const Observation& obs, Eigen::VectorXf& action) {
     obs_depth_.resize(depth.size(), 1) = depth * depth_scale_;
     nn::rebind(s.depth, obs_depth_.view());
   }
-  if (obs.features.size()) nn::rebind(s.features, nn::View(obs.features.data(), obs.features.size(), 1));
+  if (obs.features.size()) {
+    const nn::View features(obs.features.data(), obs.features.size(), 1);
+    nn::rebind(s.features, normalizer_ ? normalizer_->apply(features, obs_features_) : features);
+  }
   const nn::View u = actor_->net.forward(s);
   action = (low_.array() + (u.col(0).array() + 1.0f) * 0.5f * (high_ - low_).array())
                .cwiseMax(low_.array())
@@ -252,6 +265,8 @@ void ActorCritic::save(std::ostream& out) const {
   };
   learner(*actor_);
   for (const auto& c : critics_) learner(*c);
+  w.put(static_cast<std::uint64_t>(normalizer_.has_value()));
+  if (normalizer_) normalizer_->save(w);
   w.write(out, name_, kCheckpointVersion);
 }
 
@@ -267,6 +282,11 @@ void ActorCritic::load(std::istream& in) {
   };
   learner(*actor_);
   for (auto& c : critics_) learner(*c);
+  if ((r.u64() != 0) != normalizer_.has_value()) {
+    throw Error(name_ + ": the checkpoint was written with normalize_features " +
+                (normalizer_ ? "false" : "true") + "; resume it with the setting it was trained with");
+  }
+  if (normalizer_) normalizer_->load(r);
   r.finish();
 }
 

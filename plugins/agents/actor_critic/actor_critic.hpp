@@ -5,11 +5,14 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 #include <vn/nn/adam.hpp>
 #include <vn/nn/multi_stream.hpp>
 #include <vn/plugin.hpp>
+
+#include "feature_normalizer.hpp"
 
 namespace vn::agents {
 
@@ -86,7 +89,7 @@ class ActorCritic : public Agent {
 
  private:
   State state_of(const Eigen::MatrixXf& rgb, const Eigen::MatrixXf& depth, const Eigen::MatrixXf& features,
-                 nn::Buffer& depth_scaled) const;
+                 nn::Buffer& depth_scaled, nn::Buffer& features_scaled) const;
 
   std::string name_;
   Logger& log_;
@@ -98,13 +101,14 @@ class ActorCritic : public Agent {
   float depth_scale_;        // 1 / depth_max: the depth stream sees [0, 1]
   std::unique_ptr<Learner> actor_;
   std::vector<std::unique_ptr<Learner>> critics_;
+  std::optional<FeatureNormalizer> normalizer_;  // with normalize_features
 
   Batch batch_;
   bool weighted_ = false;  // the batch came from a prioritised buffer
   State state_, next_state_;
-  nn::Buffer depth_, next_depth_, actions_, target_, dq_, td_errors_;
+  nn::Buffer depth_, next_depth_, features_, next_features_, actions_, target_, dq_, td_errors_;
   nn::Buffer policy_state_action_, dactions_;
-  nn::Buffer obs_rgb_, obs_depth_;
+  nn::Buffer obs_rgb_, obs_depth_, obs_features_;
 };
 
 }  // namespace vn::agents
