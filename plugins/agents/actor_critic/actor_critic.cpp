@@ -78,6 +78,12 @@ Schema actor_critic_schema() {
       .boolean("normalize_features", false,
                "scale each state feature by its running mean and std (from the sampled batches; frozen when "
                "learning stops, as in evaluation), clipped to ±10; false: the features enter the networks raw")
+      // Not in the paper nor in sfujim/TD3 (0). See random_shift.hpp.
+      .integer("image_shift", 0,
+               "DrQ's augmentation: each sampled image shifted by up to this many pixels in x and y (edges "
+               "repeated); 0: none, as in the paper",
+               {.min = 0, .max = 32})
+      .boolean("actor_images", true, "the actor sees the images (Figure 5); false: the features alone, the critics both")
       .integer_table("conv", {{32, 8, 4}, {64, 4, 2}, {64, 3, 1}, {64, 3, 1}},
                      "conv layers of the RGB and the depth stream, each [out_channels, kernel, stride] or "
                      "[out_channels, kernel, stride, padding], each followed by ReLU (unused without images)",
@@ -116,7 +122,8 @@ ActorCritic::ActorCritic(const Params& p, const Context& context, int critics, s
       low_(context.action.low),
       high_(context.action.high),
       to_unit_(2.0f / (high_ - low_).array()),
-      depth_scale_(context.observation.depth_max > 0 ? 1.0f / context.observation.depth_max : 0.0f) {
+      depth_scale_(context.observation.depth_max > 0 ? 1.0f / context.observation.depth_max : 0.0f),
+      shift_(static_cast<int>(p.integer("image_shift")), context.observation.rgb, context.observation.depth) {
   const ObservationSpec& obs = context.observation;
   if (context.action.size() < 1) throw Error("the env declares no actions; " + name_ + " needs at least one");
   if (obs.depth.present() && obs.depth_max <= 0) {
@@ -128,8 +135,9 @@ ActorCritic::ActorCritic(const Params& p, const Context& context, int critics, s
   if (p.boolean("normalize_features")) normalizer_.emplace(obs.features());
   Rng rng(context.seed);
   // Actor: s → μ(s) in [−1, 1]; critics: (s, a) → Q, the action entering with the features.
-  actor_ = std::make_unique<Learner>(network_inputs(obs, 0), arch, actions, nn::OutputActivation::tanh,
-                                     p.number("actor_lr"), rng);
+  nn::NetworkInputs actor_inputs = network_inputs(obs, 0);
+  if (!p.boolean("actor_images")) actor_inputs.rgb = actor_inputs.depth = {0, 0, 0};
+  actor_ = std::make_unique<Learner>(actor_inputs, arch, actions, nn::OutputActivation::tanh, p.number("actor_lr"), rng);
   for (int i = 0; i < critics; ++i) {
     critics_.push_back(std::make_unique<Learner>(network_inputs(obs, actions), arch, 1, nn::OutputActivation::none,
                                                  p.number("critic_lr"), rng));
@@ -153,6 +161,10 @@ bool ActorCritic::sample(ReplayBuffer& buffer, Rng& rng) {
   if (buffer.size() < static_cast<std::size_t>(batch_size_)) return false;      // line 2
   buffer.sample(batch_size_, rng, batch_);                                      // line 3
   weighted_ = buffer.prioritized();                                             // lines 4-6: batch_.weights
+  if (shift_.active()) {
+    shift_.apply(batch_.rgb, batch_.depth, rng);
+    shift_.apply(batch_.next_rgb, batch_.next_depth, rng);
+  }
   if (normalizer_ && batch_.features.size()) normalizer_->update(nn::view(batch_.features));
   rebind(state_, state_of(batch_.rgb, batch_.depth, batch_.features, depth_, features_));  // line 7
   rebind(next_state_,

@@ -13,6 +13,7 @@
 #include <vn/plugin.hpp>
 
 #include "feature_normalizer.hpp"
+#include "random_shift.hpp"
 
 namespace vn::agents {
 
@@ -102,6 +103,7 @@ class ActorCritic : public Agent {
   std::unique_ptr<Learner> actor_;
   std::vector<std::unique_ptr<Learner>> critics_;
   std::optional<FeatureNormalizer> normalizer_;  // with normalize_features
+  RandomShift shift_;                            // image_shift
 
   Batch batch_;
   bool weighted_ = false;  // the batch came from a prioritised buffer

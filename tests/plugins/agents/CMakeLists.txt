@@ -18,6 +18,6 @@ vn_add_test(agent_learning_tests pendulum_learning_test.cpp)
 # The scripted pilot through the host's trainer, and as the exploration guide.
 vn_add_test(pilot_tests pilot_test.cpp)
 
-# The running feature statistics of normalize_features.
-vn_add_test(feature_normalizer_tests feature_normalizer_test.cpp)
+# The running feature statistics of normalize_features, and the image_shift augmentation.
+vn_add_test(feature_normalizer_tests feature_normalizer_test.cpp random_shift_test.cpp)
 target_link_libraries(feature_normalizer_tests PRIVATE vn_actor_critic)

@@ -395,6 +395,19 @@ TEST(Td3, DepthIsScaledByTheEnvsDepthMax) {
   EXPECT_LT((act(*a, obs) - act(*b, far_obs)).cwiseAbs().maxCoeff(), 1e-4);
 }
 
+// actor_images=false: the policy reads the features alone, whatever the camera shows; the
+// default actor sees the images (Figure 5).
+TEST(Td3, AnActorWithoutImagesIgnoresTheCamera) {
+  const vn::ObservationSpec spec = with_images();
+  auto blind = make("td3", spec, kUnit, [](vn::Params& p) { p.set("actor_images", false); });
+  auto seeing = make("td3", spec);
+  vn::Observation obs = probe(spec, 31), other = obs;
+  for (auto& v : other.rgb.data) v = static_cast<std::uint8_t>(255 - v);
+  for (auto& v : other.depth.data) v = spec.depth_max - v;
+  EXPECT_EQ(act(*blind, obs), act(*blind, other));
+  EXPECT_GT((act(*seeing, obs) - act(*seeing, other)).cwiseAbs().maxCoeff(), 1e-4);
+}
+
 // A checkpoint holds networks, targets, Adam moments and counters: after a reload the
 // policy is bit-identical, and further learning goes exactly the same way.
 TEST_P(BothAgents, CheckpointRestoresActionsAndFurtherLearningExactly) {

@@ -58,7 +58,8 @@ vn::ObservationSpec spec(bool images) {
   return s;
 }
 
-long allocations_in_training_steps(const std::string& agent_name, bool images, int threads) {
+// `recipe`: with configs/learnable/'s options, feature statistics and shifted images.
+long allocations_in_training_steps(const std::string& agent_name, bool images, int threads, bool recipe = false) {
   const vn::ObservationSpec obs_spec = spec(images);
   const vn::ActionSpec action_spec = two_actions();
   auto agent = vn::test::make_plugin<vn::Agent>(
@@ -70,6 +71,10 @@ long allocations_in_training_steps(const std::string& agent_name, bool images, i
         p.set("image_fc", vn::IntList{16});
         p.set("feature_fc", vn::IntList{8});
         p.set("conv", vn::IntTable{{4, 3, 2}, {8, 3, 1, 1}});
+        if (recipe) {
+          p.set("normalize_features", true);
+          p.set("image_shift", std::int64_t{2});
+        }
       },
       obs_spec, action_spec);
   auto buffer = vn::test::make_plugin<vn::ReplayBuffer>(
@@ -110,6 +115,9 @@ TEST_F(NoAllocation, Td3MlpOneThread) { EXPECT_EQ(allocations_in_training_steps(
 TEST_F(NoAllocation, Td3ConvTwoThreads) { EXPECT_EQ(allocations_in_training_steps("td3", true, 2), 0); }
 TEST_F(NoAllocation, DdpgConvOneThread) { EXPECT_EQ(allocations_in_training_steps("ddpg", true, 1), 0); }
 TEST_F(NoAllocation, DdpgMlpTwoThreads) { EXPECT_EQ(allocations_in_training_steps("ddpg", false, 2), 0); }
+TEST_F(NoAllocation, Td3ConvWithTheLearnableRecipesOptions) {
+  EXPECT_EQ(allocations_in_training_steps("td3", true, 1, true), 0);
+}
 
 // The counter counts: one allocation is seen.
 TEST_F(NoAllocation, TheCounterSeesAnAllocation) {
