@@ -12,6 +12,10 @@ build: deps
 
 run: build
 	build/bin/vnhost run configs/quickstart.yaml --overwrite
+	@echo "next: the same recipe over 3 seeds in both worlds (a few minutes):"
+	@echo "  build/bin/vnhost sweep configs/sweeps/learnable_features.yaml"
+	@echo "and on the camera's RGB and depth through the paper's network (docs/results.md):"
+	@echo "  build/bin/vnhost sweep configs/sweeps/learnable_neighborhood.yaml"
 
 test: build
 	ctest --preset release

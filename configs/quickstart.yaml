@@ -1,13 +1,16 @@
-# The quickstart (make run): TD3 with prioritised replay learning to fly 100 m through the
-# neighbourhood on RGB and depth — the paper's best experiment (configs/paper/), cut to
-# about a minute on two cores. 200 episodes is far from the paper's 5000: expect the drone
-# to crash often; the point is the whole path, from camera to learning curve, and where its
-# outputs go. configs/pendulum_td3.yaml shows an agent that learns in a few minutes.
-base: paper/neighborhood/td3_per_drgb.yaml
+# The quickstart (make run): TD3 with prioritised replay learns to fly 100 m through the
+# neighbourhood to its destination, on the learnable recipe (configs/learnable/common.yaml)
+# — on the features alone (no camera), which learn in about a minute on two cores; the camera's RGB and
+# depth through the paper's network take about 25 minutes a run
+# (configs/sweeps/learnable_neighborhood.yaml, docs/results.md).
+base: learnable/neighborhood_td3_per_drgb.yaml
 run:
   name: quickstart
-  episodes: 200
-  learn_start: 128
-  eval_episodes: 5
-exploration:
-  epsilon: {decay_episodes: 150}
+  episodes: 1000
+  eval_episodes: 20
+env:
+  params: {images: false}
+agent:
+  # sfujim/TD3's batch (the paper's 64 is for its image network): with 64 on features, 2 of
+  # 3 seeds reach the destination in every eval episode after 1000 episodes; with 256, 3 of 3.
+  params: {batch_size: 256}

@@ -52,4 +52,30 @@ INSTANTIATE_TEST_SUITE_P(Grid, PaperConfig, ::testing::ValuesIn(paper_configs())
   return n;
 });
 
+// The learnable recipe in both worlds, on the camera as shipped: the guide flies the first
+// episode (ε = 1), the paper's constants stay, and the recipe's readings are what it says.
+class LearnableConfig : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(LearnableConfig, TrainsTwoEpisodesWithItsGuideAndReadings) {
+  const fs::path out = vn::test::test_dir() / "run";
+  const auto outcome = run_vnhost("run " VN_SOURCE_DIR "/configs/learnable/" + GetParam() +
+                                  "_td3_per_drgb.yaml --set run.episodes=2 --set run.eval_episodes=1 "
+                                  "--set run.learn_start=4 --set agent.params.batch_size=4 --out " + out.string());
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.err;
+  const YAML::Node c = YAML::LoadFile((out / "config.yaml").string());
+  EXPECT_EQ(c["env"]["plugin"].as<std::string>(), GetParam());
+  EXPECT_TRUE(c["env"]["params"]["depth"].as<bool>());
+  EXPECT_EQ(c["env"]["params"]["action_mode"].as<std::string>(), "absolute");
+  EXPECT_EQ(c["exploration"]["guide"]["plugin"].as<std::string>(), "pilot");
+  EXPECT_EQ(c["rewards"][4]["plugin"].as<std::string>(), "progress");
+  EXPECT_DOUBLE_EQ(c["rewards"][3]["weight"].as<double>(), 0);
+  EXPECT_DOUBLE_EQ(c["env"]["params"]["max_altitude"].as<double>(), 12);
+  EXPECT_EQ(c["run"]["max_steps"].as<int>(), 10);
+  // The first episode is the guide's (ε = 1 at episode 1): in the neighbourhood it arrives.
+  const auto first = vn::test::split(lines_of(read_file(out / "episodes.csv"))[1], ',');
+  if (GetParam() == "neighborhood") EXPECT_EQ(first[4], "1");
+}
+
+INSTANTIATE_TEST_SUITE_P(Worlds, LearnableConfig, ::testing::Values("neighborhood", "city"));
+
 }  // namespace

@@ -97,7 +97,7 @@ TEST(PendulumRun, TheResolvedConfigRepeatsTheRunExactly) {
 
 namespace {
 
-// The quickstart as `make run` runs it, shortened: a drone run with every paper term.
+// The quickstart as `make run` runs it, shortened: a drone run with every reward term.
 TEST(Quickstart, FliesTheDroneAndWritesEveryOutput) {
   const fs::path dir = vn::test::test_dir() / "run";
   const auto outcome = run_vnhost("run " VN_SOURCE_DIR "/configs/quickstart.yaml --set run.episodes=12 "
@@ -108,7 +108,7 @@ TEST(Quickstart, FliesTheDroneAndWritesEveryOutput) {
   ASSERT_EQ(rows.size(), 13u);
   EXPECT_EQ(rows[0],
             "episode,steps,return,discounted_return,success,collided,epsilon,wall_time_s,r_collision,r_distance,"
-            "r_orientation,r_time_step");
+            "r_orientation,r_time_step,r_progress");
   for (std::size_t i = 1; i < rows.size(); ++i) {
     const auto f = split(rows[i], ',');
     const int steps = std::stoi(f[1]);
@@ -116,16 +116,37 @@ TEST(Quickstart, FliesTheDroneAndWritesEveryOutput) {
     EXPECT_LE(steps, 10);  // the paper's step limit
     EXPECT_TRUE(f[4] == "0" || f[4] == "1");
     EXPECT_TRUE(f[5] == "0" || f[5] == "1");
-    // Weights 1: the return is the sum of the four terms (Eq. 12).
-    const double sum = std::stod(f[8]) + std::stod(f[9]) + std::stod(f[10]) + std::stod(f[11]);
+    // Eq. (12) with the learnable recipe's weights: 1 each, time_step 0.
+    const double sum = std::stod(f[8]) + std::stod(f[9]) + std::stod(f[10]) + std::stod(f[12]);
     EXPECT_NEAR(std::stod(f[2]), sum, 1e-4 * std::max(1.0, std::abs(sum)));
+    EXPECT_LT(std::stod(f[11]), 0) << "time_step is still computed and logged at weight 0";
   }
   const auto learn = lines_of(read_file(dir / "learn.csv"));
   ASSERT_EQ(learn.size(), 13u);
   EXPECT_EQ(learn[0].rfind("episode,", 0), 0u);
   const YAML::Node summary = YAML::LoadFile((dir / "summary.json").string());
   EXPECT_GT(summary["learn_calls"].as<int>(), 0);
-  EXPECT_EQ(summary["eval_episodes"].as<int>(), 5);
+  EXPECT_EQ(summary["eval_episodes"].as<int>(), 20);
+  const double rates = summary["eval_success_rate"].as<double>() + summary["eval_collision_rate"].as<double>() +
+                       summary["eval_out_of_bounds_rate"].as<double>();
+  EXPECT_LE(rates, 1.0 + 1e-12);  // each episode ends one way at most (or times out)
+}
+
+// Learning in the drone world, CI-sized: the whole quickstart (1000 episodes on the
+// features, under a minute) must leave a policy that reaches the destination from jittered
+// starts, where the random agent never does.
+TEST(Quickstart, TheDroneLearnsToReachTheDestination) {
+  const fs::path dir = vn::test::test_dir() / "learned";
+  const auto learned = run_vnhost("run " VN_SOURCE_DIR "/configs/quickstart.yaml --out " + dir.string());
+  ASSERT_EQ(learned.exit_code, 0) << learned.err;
+  const YAML::Node summary = YAML::LoadFile((dir / "summary.json").string());
+  EXPECT_GE(summary["eval_success_rate"].as<double>(), 0.6);  // 100% at seed 1 (docs/results.md)
+
+  const fs::path random = vn::test::test_dir() / "random";
+  const auto baseline = run_vnhost("run " VN_SOURCE_DIR "/configs/quickstart.yaml --set agent='{plugin: random}' "
+                                   "--set exploration.guide=null --set run.episodes=1 --out " + random.string());
+  ASSERT_EQ(baseline.exit_code, 0) << baseline.err;
+  EXPECT_EQ(YAML::LoadFile((random / "summary.json").string())["eval_success_rate"].as<double>(), 0.0);
 }
 
 }  // namespace
