@@ -26,6 +26,7 @@ struct Problem {
   vn::ObservationSpec observation;
   vn::ActionSpec action;
   int batch;
+  const char* encoder = "separate";  // agent.params.encoder
 };
 
 vn::ActionSpec actions(int n) {
@@ -139,6 +140,7 @@ void learn(benchmark::State& state, const Problem& p) {
   vn::Params agent_params = agent_plugin.schema.defaults();
   agent_params.set("batch_size", std::int64_t{p.batch});
   agent_params.set("threads", std::int64_t{threads});
+  agent_params.set("encoder", std::string(p.encoder));
   auto agent = vn::create<vn::Agent>(agent_plugin, agent_params, vn::Context{log, 1, p.observation, p.action});
   vn::Params buffer_params = buffer_plugin.schema.defaults();
   const int stored = p.observation.rgb.present() ? 300 : 10000;
@@ -168,6 +170,7 @@ void learn(benchmark::State& state, const Problem& p) {
     agent->learn(*buffer, rng, stats);
     benchmark::DoNotOptimize(stats.data());
   }
+  if (std::string(p.encoder) != "separate") return;  // update_flops counts Figure 5's passes
   const double flops = update_flops(p, agent_params);
   state.counters["GFLOP/s"] =
       benchmark::Counter(flops * 1e-9 * double(state.iterations()), benchmark::Counter::kIsRate);
@@ -177,6 +180,12 @@ void learn(benchmark::State& state, const Problem& p) {
 void BM_Td3UpdateSfujimMlp(benchmark::State& state) { learn(state, sfujim_mlp("td3")); }
 void BM_DdpgUpdateSfujimMlp(benchmark::State& state) { learn(state, sfujim_mlp("ddpg")); }
 void BM_Td3UpdatePaperNetwork(benchmark::State& state) { learn(state, paper_network("td3")); }
+// The same conv streams as one image encoder, trained by the critics (encoder: shared).
+void BM_Td3UpdatePaperNetworkSharedEncoder(benchmark::State& state) {
+  Problem p = paper_network("td3");
+  p.encoder = "shared";
+  learn(state, p);
+}
 
 // A plain Eigen product C = A·B (M×K times K×N), split over threads as the toolkit splits
 // its products (vn::nn::gemm; the MLP's 256³ is below the size worth splitting and stays on
@@ -198,6 +207,12 @@ void BM_EigenGemm(benchmark::State& state) {
 BENCHMARK(BM_Td3UpdateSfujimMlp)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_DdpgUpdateSfujimMlp)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Td3UpdatePaperNetwork)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Td3UpdatePaperNetworkSharedEncoder)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK(BM_EigenGemm)
     ->ArgNames({"M", "K", "N", "threads"})
     ->Args({32, 192, 14400, 1})

@@ -31,6 +31,7 @@ vn_conform_test(env city AS city_fixed_traffic --set vary_traffic=false --determ
 foreach(agent td3 ddpg)
   vn_conform_test(agent ${agent})
   vn_conform_test(agent ${agent} AS ${agent}_images --env neighborhood)
+  vn_conform_test(agent ${agent} AS ${agent}_shared_encoder --env neighborhood --set encoder=shared)
 endforeach()
 # Not a learning agent: its policy draws afresh each call and learn() does nothing.
 vn_conform_test(agent random --gtest_filter=-Agent.Deterministic*:Agent.Learn*:Agent.MovesToward*:Agent.Sends*)

@@ -10,7 +10,7 @@ namespace vn::agents {
 namespace {
 
 // 2: actor_saturation_ kept, so a resumed run reports what an uninterrupted one does.
-// 3: the feature statistics of normalize_features.
+// 3: the feature statistics of normalize_features, the shared encoder.
 constexpr std::uint32_t kCheckpointVersion = 3;
 // |tanh| from which an actor output counts as saturated: tanh′ = 1 − tanh² < 0.02.
 constexpr float kSaturated = 0.99f;
@@ -83,6 +83,15 @@ Schema actor_critic_schema() {
                "DrQ's augmentation: each sampled image shifted by up to this many pixels in x and y (edges "
                "repeated); 0: none, as in the paper",
                {.min = 0, .max = 32})
+      // Figure 5 gives every network its own conv streams (separate). shared is DrQ-v2's and
+      // SAC-AE's design: one conv stack per image stream, learnt through the critics' loss;
+      // the actor reads its output with the gradient stopped; its target follows by Polyak.
+      .string("encoder", "separate",
+              "separate: the actor, each critic and each target have their own conv streams (Figure 5); shared: "
+              "one image encoder trained by the critics, read by the actor without its gradient",
+              {"separate", "shared"})
+      .integer("encoder_features", 50, "with encoder: shared, the size of the image encoding (tanh outputs)",
+               {.min = 1, .max = 4096})
       .boolean("actor_images", true, "the actor sees the images (Figure 5); false: the features alone, the critics both")
       .integer_table("conv", {{32, 8, 4}, {64, 4, 2}, {64, 3, 1}, {64, 3, 1}},
                      "conv layers of the RGB and the depth stream, each [out_channels, kernel, stride] or "
@@ -134,12 +143,33 @@ ActorCritic::ActorCritic(const Params& p, const Context& context, int critics, s
   const int actions = context.action.size();
   if (p.boolean("normalize_features")) normalizer_.emplace(obs.features());
   Rng rng(context.seed);
+  const bool images = obs.rgb.present() || obs.depth.present();
+  if (images && p.string("encoder") == "shared") {
+    encoding_ = static_cast<int>(p.integer("encoder_features"));
+    nn::Architecture conv_only = arch;
+    conv_only.hidden.clear();
+    conv_only.feature_fc.clear();
+    conv_only.tanh_penalty = 0;
+    nn::NetworkInputs in = network_inputs(obs, 0);
+    in.features = 0;
+    encoder_ = std::make_unique<Learner>(in, conv_only, encoding_, nn::OutputActivation::tanh, p.number("critic_lr"),
+                                         rng);
+  }
+  // With a shared encoder every network reads [encoding; features] and no image.
+  const auto inputs = [&](int extra) {
+    nn::NetworkInputs in = network_inputs(obs, extra);
+    if (encoder_) {
+      in.rgb = in.depth = {0, 0, 0};
+      in.features += encoding_;
+    }
+    return in;
+  };
   // Actor: s → μ(s) in [−1, 1]; critics: (s, a) → Q, the action entering with the features.
-  nn::NetworkInputs actor_inputs = network_inputs(obs, 0);
+  nn::NetworkInputs actor_inputs = inputs(0);
   if (!p.boolean("actor_images")) actor_inputs.rgb = actor_inputs.depth = {0, 0, 0};
   actor_ = std::make_unique<Learner>(actor_inputs, arch, actions, nn::OutputActivation::tanh, p.number("actor_lr"), rng);
   for (int i = 0; i < critics; ++i) {
-    critics_.push_back(std::make_unique<Learner>(network_inputs(obs, actions), arch, 1, nn::OutputActivation::none,
+    critics_.push_back(std::make_unique<Learner>(inputs(actions), arch, 1, nn::OutputActivation::none,
                                                  p.number("critic_lr"), rng));
   }
 }
@@ -169,9 +199,25 @@ bool ActorCritic::sample(ReplayBuffer& buffer, Rng& rng) {
   rebind(state_, state_of(batch_.rgb, batch_.depth, batch_.features, depth_, features_));  // line 7
   rebind(next_state_,
          state_of(batch_.next_rgb, batch_.next_depth, batch_.next_features, next_depth_, next_features_));
+  if (encoder_) {
+    encode(encoder_->net, state_, encoded_);  // with its gradient, for update_encoder()
+    encode(encoder_->target, next_state_, next_encoded_);
+    dz_.resize(encoding_, batch_size_).setZero();
+  }
   actions_.resize(batch_.actions.rows(), batch_.actions.cols()) =
       ((batch_.actions.colwise() - low_).array().colwise() * to_unit_.array() - 1.0f).matrix();
   return true;
+}
+
+void ActorCritic::encode(nn::MultiStreamNet& encoder, State& s, nn::Buffer& into) {
+  const nn::View z = encoder.forward(s);
+  const Eigen::Index features = s.features.rows();
+  nn::MutableView out = into.resize(encoding_ + features, z.cols());
+  out.topRows(encoding_) = z;
+  if (features) out.bottomRows(features) = s.features;
+  nn::rebind(s.rgb, nn::View(nullptr, 0, 0));
+  nn::rebind(s.depth, nn::View(nullptr, 0, 0));
+  nn::rebind(s.features, into.view());
 }
 
 State ActorCritic::with_action(const State& s, nn::View action, nn::Buffer& into) const {
@@ -202,7 +248,8 @@ double ActorCritic::update_critic(Learner& critic, nn::View q, nn::View target) 
     loss = dq.squaredNorm() / n;
     dq *= 2.0f / n;
   }
-  critic.net.backward(dq_.view(), true, false);
+  critic.net.backward(dq_.view(), true, encoder_ != nullptr);
+  if (encoder_) dz_.map() += critic.net.feature_grad().topRows(encoding_);
   critic.adam.step();
   return loss;
 }
@@ -236,8 +283,15 @@ double ActorCritic::update_actor(Learner& critic) {
   return loss;
 }
 
+void ActorCritic::update_encoder() {
+  if (!encoder_) return;
+  encoder_->net.backward(dz_.view(), true, false);
+  encoder_->adam.step();
+}
+
 void ActorCritic::soft_update_targets() {
   const auto tau = static_cast<float>(tau_);
+  if (encoder_) nn::polyak_update(encoder_->target.parameters(), encoder_->net.parameters(), tau);
   nn::polyak_update(actor_->target.parameters(), actor_->net.parameters(), tau);
   for (auto& c : critics_) nn::polyak_update(c->target.parameters(), c->net.parameters(), tau);
 }
@@ -259,6 +313,7 @@ void ActorCritic::policy(const Observation& obs, Eigen::VectorXf& action) {
     const nn::View features(obs.features.data(), obs.features.size(), 1);
     nn::rebind(s.features, normalizer_ ? normalizer_->apply(features, obs_features_) : features);
   }
+  if (encoder_) encode(encoder_->net, s, obs_encoded_);
   const nn::View u = actor_->net.forward(s);
   action = (low_.array() + (u.col(0).array() + 1.0f) * 0.5f * (high_ - low_).array())
                .cwiseMax(low_.array())
@@ -279,6 +334,8 @@ void ActorCritic::save(std::ostream& out) const {
   for (const auto& c : critics_) learner(*c);
   w.put(static_cast<std::uint64_t>(normalizer_.has_value()));
   if (normalizer_) normalizer_->save(w);
+  w.put(static_cast<std::uint64_t>(encoder_ != nullptr));
+  if (encoder_) learner(*encoder_);
   w.write(out, name_, kCheckpointVersion);
 }
 
@@ -299,6 +356,11 @@ void ActorCritic::load(std::istream& in) {
                 (normalizer_ ? "false" : "true") + "; resume it with the setting it was trained with");
   }
   if (normalizer_) normalizer_->load(r);
+  if ((r.u64() != 0) != (encoder_ != nullptr)) {
+    throw Error(name_ + ": the checkpoint was written with encoder " + (encoder_ ? "separate" : "shared") +
+                "; resume it with the encoder it was trained with");
+  }
+  if (encoder_) learner(*encoder_);
   r.finish();
 }
 

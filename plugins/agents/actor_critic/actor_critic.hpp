@@ -72,7 +72,11 @@ class ActorCritic : public Agent {
   // preactivation_penalty its tanh layer adds. Returns −N⁻¹ Σ Q(s, μ(s)).
   double update_actor(Learner& critic);
 
-  // Lines 24-27: θ′ ← τθ + (1 − τ)θ′ for the actor and every critic.
+  // With encoder: shared, after the critics' updates: an Adam step of the image encoder on
+  // the sum of the critics' gradients at its output; nothing otherwise.
+  void update_encoder();
+
+  // Lines 24-27: θ′ ← τθ + (1 − τ)θ′ for the actor, every critic and a shared encoder.
   void soft_update_targets();
 
   Learner& actor() { return *actor_; }
@@ -89,6 +93,8 @@ class ActorCritic : public Agent {
   double actor_saturation_ = 0;
 
  private:
+  // s with its images replaced by their encoding: features [encoder(images); features].
+  void encode(nn::MultiStreamNet& encoder, State& s, nn::Buffer& into);
   State state_of(const Eigen::MatrixXf& rgb, const Eigen::MatrixXf& depth, const Eigen::MatrixXf& features,
                  nn::Buffer& depth_scaled, nn::Buffer& features_scaled) const;
 
@@ -104,6 +110,9 @@ class ActorCritic : public Agent {
   std::vector<std::unique_ptr<Learner>> critics_;
   std::optional<FeatureNormalizer> normalizer_;  // with normalize_features
   RandomShift shift_;                            // image_shift
+  std::unique_ptr<Learner> encoder_;             // with encoder: shared
+  int encoding_ = 0;                             // its outputs
+  nn::Buffer encoded_, next_encoded_, dz_, obs_encoded_;
 
   Batch batch_;
   bool weighted_ = false;  // the batch came from a prioritised buffer

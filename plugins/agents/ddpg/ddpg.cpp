@@ -35,6 +35,7 @@ class Ddpg final : public ActorCritic {
 
     // Lines 14-21 with one critic: the (importance-weighted) squared error; priorities |q′* − q̃|.
     stats[0] = update_critic(q, current_q, y);
+    update_encoder();  // a shared encoder learns from the critics' loss alone
     if (buffer.prioritized()) update_priorities(buffer, current_q, y);
     stats[2] = current_q.mean();  // before the actor update runs the critic again, over current_q
     stats[3] = y.mean();

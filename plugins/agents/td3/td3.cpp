@@ -59,6 +59,7 @@ class Td3 final : public ActorCritic {
 
     // Lines 14-21: both critics on the (importance-weighted) squared error; new priorities |q′* − q̃1|.
     stats[0] = update_critic(critic1, q1, y) + update_critic(critic2, q2, y);
+    update_encoder();  // a shared encoder learns from the critics' loss alone
     if (buffer.prioritized()) update_priorities(buffer, q1, y);
     stats[2] = q1.mean();  // before the actor update runs critic 1 again, over q1
     stats[3] = y.mean();

@@ -432,6 +432,48 @@ TEST_P(BothAgents, CheckpointRestoresActionsAndFurtherLearningExactly) {
   EXPECT_EQ(act(*restored, probe(spec, 50)), act(*agent, probe(spec, 50)));
 }
 
+// The learnable recipe's options: a shared image encoder, feature statistics and shifted
+// images are all in the checkpoint, and a checkpoint read with other settings says which.
+TEST_P(BothAgents, CheckpointsKeepTheSharedEncoderAndFeatureStatistics) {
+  vn::Rng rng(27);
+  const vn::ObservationSpec spec = with_images();
+  FixedBuffer buffer(random_batch(spec, kUnit, rng), true);
+  const auto recipe = [](vn::Params& p) {
+    p.set("encoder", std::string("shared"));
+    p.set("normalize_features", true);
+    p.set("image_shift", std::int64_t{1});
+  };
+  auto agent = make(GetParam(), spec, kUnit, recipe);
+  const vn::Observation obs = probe(spec, 60);
+  const Eigen::VectorXf before = act(*agent, obs);
+  learn(*agent, buffer, 28, 5);
+  EXPECT_GT((act(*agent, obs) - before).cwiseAbs().maxCoeff(), 1e-5);  // the encoder and actor learnt
+  std::stringstream saved;
+  agent->save(saved);
+  auto restored = make(GetParam(), spec, kUnit, recipe, 99);
+  restored->load(saved);
+  EXPECT_EQ(act(*restored, obs), act(*agent, obs));
+  EXPECT_EQ(learn(*agent, buffer, 29, 3), learn(*restored, buffer, 29, 3));
+  EXPECT_EQ(act(*restored, obs), act(*agent, obs));
+
+  const auto load_with = [&](std::function<void(vn::Params&)> settings) {
+    return error_of([&] {
+      std::stringstream in(saved.str());
+      make(GetParam(), spec, kUnit, std::move(settings))->load(in);
+    });
+  };
+  EXPECT_NE(load_with([&](vn::Params& p) {
+              recipe(p);
+              p.set("encoder", std::string("separate"));
+            }).find("another architecture"),
+            std::string::npos);
+  EXPECT_NE(load_with([&](vn::Params& p) {
+              recipe(p);
+              p.set("normalize_features", false);
+            }).find("written with normalize_features true"),
+            std::string::npos);
+}
+
 TEST_P(BothAgents, BadCheckpointsAreErrorsThatSayWhatIsWrong) {
   auto agent = make(GetParam(), features_only());
   std::stringstream saved;

@@ -58,7 +58,7 @@ vn::ObservationSpec spec(bool images) {
   return s;
 }
 
-// `recipe`: with configs/learnable/'s options, feature statistics and shifted images.
+// `recipe`: with configs/learnable/'s options: feature statistics, shifted images, a shared encoder.
 long allocations_in_training_steps(const std::string& agent_name, bool images, int threads, bool recipe = false) {
   const vn::ObservationSpec obs_spec = spec(images);
   const vn::ActionSpec action_spec = two_actions();
@@ -74,6 +74,7 @@ long allocations_in_training_steps(const std::string& agent_name, bool images, i
         if (recipe) {
           p.set("normalize_features", true);
           p.set("image_shift", std::int64_t{2});
+          p.set("encoder", std::string("shared"));
         }
       },
       obs_spec, action_spec);
