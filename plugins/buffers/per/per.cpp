@@ -114,10 +114,15 @@ class PrioritizedReplay final : public vn::ReplayBuffer {
       slots_.push_back(store_.slot_of(serial));
       values_.push_back(p);
     }
-    Eigen::Map<Eigen::ArrayXf> v(values_.data(), static_cast<Eigen::Index>(values_.size()));
-    v = (v.log() * alpha_).exp();  // p^α
-    if (!v.allFinite()) {
-      throw vn::Error("per: a priority raised to alpha overflows a float; lower alpha (the default is 0.6)");
+    // p^α one value at a time, as add() computes it: Eigen's vectorised log and exp on this
+    // vector's memory computed the first values, up to its first aligned address, in scalar
+    // code and the rest in packets, which differ in the last bit. The address changes from
+    // run to run, and so did the priorities, the samples and then the whole run.
+    for (float& v : values_) {
+      v = std::pow(v, alpha_);
+      if (!std::isfinite(v)) {
+        throw vn::Error("per: a priority raised to alpha overflows a float; lower alpha (the default is 0.6)");
+      }
     }
     max_priority_ = largest;
     tree_.set(slots_, values_);

@@ -167,6 +167,35 @@ TEST(Per, WeightsEqualTheFormulaAndBetaReachesOneAtBetaSteps) {
   }
 }
 
+// The same calls give the same numbers to the last bit, wherever the buffer's memory lies:
+// p^α once came from Eigen's vectorised log and exp over a std::vector, whose first values
+// (up to the first aligned address, which moves from run to run) took the scalar path, so
+// two runs of one seed sampled differently. Eight buffers put their scratch at several
+// alignments.
+TEST(Per, PrioritiesDoNotDependOnWhereTheBufferLives) {
+  const auto spec = vn::test::features_only();
+  std::vector<std::shared_ptr<vn::ReplayBuffer>> buffers;
+  for (int b = 0; b < 8; ++b) {
+    buffers.push_back(make_per({.capacity = 256, .alpha = 0.6, .beta0 = 0.4, .beta_steps = 100}, spec));
+    add_range(*buffers.back(), spec, 0, 256);
+    std::vector<char> shift_the_heap(static_cast<std::size_t>(4 * b + 4));
+    (void)shift_the_heap;
+  }
+  std::vector<std::vector<float>> weights(buffers.size());
+  for (std::size_t b = 0; b < buffers.size(); ++b) {
+    vn::Rng rng(11), td_rng(12);
+    vn::Batch batch;
+    for (int round = 0; round < 20; ++round) {
+      buffers[b]->sample(64, rng, batch);
+      std::vector<float> td(64);
+      for (float& e : td) e = static_cast<float>(td_rng.uniform(0, 10));
+      buffers[b]->update_priorities(batch.indices, td);
+      weights[b].insert(weights[b].end(), batch.weights.data(), batch.weights.data() + 64);
+    }
+  }
+  for (std::size_t b = 1; b < buffers.size(); ++b) EXPECT_EQ(weights[b], weights[0]) << "buffer " << b;
+}
+
 TEST(Per, ANewTransitionEntersWithTheLargestPrioritySeen) {
   const auto spec = vn::test::features_only();
   auto buffer = make_per({.capacity = 8, .beta0 = 1}, spec);
