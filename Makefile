@@ -12,10 +12,11 @@ build: deps
 
 run: build
 	build/bin/vnhost run configs/quickstart.yaml --overwrite
-	@echo "next: the same recipe over 3 seeds in both worlds (a few minutes):"
+	@echo "next, the results of docs/results.md: the same recipe over 5 seeds in both worlds (minutes),"
 	@echo "  build/bin/vnhost sweep configs/sweeps/learnable_features.yaml"
-	@echo "and on the camera's RGB and depth through the paper's network (docs/results.md):"
+	@echo "and on the camera's RGB and depth, 3 seeds a world (about 8 minutes a run):"
 	@echo "  build/bin/vnhost sweep configs/sweeps/learnable_neighborhood.yaml"
+	@echo "  build/bin/vnhost sweep configs/sweeps/learnable_city.yaml"
 
 test: build
 	ctest --preset release

@@ -4,7 +4,9 @@
 # docs/results.md has the measurements behind each.
 base: ../paper/common.yaml
 run:
-  episodes: 1000
+  # On RGB and depth two seeds of three reach the destination in every eval episode after
+  # 1000 episodes and the third in half; it learns from about episode 800 (docs/results.md).
+  episodes: 1500
   checkpoint_every: 100
   eval_episodes: 20
 env:
@@ -26,16 +28,25 @@ agent:
     # Positions near 100 m beside quaternion parts under 1: scaled by running statistics.
     # Paper (raw features): --set agent.params.normalize_features=false
     normalize_features: true
+    # On RGB and depth the paper's separate conv streams (Figure 5) never learnt here: an
+    # actor on the features alone with image critics failed as well, so the fault is in the
+    # image critics. One image encoder trained by the critics and read by the actor without
+    # its gradient (DrQ-v2, SAC-AE), with DrQ's random shift of the sampled images (±4 px),
+    # learns, and updates 3x faster. Neither changes a run on the features alone.
+    # Paper: --set agent.params.encoder=separate --set agent.params.image_shift=0
+    encoder: shared
+    image_shift: 4
 exploration:
   # A uniform random command held for 1 s throws the drone into the ground: random flights
   # last 2.8 steps and 0.07% of their transitions come within 30 m of the destination, so
   # nothing in the buffer shows what arriving pays; with uniform or Gaussian exploration
   # alone TD3 learns to hover safely and never arrives. An ε-step takes the scripted pilot's
   # action instead (plugins/agents/pilot): the first 300 episodes hold flights that arrive,
-  # crash and in between; from episode 300 on every action is TD3's own, and the policy
-  # evaluated is TD3's. Paper: --set exploration.guide=null --set exploration.epsilon.end=0.05
+  # crash and in between; after that one step in ten stays the pilot's (on the camera,
+  # with none TD3's eval policy hovered), and the policy evaluated is TD3's alone.
+  # Paper: --set exploration.guide=null --set exploration.epsilon.end=0.05
   #   --set exploration.epsilon.decay_episodes=1500
-  epsilon: {start: 1.0, end: 0, decay_episodes: 300}
+  epsilon: {start: 1.0, end: 0.1, decay_episodes: 300}
   noise_sigma: 0.1
   guide: {plugin: pilot}
 # Rewards: the paper's four terms as read in ../paper/common.yaml, with time_step off and

@@ -1,7 +1,10 @@
 // What TD3 and DDPG share, which is Algorithm 2 less their differences: the actor μ and
 // the critics Q as multi-stream networks (Figure 5), each with its target and its Adam;
 // the sampled batch laid out as their inputs; actions scaled between the env's bounds and
-// the networks' [−1, 1]; the critic and actor updates; and checkpoints.
+// the networks' [−1, 1]; the critic and actor updates; and checkpoints. Options beyond the
+// paper: features scaled by running statistics (normalize_features), sampled images shifted
+// (image_shift), and one image encoder learnt by the critics instead of conv streams in
+// every network (encoder: shared), whose output joins the features of every network.
 #pragma once
 
 #include <memory>
