@@ -14,7 +14,7 @@ run: build
 	build/bin/vnhost run configs/quickstart.yaml --overwrite
 	@echo "next, the results of docs/results.md: the same recipe over 5 seeds in both worlds (minutes),"
 	@echo "  build/bin/vnhost sweep configs/sweeps/learnable_features.yaml"
-	@echo "and on the camera's RGB and depth, 3 seeds a world (about 8 minutes a run):"
+	@echo "and on the camera's RGB and depth, 3 seeds a world (10-14 minutes a run, two at a time):"
 	@echo "  build/bin/vnhost sweep configs/sweeps/learnable_neighborhood.yaml"
 	@echo "  build/bin/vnhost sweep configs/sweeps/learnable_city.yaml"
 

@@ -1,8 +1,8 @@
 # The quickstart (make run): TD3 with prioritised replay learns to fly 100 m through the
 # neighbourhood to its destination, on the learnable recipe (configs/learnable/common.yaml),
 # on the features alone (no camera), which learn in about a minute on two cores. The same
-# recipe on the camera's RGB and depth through the paper's network takes about 8 minutes a
-# run: configs/sweeps/learnable_neighborhood.yaml, docs/results.md.
+# recipe on the camera's RGB and depth takes 10-14 minutes a run, two at a time:
+# configs/sweeps/learnable_neighborhood.yaml, docs/results.md.
 base: learnable/neighborhood_td3_per_drgb.yaml
 run:
   name: quickstart

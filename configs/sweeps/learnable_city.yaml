@@ -1,5 +1,5 @@
 # The drone learns (docs/results.md): TD3 + PER on RGB and depth in the city, on
-# the learnable recipe, three seeds. About 8 minutes a run on one core of a 2-core machine.
+# the learnable recipe, three seeds. About 10-14 minutes a run, two at once on a 2-core machine.
 name: learnable_city
 config: ../learnable/city_td3_per_drgb.yaml
 seeds: [1, 2, 3]
