@@ -28,8 +28,12 @@ void Exploration::random_action(Eigen::VectorXf& action, Rng& rng) const {
   action.resize(low_.size());
   const double scale = settings_.random_scale;
   for (Eigen::Index i = 0; i < action.size(); ++i) {
+    if (scale == 1) {
+      action[i] = static_cast<float>(rng.uniform(low_[i], high_[i]));
+      continue;
+    }
     const double middle = (low_[i] + high_[i]) / 2.0, half = scale * (high_[i] - low_[i]) / 2.0;
-    action[i] = static_cast<float>(scale == 1 ? rng.uniform(low_[i], high_[i]) : rng.uniform(middle - half, middle + half));
+    action[i] = static_cast<float>(rng.uniform(middle - half, middle + half));
   }
 }
 

@@ -244,9 +244,9 @@ void eval_command(const EvalOptions& options) {
       .number("out_of_bounds_rate", s.out_of_bounds_rate)
       .write(folder / "eval.json");
   log.info(fmt::format("evaluated {} episodes after {} trained: return {:.2f} ± {:.2f}, success {:.0f}%, "
-                       "collisions {:.0f}%",
+                       "collisions {:.0f}%, out of bounds {:.0f}%",
                        eval.size(), state.totals.episodes, s.mean, s.std, 100 * s.success_rate,
-                       100 * s.collision_rate));
+                       100 * s.collision_rate, 100 * s.out_of_bounds_rate));
   log.info("outputs in " + folder.string() + "/: eval.csv eval.json log.txt");
 }
 
