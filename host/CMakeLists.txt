@@ -2,7 +2,7 @@
 add_library(vnhost_core STATIC
   config.cpp settings.cpp experiment.cpp exploration.cpp trainer.cpp checkpoint.cpp
   run_files.cpp console.cpp run_command.cpp plugins_command.cpp figure.cpp plot.cpp
-  sweep.cpp sweep_runner.cpp report.cpp sweep_command.cpp
+  sweep.cpp sweep_runner.cpp report.cpp statistics.cpp sweep_command.cpp
   pictures.cpp trajectories.cpp episode_video.cpp picture_commands.cpp)
 target_include_directories(vnhost_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vnhost_core PUBLIC

@@ -63,7 +63,7 @@ struct Variant {
 
 Sweep plan_sweep(const fs::path& file) {
   const Config config = Config::load(file);
-  const Params p = read_params(config, "", sweep_schema(), "the sweep", "see docs/config.md", {"set", "grid", "report"});
+  const Params p = read_params(config, "", sweep_schema(), "the sweep", "see docs/config.md", {"set", "grid", "report", "compare"});
   const Params report = read_params(config, "report", report_schema(), "the sweep's report", "see docs/config.md");
 
   Sweep sweep;
@@ -143,6 +143,35 @@ Sweep plan_sweep(const fs::path& file) {
     variants = std::move(expanded);
   }
 
+  // compare: key → [a, b], both among the grid's values of that key.
+  if (const YAML::Node compare = config.root()["compare"]) {
+    if (!compare.IsMap()) throw Error(config.where("compare") + ": compare must map grid keys to two values, e.g. {buffer: [per, er]}");
+    const YAML::Node grid = config.root()["grid"];
+    for (const auto& entry : compare) {
+      const std::string key = entry.first.Scalar(), where = config.where("compare." + key);
+      if (!entry.second.IsSequence() || entry.second.size() != 2) {
+        throw Error(where + ": compare." + key + " must be two values of the grid's " + key + ", e.g. [per, er]");
+      }
+      YAML::Node values;
+      bool in_grid = false;
+      if (grid && grid.IsMap()) {
+        for (const auto& g : grid) {
+          if (short_key(g.first.Scalar()) != short_key(key)) continue;
+          values = g.second;
+          in_grid = true;
+        }
+      }
+      if (!in_grid) throw Error(where + ": " + key + " is not a key of the grid; compare pairs grid values");
+      ComparePair pair{short_key(key), flow(entry.second[0]), flow(entry.second[1])};
+      for (const std::string* v : {&pair.a, &pair.b}) {
+        bool found = false;
+        for (const auto& g : values) found = found || flow(g) == *v;
+        if (!found) throw Error(where + ": " + *v + " is not among the grid's values of " + key + " (" + flow(values) + ")");
+      }
+      sweep.compare.push_back(std::move(pair));
+    }
+  }
+
   for (const auto& v : variants) {
     const std::string name = v.name.empty() ? "base" : v.name;
     sweep.variants.push_back(name);
@@ -170,6 +199,13 @@ void write_manifest(const Sweep& sweep) {
   root["report"]["last_episodes"] = sweep.report.last_episodes;
   root["report"]["smooth"] = sweep.report.smooth;
   root["report"]["band"] = sweep.report.band;
+  for (const auto& c : sweep.compare) {
+    YAML::Node pair;
+    pair["key"] = c.key;
+    pair["a"] = c.a;
+    pair["b"] = c.b;
+    root["compare"].push_back(pair);
+  }
   for (const auto& run : sweep.runs) {
     YAML::Node r;
     r["variant"] = run.variant;
@@ -198,6 +234,9 @@ Sweep read_manifest(const fs::path& folder) {
     sweep.seeds = root["seeds"].as<std::vector<std::int64_t>>();
     sweep.report = {root["report"]["last_episodes"].as<std::int64_t>(), root["report"]["smooth"].as<std::int64_t>(),
                     root["report"]["band"].as<std::string>()};
+    for (const auto& c : root["compare"]) {
+      sweep.compare.push_back({c["key"].as<std::string>(), c["a"].as<std::string>(), c["b"].as<std::string>()});
+    }
     for (const auto& r : root["runs"]) {
       SweepRun run{r["variant"].as<std::string>(), r["seed"].as<std::int64_t>(), r["config"].as<std::string>(),
                    r["set"] ? r["set"].as<std::vector<std::string>>() : std::vector<std::string>{},

@@ -10,6 +10,7 @@
 //     buffer.plugin: [er, per]     # (the key `config` is a list of experiment files instead)
 //   ablate: rewards                # also one variant per reward term, with that term removed
 //   report: {last_episodes: 100, smooth: 10, band: min_max}
+//   compare: {buffer: [per, er]}   # the report sets each per variant against its er twin
 #pragma once
 
 #include <filesystem>
@@ -32,6 +33,13 @@ struct ReportSettings {
   std::string band;            // across seeds: min_max, std or none
 };
 
+// A pair of values of one grid key that the report compares: every variant with key=a
+// against the variant that differs from it only in key=b. The key as variant names spell
+// it (buffer, not buffer.plugin).
+struct ComparePair {
+  std::string key, a, b;
+};
+
 struct Sweep {
   std::string name;
   std::filesystem::path folder;
@@ -39,6 +47,7 @@ struct Sweep {
   std::vector<std::int64_t> seeds;
   std::vector<SweepRun> runs;         // variant-major, then seed
   ReportSettings report;
+  std::vector<ComparePair> compare;
 };
 
 // Expands a sweep file into its runs. Errors name the file, line and key.

@@ -97,22 +97,125 @@ TEST_F(SweepFiles, ReportNumbersEqualAHandComputation) {
   const auto summary = vn::host::summarize_sweep(s);
   ASSERT_EQ(summary.size(), 1u);
   EXPECT_EQ(summary[0].seeds, 2);
-  EXPECT_DOUBLE_EQ(summary[0].final_mean, -25.0);               // (-15 + -35) / 2
-  EXPECT_DOUBLE_EQ(summary[0].final_std, std::sqrt(200.0));     // sample std of -15, -35
-  EXPECT_DOUBLE_EQ(summary[0].success_rate, 0.5);               // (1/2 + 1/2) / 2
-  EXPECT_DOUBLE_EQ(summary[0].collision_rate, 0.25);            // (0/2 + 1/2) / 2
-  EXPECT_DOUBLE_EQ(summary[0].wall_time_s, 3.5);                // (3 + 4) / 2
+  EXPECT_DOUBLE_EQ(summary[0].final_return.mean, -25.0);            // (-15 + -35) / 2
+  EXPECT_DOUBLE_EQ(summary[0].final_return.std, std::sqrt(200.0));  // sample std of -15, -35
+  // t₀.₉₇₅ with 1 degree of freedom is 12.7062047: the interval of two seeds is wide.
+  EXPECT_NEAR(summary[0].final_return.ci95, 12.7062047 * std::sqrt(200.0) / std::sqrt(2.0), 1e-6);
+  EXPECT_DOUBLE_EQ(summary[0].success.mean, 0.5);     // (1/2 + 1/2) / 2
+  EXPECT_DOUBLE_EQ(summary[0].collision.mean, 0.25);  // (0/2 + 1/2) / 2
+  EXPECT_DOUBLE_EQ(summary[0].wall_time_s.mean, 3.5);  // (3 + 4) / 2
+  EXPECT_EQ(summary[0].eval_success.n, 0);            // no summary.json
 
   vn::host::write_report(s);
   std::ifstream csv(s.folder / "summary.csv");
   std::string header, row;
   std::getline(csv, header);
   std::getline(csv, row);
-  EXPECT_EQ(row, "\"buffer=er\",2,-25,14.1421356,0.5,0.25,3.500");
+  // The smoothing window is 10 episodes, longer than the runs: no run reaches 50% in one.
+  EXPECT_EQ(row, "\"buffer=er\",2,-25,14.1421356,127.062047,0.5,0,0.25,,,,,0,3.500");
+  EXPECT_FALSE(fs::exists(s.folder / "comparisons.csv"));  // nothing to compare
   EXPECT_TRUE(fs::exists(s.folder / "learning_curves.png"));
   EXPECT_GT(fs::file_size(s.folder / "learning_curves.png"), 1000u);
 }
 
+
+// Two buffers over three seeds, compared: eval success from each run's summary.json,
+// episodes to 50% success over a 2-episode window, and Welch's test of per against er,
+// against values computed by hand (t quantiles and the p-value by numerical integration
+// of Student's density).
+TEST_F(SweepFiles, ComparedPairsGetTheirDifferenceWithAConfidenceIntervalAndWelchsP) {
+  Sweep s = vn::host::plan_sweep(write("config: experiment.yaml\nseeds: [1, 2, 3]\noutput: " + dir_.string() +
+                                       "\ngrid: {buffer.plugin: [per, er]}\ncompare: {buffer: [per, er]}\n"
+                                       "report: {last_episodes: 2, smooth: 2}\n"));
+  ASSERT_EQ(s.compare.size(), 1u);
+  // Successes per episode, and eval success, of per's and then er's three seeds.
+  const std::vector<std::vector<int>> successes{{0, 1, 1, 1}, {0, 0, 1, 1}, {1, 0, 0, 1},
+                                                {0, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 1, 1}};
+  const double eval[] = {1.0, 0.8, 0.9, 0.2, 0.4, 0.3};
+  ASSERT_EQ(s.runs.size(), 6u);
+  for (std::size_t i = 0; i < 6; ++i) {
+    fs::create_directories(s.runs[i].folder);
+    std::ofstream csv(s.runs[i].folder / "episodes.csv");
+    csv << "episode,steps,return,discounted_return,success,collided,epsilon,wall_time_s\n";
+    for (std::size_t e = 0; e < 4; ++e) csv << e + 1 << ",5,-1," << -double(e) << "," << successes[i][e] << ",0,1,1\n";
+    std::ofstream(s.runs[i].folder / "summary.json") << "{\n  \"eval_success_rate\": " << eval[i] << "\n}\n";
+  }
+  const auto summary = vn::host::summarize_sweep(s);
+  ASSERT_EQ(summary.size(), 2u);
+  const auto& per = summary[0];
+  EXPECT_EQ(per.variant, "buffer=per");
+  EXPECT_NEAR(per.eval_success.mean, 0.9, 1e-12);
+  EXPECT_NEAR(per.eval_success.ci95, 4.30265273 * 0.1 / std::sqrt(3.0), 1e-6);  // t₀.₉₇₅,₂ · s/√n
+  EXPECT_EQ(per.episodes_to_half.n, 3);                                         // episodes 2, 3 and 2
+  EXPECT_NEAR(per.episodes_to_half.mean, 7.0 / 3, 1e-12);
+  EXPECT_NEAR(per.episodes_to_half.ci95, 1.43421758, 1e-6);
+  EXPECT_EQ(summary[1].episodes_to_half.n, 1);  // one er seed reaches 50%, at episode 3
+  EXPECT_DOUBLE_EQ(summary[1].episodes_to_half.mean, 3);
+  EXPECT_TRUE(std::isnan(summary[1].episodes_to_half.ci95));
+
+  const auto pairs = vn::host::compare_variants(s, summary);
+  ASSERT_EQ(pairs.size(), 1u);
+  EXPECT_EQ(pairs[0].key, "buffer");
+  EXPECT_EQ(pairs[0].with, "-");
+  const auto& d = pairs[0].eval_success;  // 0.9 − 0.3, each side's variance 0.01/3
+  EXPECT_NEAR(d.diff, 0.6, 1e-12);
+  EXPECT_NEAR(d.t, 7.34846923, 1e-6);
+  EXPECT_NEAR(d.df, 4, 1e-9);
+  EXPECT_NEAR(d.ci_low, 0.6 - 0.226695794, 1e-6);
+  EXPECT_NEAR(d.ci_high, 0.6 + 0.226695794, 1e-6);
+  EXPECT_NEAR(d.p, 0.00182626067, 1e-8);
+  EXPECT_TRUE(std::isnan(pairs[0].episodes_to_half.p));  // er has one value: no test
+
+  vn::host::write_report(s);
+  std::ifstream csv(s.folder / "comparisons.csv");
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "key,a,b,with,metric,difference,ci95_low,ci95_high,welch_t,welch_df,p_value");
+  bool found = false;
+  while (std::getline(csv, line)) found = found || line.starts_with("buffer,per,er,\"-\",eval_success_rate,0.6,");
+  EXPECT_TRUE(found);
+  // The report reads the comparison back from the folder as vnhost report does.
+  vn::host::write_manifest(s);
+  const Sweep again = vn::host::read_manifest(s.folder);
+  ASSERT_EQ(again.compare.size(), 1u);
+  EXPECT_EQ(again.compare[0].a, "per");
+  EXPECT_EQ(again.compare[0].b, "er");
+}
+
+TEST_F(SweepFiles, ACompareOutsideTheGridIsAnErrorThatSaysWhere) {
+  const auto error = [&](const std::string& compare) {
+    return vn::test::error_of([&] {
+      vn::host::plan_sweep(write("config: experiment.yaml\noutput: " + dir_.string() +
+                                 "\ngrid: {buffer.plugin: [per, er]}\ncompare: " + compare + "\n"));
+    });
+  };
+  EXPECT_NE(error("{agent: [td3, ddpg]}").find("agent is not a key of the grid"), std::string::npos)
+      << error("{agent: [td3, ddpg]}");
+  EXPECT_NE(error("{buffer: [per, prioritised]}").find("prioritised is not among the grid's values of buffer"),
+            std::string::npos);
+  EXPECT_NE(error("{buffer: [per]}").find("must be two values"), std::string::npos);
+  EXPECT_NE(error("{buffer: [per]}").find("sweep.yaml:"), std::string::npos);
+}
+
+TEST(Statistics, TheIntervalAndWelchsTestMatchHandComputations) {
+  const vn::host::Estimate e = vn::host::estimate({1, 2, 3, 4, NAN});  // NaN: a run that never got there
+  EXPECT_EQ(e.n, 4);
+  EXPECT_DOUBLE_EQ(e.mean, 2.5);
+  EXPECT_NEAR(e.std, std::sqrt(5.0 / 3), 1e-12);
+  EXPECT_NEAR(e.ci95, 3.18244631 * std::sqrt(5.0 / 3) / 2, 1e-7);
+  // a = {1, 2, 3} (variance 1), b = {4, 6, 8, 10} (variance 20/3): se = √(1/3 + 5/3) = √2,
+  // Welch–Satterthwaite df = 4 / ((1/3)²/2 + (5/3)²/3) = 4.0754717.
+  const vn::host::Difference d = vn::host::welch({1, 2, 3}, {4, 6, 8, 10});
+  EXPECT_DOUBLE_EQ(d.diff, -5);
+  EXPECT_NEAR(d.t, -5 / std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(d.df, 4.0754717, 1e-6);
+  EXPECT_NEAR(d.ci_low, -8.89797545, 1e-6);
+  EXPECT_NEAR(d.ci_high, -1.10202455, 1e-6);
+  EXPECT_NEAR(d.p, 0.0233767676, 1e-8);
+  EXPECT_TRUE(std::isnan(vn::host::welch({1}, {2, 3}).p));
+  EXPECT_TRUE(std::isnan(vn::host::welch({1, 1}, {2, 2}).p));  // no spread: no test
+  EXPECT_TRUE(std::isnan(vn::host::estimate({}).mean));
+}
 }  // namespace
 
 namespace {
