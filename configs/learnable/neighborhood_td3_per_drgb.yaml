@@ -1,6 +1,3 @@
 # TD3 + PER on RGB and depth in the neighbourhood, on the learnable recipe (common.yaml).
-base: common.yaml
+base: neighborhood.yaml
 run: {name: learnable_neighborhood_td3_per_drgb}
-env: {plugin: neighborhood}
-agent: {plugin: td3}
-buffer: {plugin: per, params: {alpha: 0.6, beta0: 0.4}}

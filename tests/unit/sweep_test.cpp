@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "plugin_test_support.hpp"
+#include "config.hpp"
 #include "report.hpp"
 
 namespace {
@@ -225,6 +226,26 @@ TEST(ShippedSweeps, TheRewardAblationDropsEachPaperTermInTurn) {
   EXPECT_EQ(s.variants, (std::vector<std::string>{"full_reward", "no_collision", "no_distance", "no_orientation",
                                                    "no_time_step"}));
   EXPECT_EQ(s.runs.size(), 15u);
+}
+
+// The paper's comparisons on the learnable recipe: 16 settings × 3 seeds, each pair of a
+// claim found (8 pairs per compared key), every run the recipe's 1500 episodes.
+TEST(ShippedSweeps, ThePaperResultsSweepPairsEachClaimsSettings) {
+  const Sweep s = vn::host::plan_sweep(VN_SOURCE_DIR "/configs/sweeps/paper_results.yaml");
+  ASSERT_EQ(s.variants.size(), 16u);
+  EXPECT_EQ(s.variants.front(), "learnable/neighborhood,agent=td3,buffer=per,env.params.depth=true");
+  EXPECT_EQ(s.variants.back(), "learnable/city,agent=ddpg,buffer=er,env.params.depth=false");
+  EXPECT_EQ(s.runs.size(), 48u);
+  ASSERT_EQ(s.compare.size(), 3u);
+  std::vector<vn::host::VariantSummary> none;
+  for (const auto& v : s.variants) none.push_back({v});
+  const auto pairs = vn::host::compare_variants(s, none);
+  EXPECT_EQ(pairs.size(), 24u);
+  EXPECT_EQ(pairs.front().with, "learnable/neighborhood,buffer=per,env.params.depth=true");
+  vn::host::Config resolved = vn::host::Config::load(s.runs.back().config);
+  for (const auto& set : s.runs.back().sets) resolved.set(set);
+  EXPECT_EQ(resolved.root()["run"]["episodes"].as<int>(), 1500);
+  EXPECT_EQ(resolved.root()["buffer"]["plugin"].as<std::string>(), "er");
 }
 
 TEST(ShippedSweeps, ThePaperGridHoldsTheSixteenExperimentsTimesThreeSeeds) {
