@@ -212,9 +212,9 @@ CurveSummary summarize(const Curve& curve, int smooth_window, PlotOptions::Band 
   return s;
 }
 
-void write_learning_curves(const std::vector<Curve>& curves, const PlotOptions& options,
-                           const std::filesystem::path& png) {
-  const std::string where = "plot " + png.string();
+namespace {
+
+cv::Mat draw_learning_curves(const std::vector<Curve>& curves, const PlotOptions& options, const std::string& where) {
   if (options.smooth < 1) {
     throw Error(where + ": the smoothing window must be at least 1 episode (1 = no smoothing), not " +
                 std::to_string(options.smooth));
@@ -380,7 +380,30 @@ void write_learning_curves(const std::vector<Curve>& curves, const PlotOptions& 
     draw_line(img, {{double(x), double(y)}, {double(x + legend_sample), double(y)}}, bgr(i), dash_of(i));
     put_text(img, entries[i], {x + legend_sample + kGap, y + text_height / 2}, kTickScale);
   }
+  return img;
+}
 
+}  // namespace
+
+void write_learning_curves(const std::vector<Curve>& curves, const PlotOptions& options,
+                           const std::filesystem::path& png) {
+  const std::string where = "plot " + png.string();
+  write_png(draw_learning_curves(curves, options, where), png, where);
+}
+
+void write_learning_curve_panels(const std::vector<Panel>& panels, const PlotOptions& options, int columns,
+                                 const std::filesystem::path& png) {
+  const std::string where = "plot " + png.string();
+  if (panels.empty() || columns < 1) throw Error(where + ": nothing to draw");
+  const int rows = (static_cast<int>(panels.size()) + columns - 1) / columns;
+  cv::Mat img(rows * options.height, columns * options.width, CV_8UC3, kBackground);
+  for (std::size_t i = 0; i < panels.size(); ++i) {
+    PlotOptions panel = options;
+    panel.title = panels[i].title;
+    const cv::Mat drawn = draw_learning_curves(panels[i].curves, panel, where + " (" + panels[i].title + ")");
+    const int column = static_cast<int>(i) % columns, row = static_cast<int>(i) / columns;
+    drawn.copyTo(img(cv::Rect(column * options.width, row * options.height, options.width, options.height)));
+  }
   write_png(img, png, where);
 }
 

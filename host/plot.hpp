@@ -60,4 +60,15 @@ inline constexpr std::size_t curve_palette_size = 10;
 void write_learning_curves(const std::vector<Curve>& curves, const PlotOptions& options,
                            const std::filesystem::path& png);
 
+// One plot of a figure of several, titled.
+struct Panel {
+  std::string title;
+  std::vector<Curve> curves;
+};
+
+// The panels as a grid, `columns` wide, each options.width × options.height with its own
+// title and axes (the paper's Figure 8 layout: one panel per setting).
+void write_learning_curve_panels(const std::vector<Panel>& panels, const PlotOptions& options, int columns,
+                                 const std::filesystem::path& png);
+
 }  // namespace vn::host

@@ -106,10 +106,11 @@ std::string csv_number(double x, const char* format = "{:.9g}") {
   return std::isfinite(x) ? fmt::format(fmt::runtime(format), x) : "";
 }
 
-std::string md_estimate(const Estimate& e, double scale, const char* format) {
+// "mean ± ci95" with the unit after each number; a dash without a value.
+std::string md_estimate(const Estimate& e, double scale, const char* format, const char* unit = "") {
   if (e.n == 0) return "–";
-  const std::string mean = fmt::format(fmt::runtime(format), scale * e.mean);
-  return std::isfinite(e.ci95) ? mean + " ± " + fmt::format(fmt::runtime(format), scale * e.ci95) : mean;
+  const std::string mean = fmt::format(fmt::runtime(format), scale * e.mean) + unit;
+  return std::isfinite(e.ci95) ? mean + " ± " + fmt::format(fmt::runtime(format), scale * e.ci95) + unit : mean;
 }
 
 void write_summary_csv(const fs::path& file, const std::vector<VariantSummary>& summaries) {
@@ -165,9 +166,9 @@ void write_summary_md(const Sweep& sweep, const std::vector<VariantSummary>& sum
      << "| variant | seeds | discounted return | success | collisions | eval success | episodes to 50% | wall time (s) |\n"
      << "|---|---|---|---|---|---|---|---|\n";
   for (const auto& s : summaries) {
-    md << fmt::format("| {} | {} | {} | {}% | {}% | {}% | {} (n={}) | {:.1f} |\n", s.variant, s.seeds,
-                      md_estimate(s.final_return, 1, "{:.2f}"), md_estimate(s.success, 100, "{:.0f}"),
-                      md_estimate(s.collision, 100, "{:.0f}"), md_estimate(s.eval_success, 100, "{:.0f}"),
+    md << fmt::format("| {} | {} | {} | {} | {} | {} | {} (n={}) | {:.1f} |\n", s.variant, s.seeds,
+                      md_estimate(s.final_return, 1, "{:.2f}"), md_estimate(s.success, 100, "{:.0f}", "%"),
+                      md_estimate(s.collision, 100, "{:.0f}", "%"), md_estimate(s.eval_success, 100, "{:.0f}", "%"),
                       md_estimate(s.episodes_to_half, 1, "{:.0f}"), s.episodes_to_half.n, s.wall_time_s.mean);
   }
   if (pairs.empty()) return;
@@ -187,6 +188,63 @@ void write_summary_md(const Sweep& sweep, const std::vector<VariantSummary>& sum
     md << fmt::format("| {}={} − {} | {} | {} | {} | {} | {} |\n", c.key, c.a, c.b, c.with,
                       cell(c.eval_success, 100, "{:.0f}"), cell(c.success, 100, "{:.0f}"),
                       cell(c.final_return, 1, "{:.1f}"), cell(c.episodes_to_half, 1, "{:.0f}"));
+  }
+}
+
+PlotOptions plot_options(const ReportSettings& report) {
+  PlotOptions options;
+  options.smooth = static_cast<int>(report.smooth);
+  options.band = report.band == "std"    ? PlotOptions::Band::std
+                 : report.band == "none" ? PlotOptions::Band::none
+                                         : PlotOptions::Band::min_max;
+  return options;
+}
+
+// One curve per variant: a y per episode of each of its runs (seeds).
+template <class Y>
+Curve curve_of(const Sweep& sweep, const std::string& variant, const std::string& label, Y EpisodeResult::*y) {
+  Curve curve{label, {}};
+  for (const auto& run : sweep.runs) {
+    if (run.variant != variant) continue;
+    std::vector<double> values;
+    for (const auto& e : episodes_of(run)) values.push_back(static_cast<double>(e.*y));
+    if (!values.empty()) curve.runs.push_back(std::move(values));
+  }
+  return curve;
+}
+
+// The paper's layout (Figures 8, 11 and 12): per compared key, one panel per pair with the
+// two values' curves, mean and band over seeds; once for the discounted return (the
+// paper's metric) and once for the success rate.
+void write_compared_figures(const Sweep& sweep, const std::vector<PairComparison>& pairs) {
+  for (const ComparePair& c : sweep.compare) {
+    for (const bool success : {false, true}) {
+      std::vector<Panel> panels;
+      for (const PairComparison& p : pairs) {
+        if (p.key != c.key || p.a != c.a || p.b != c.b) continue;
+        Panel panel{p.with, {}};
+        for (const std::string& value : {p.a, p.b}) {
+          // The variant's name is the pair's with the key's part put back: find it among the variants.
+          for (const std::string& variant : sweep.variants) {
+            const std::size_t at = find_part(variant, c.key + "=" + value);
+            if (at == std::string::npos || without_part(variant, at, c.key.size() + 1 + value.size()) != p.with) continue;
+            const std::string label = label_of(c.key + "=" + value);
+            Curve curve = success ? curve_of(sweep, variant, label, &EpisodeResult::success)
+                                  : curve_of(sweep, variant, label, &EpisodeResult::discounted_return);
+            if (!curve.runs.empty()) panel.curves.push_back(std::move(curve));
+          }
+        }
+        if (!panel.curves.empty()) panels.push_back(std::move(panel));
+      }
+      if (panels.empty()) continue;
+      PlotOptions options = plot_options(sweep.report);
+      options.y_label = success ? "success rate" : "discounted return";
+      options.width = 560;
+      options.height = 360;
+      const int columns = std::min<int>(4, static_cast<int>(panels.size()));
+      write_learning_curve_panels(panels, options, columns,
+                                  sweep.folder / ("compare_" + c.key + (success ? "_success.png" : "_return.png")));
+    }
   }
 }
 
@@ -246,21 +304,12 @@ void write_report(const Sweep& sweep) {
   write_summary_md(sweep, summaries, pairs);
   std::vector<Curve> curves;
   for (const auto& variant : sweep.variants) {
-    Curve curve{label_of(variant), {}};
-    for (const auto& run : sweep.runs) {
-      if (run.variant != variant) continue;
-      std::vector<double> y;
-      for (const auto& e : episodes_of(run)) y.push_back(e.discounted_return);
-      if (!y.empty()) curve.runs.push_back(std::move(y));
-    }
+    Curve curve = curve_of(sweep, variant, label_of(variant), &EpisodeResult::discounted_return);
     if (!curve.runs.empty()) curves.push_back(std::move(curve));
   }
-  PlotOptions options;
+  write_compared_figures(sweep, pairs);
+  PlotOptions options = plot_options(sweep.report);
   options.title = "sweep " + sweep.name + ": mean across " + std::to_string(sweep.seeds.size()) + " seed(s)";
-  options.smooth = static_cast<int>(sweep.report.smooth);
-  options.band = sweep.report.band == "std"    ? PlotOptions::Band::std
-                 : sweep.report.band == "none" ? PlotOptions::Band::none
-                                               : PlotOptions::Band::min_max;
   write_learning_curves(curves, options, sweep.folder / "learning_curves.png");
 }
 

@@ -71,6 +71,7 @@ TEST(Sweep, RunsInParallelIntoTheirOwnFoldersAndReports) {
   // The one pair, 0.3 against 0.0, in each of the four figures.
   const auto compared = lines_of(read_file(sweep / "comparisons.csv"));
   ASSERT_EQ(compared.size(), 5u);
+  EXPECT_GT(fs::file_size(sweep / "compare_exploration.noise_sigma_return.png"), 5000u);
   EXPECT_EQ(compared[1].rfind("exploration.noise_sigma,0.3,0.0,\"-\",final_discounted_return,", 0), 0u) << compared[1];
   EXPECT_TRUE(fs::exists(sweep / "summary.md"));
   EXPECT_GT(fs::file_size(sweep / "learning_curves.png"), 5000u);

@@ -175,6 +175,10 @@ TEST_F(SweepFiles, ComparedPairsGetTheirDifferenceWithAConfidenceIntervalAndWelc
   bool found = false;
   while (std::getline(csv, line)) found = found || line.starts_with("buffer,per,er,\"-\",eval_success_rate,0.6,");
   EXPECT_TRUE(found);
+  // Figure 12's layout: a panel per pair (here one), per and er in it.
+  for (const char* figure : {"compare_buffer_return.png", "compare_buffer_success.png"}) {
+    EXPECT_GT(fs::file_size(s.folder / figure), 1000u) << figure;
+  }
   // The report reads the comparison back from the folder as vnhost report does.
   vn::host::write_manifest(s);
   const Sweep again = vn::host::read_manifest(s.folder);
