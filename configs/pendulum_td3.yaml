@@ -11,7 +11,6 @@ run:
   max_steps: 200          # Pendulum-v1's time limit: a truncation, bootstrapped through
   learn_start: 10000
   eval_episodes: 10
-  discount: 0.98
 exploration:
   # ε = 1 for the first 50 episodes (10,000 steps of uniform actions), then the policy.
   epsilon: {start: 1.0, end: 0.0, decay_episodes: 50, schedule: step}

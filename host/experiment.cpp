@@ -1,5 +1,7 @@
 #include "experiment.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <set>
 
@@ -125,6 +127,21 @@ Experiment build_experiment(const Config& config, Logger& log) {
   std::vector<Built> terms;
   for (const auto& r : reward_configs) terms.push_back(load_component(config, finder, Kind::reward, r.component));
 
+  // Eq. (1)'s γ and the TD target's are one number in the paper: run.discount follows the
+  // agent's gamma unless the config sets it, and a config that sets the two apart is refused.
+  const bool discount_set = root["run"] && root["run"]["discount"];
+  if (agent.params.contains("gamma") && std::holds_alternative<double>(agent.params.values().at("gamma"))) {
+    const double gamma = agent.params.number("gamma");
+    if (!discount_set) {
+      ex.run.discount = gamma;
+    } else if (gamma != ex.run.discount) {
+      throw Error(config.where("run.discount") + ": run.discount " + fmt::format("{}", ex.run.discount) +
+                  " and agent.params.gamma " + fmt::format("{}", gamma) +
+                  " disagree, but they are the one γ of Eq. (1) and the TD target; set one of them (run.discount "
+                  "follows the agent's gamma when it is not set)");
+    }
+  }
+
   const std::uint64_t seed = ex.run.seed;
   ex.env = make<Environment>(env, log, derive_seed(seed, kEnvSeed), {}, {}, "env");
   const ObservationSpec& obs = ex.env->observation_spec();
@@ -170,6 +187,7 @@ Experiment build_experiment(const Config& config, Logger& log) {
   for (const auto& folder : config_plugin_path(config)) out["plugin_path"].push_back(folder.string());
   Params run = read_params(config, "run", run_schema(), "the run", "");
   run.set("name", ex.run.name);
+  run.set("discount", ex.run.discount);
   out["run"] = resolved_section(run, run_schema());
   out["exploration"] = resolved_section(
       read_params(config, "exploration", exploration_schema(), "exploration", "", {"epsilon", "guide"}),

@@ -18,7 +18,7 @@ void sweep_command(const SweepOptions& options) {
   const Sweep sweep = plan_sweep(options.file);
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int jobs = options.jobs > 0 ? options.jobs : cores;
-  const int threads = std::max(1, cores / jobs);  // each run's share for Eigen's threads
+  const int threads = std::max(1, cores / jobs);  // each run's share of the cores (OMP_NUM_THREADS)
 
   std::vector<const SweepRun*> todo;
   for (const auto& run : sweep.runs) {

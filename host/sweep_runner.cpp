@@ -26,7 +26,8 @@ pid_t spawn(const SweepRun& run, int threads) {
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
 
-  // The child's environment: ours, with its share of the cores for Eigen's threads.
+  // The child's environment: ours, with its share of the cores as OMP_NUM_THREADS, which the
+  // agents' network threads take when agent.params.threads is 0 (Eigen's own threading is off).
   std::vector<std::string> env_strings;
   for (char** e = environ; *e; ++e) {
     if (!std::string_view(*e).starts_with("OMP_NUM_THREADS=")) env_strings.emplace_back(*e);

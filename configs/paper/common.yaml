@@ -32,7 +32,12 @@ env:
     step_seconds: 1.0     # ten 1 s steps can cover the 100 m
     physics_hz: 240
 agent:
-  params: {batch_size: 64, gamma: 0.99}
+  # preactivation_penalty (the agents' default 0.1) is in neither the paper nor sfujim/TD3:
+  # λ·mean‖z‖² on the actor's outputs before their tanh. Without it the paper's image
+  # network drives every action to a bound within a few dozen updates, where tanh′ ≈ 0 and
+  # the actor stops learning (learn.csv's actor_saturation reaches 1).
+  # Printed (none): --set agent.params.preactivation_penalty=0
+  params: {batch_size: 64, gamma: 0.99, preactivation_penalty: 0.1}
 buffer:
   params: {capacity: 100000}
 
@@ -45,7 +50,8 @@ buffer:
 # by its return alone.
 # The plugins' defaults are the constants exactly as printed, except that leaving the world
 # counts as a collision; four constants are read differently here, and each of the five is
-# one --set away from the printed reading:
+# one --set away from the printed reading (as are the ceiling above and the actor's
+# preactivation penalty):
 rewards:
   - plugin: collision     # Eq. (8)
     # Leaving the world (above max_altitude, past the edges) pays rho as a crash does: Eq. (8)

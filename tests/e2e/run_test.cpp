@@ -98,6 +98,27 @@ TEST(PendulumRun, TheResolvedConfigRepeatsTheRunExactly) {
 namespace {
 
 // The quickstart as `make run` runs it, shortened: a drone run with every reward term.
+// Eq. (1)'s discount and the TD target's γ are one number: the discounted_return column
+// follows agent.params.gamma, and a config that sets the two apart gets one line.
+TEST(PendulumRun, TheDiscountIsTheAgentsGamma) {
+  const fs::path dir = vn::test::test_dir() / "discount";
+  const std::string run = "run " VN_SOURCE_DIR "/configs/pendulum_td3.yaml --set run.episodes=1 --set run.eval_episodes=0 "
+                          "--set agent.params.gamma=0.9 --out " + dir.string();
+  const auto followed = run_vnhost(run);
+  ASSERT_EQ(followed.exit_code, 0) << followed.err;
+  EXPECT_DOUBLE_EQ(YAML::LoadFile((dir / "config.yaml").string())["run"]["discount"].as<double>(), 0.9);
+  // Rewards lie in [−16.3, 0], so Σ 0.9^t r_t is at least 1/(1 − 0.9) = 10 worst rewards;
+  // at the default 0.99 the swinging pendulum's first episode is far below that.
+  const auto row = split(lines_of(read_file(dir / "episodes.csv"))[1], ',');
+  EXPECT_GE(std::stod(row[3]), 10 * kWorstStepReward);
+
+  const auto apart = run_vnhost(run + "_apart --set run.discount=0.95");
+  EXPECT_NE(apart.exit_code, 0);
+  EXPECT_EQ(lines_of(apart.err).size(), 1u) << apart.err;
+  EXPECT_NE(apart.err.find("run.discount 0.95 and agent.params.gamma 0.9 disagree"), std::string::npos) << apart.err;
+  EXPECT_FALSE(fs::exists(dir.string() + "_apart"));
+}
+
 TEST(Quickstart, FliesTheDroneAndWritesEveryOutput) {
   const fs::path dir = vn::test::test_dir() / "run";
   const auto outcome = run_vnhost("run " VN_SOURCE_DIR "/configs/quickstart.yaml --set run.episodes=12 "

@@ -6,7 +6,7 @@
 //   −αd·e^(βd·D)  otherwise
 //
 // Defaults are the constants as the paper prints them (Section 6.1.3); see
-// configs/neighborhood/td3_per_drgb.yaml for how the shipped experiments read βd.
+// configs/paper/common.yaml for how the shipped experiments read βd.
 #include <cmath>
 #include <vn/plugin.hpp>
 

@@ -6,7 +6,7 @@
 //
 // The env publishes the angle in radians; `unit` says which unit the formula and ζo use.
 // Defaults are the paper as printed (Section 6.1.3, the angle "in degrees" of Section 4.3);
-// see configs/neighborhood/td3_per_drgb.yaml for how the shipped experiments read them.
+// see configs/paper/common.yaml for how the shipped experiments read them.
 #include <cmath>
 #include <numbers>
 #include <vn/plugin.hpp>

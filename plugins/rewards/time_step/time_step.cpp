@@ -3,7 +3,7 @@
 // publishes at reset) counts as the first step.
 //
 // The default is α as the paper prints it (Section 6.1.3); see
-// configs/neighborhood/td3_per_drgb.yaml for how the shipped experiments read its sign.
+// configs/paper/common.yaml for how the shipped experiments read its sign.
 #include <algorithm>
 #include <cmath>
 #include <vn/plugin.hpp>
