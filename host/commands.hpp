@@ -39,14 +39,16 @@ struct SweepOptions {
 // then the report. Under mpirun, rank 0 deals the runs to the other ranks.
 void sweep_command(const SweepOptions& options);
 
-// vnhost report SWEEP_DIR: summary.csv, summary.md, learning_curves.png.
-void report_command(const std::filesystem::path& sweep_folder);
+// vnhost report SWEEP_DIR [--x episodes|steps]: summary.csv, summary.md, comparisons.csv and
+// the figures; `x`, when given, replaces the sweep's report.x.
+void report_command(const std::filesystem::path& sweep_folder, const std::string& x = "");
 
 struct PlotCommandOptions {
   std::vector<std::filesystem::path> runs;
   std::filesystem::path out = "learning_curves.png";
   std::string metric = "discounted_return";
   int smooth = 10;
+  std::string x = "episodes";  // or steps: the curves at equal environment steps
 };
 
 // vnhost plot RUN_DIR...: one learning curve per run.

@@ -41,6 +41,9 @@ int main(int argc, char** argv) {
   std::filesystem::path report_folder;
   auto* report_cmd = app.add_subcommand("report", "write a sweep's summary.csv, summary.md and learning curves");
   report_cmd->add_option("sweep_dir", report_folder, "the sweep folder")->required();
+  std::string report_x;
+  report_cmd->add_option("--x", report_x, "the curves' axis: episodes or steps (default: the sweep's report.x)")
+      ->check(CLI::IsMember({"episodes", "steps"}));
 
   vn::host::PlotCommandOptions plot;
   auto* plot_cmd = app.add_subcommand("plot", "learning curves of runs, one line per run");
@@ -48,6 +51,8 @@ int main(int argc, char** argv) {
   plot_cmd->add_option("-o,--out", plot.out, "PNG file (default: learning_curves.png)");
   plot_cmd->add_option("--metric", plot.metric, "discounted_return, return, success, collided or steps");
   plot_cmd->add_option("--smooth", plot.smooth, "moving-average window in episodes (default 10)");
+  plot_cmd->add_option("--x", plot.x, "the axis: episodes (default) or steps, the runs at equal environment steps")
+      ->check(CLI::IsMember({"episodes", "steps"}));
 
   vn::host::SnapshotOptions snapshot;
   auto* snapshot_cmd =
@@ -99,7 +104,7 @@ int main(int argc, char** argv) {
     } else if (*sweep_cmd) {
       vn::host::sweep_command(sweep);
     } else if (*report_cmd) {
-      vn::host::report_command(report_folder);
+      vn::host::report_command(report_folder, report_x);
     } else if (*plot_cmd) {
       vn::host::plot_command(plot);
     } else if (*snapshot_cmd) {

@@ -176,6 +176,33 @@ std::vector<double> nice_ticks(double low, double high, int max_ticks) {
   }
 }
 
+double resample_to_steps(std::vector<Curve>& curves, int smooth_window, int points) {
+  double shortest = std::numeric_limits<double>::infinity();
+  for (const Curve& c : curves) {
+    if (c.steps.size() != c.runs.size()) throw Error("a curve against steps needs the steps of each of its runs");
+    for (const auto& steps : c.steps) shortest = std::min(shortest, steps.empty() ? 0.0 : steps.back());
+  }
+  if (!(shortest > 0) || points < 1) return 1;
+  const double x_step = std::max(1.0, std::floor(shortest / points));
+  const auto count = static_cast<std::size_t>(std::floor(shortest / x_step));
+  for (Curve& c : curves) {
+    for (std::size_t r = 0; r < c.runs.size(); ++r) {
+      const std::vector<double> y = smooth(c.runs[r], smooth_window);
+      const std::vector<double>& ends = c.steps[r];
+      std::vector<double> at(count, NAN);
+      std::size_t episode = 0;  // episodes [0, episode) ended by the point's step
+      for (std::size_t i = 0; i < count; ++i) {
+        const double step = (i + 1.0) * x_step;
+        while (episode < ends.size() && ends[episode] <= step) ++episode;
+        if (episode > 0 && episode <= y.size()) at[i] = y[episode - 1];
+      }
+      c.runs[r] = std::move(at);
+    }
+    c.steps.clear();
+  }
+  return x_step;
+}
+
 CurveSummary summarize(const Curve& curve, int smooth_window, PlotOptions::Band band) {
   std::size_t episodes = curve.runs.empty() ? 0 : std::numeric_limits<std::size_t>::max();
   for (const auto& run : curve.runs) episodes = std::min(episodes, run.size());
@@ -248,7 +275,8 @@ cv::Mat draw_learning_curves(const std::vector<Curve>& curves, const PlotOptions
                 (curves.empty() ? std::string("no curves were given")
                                 : "no curve has a finite value in the episodes that all its runs have"));
   }
-  const Range xr = padded(1, double(episodes)), yr = padded(y_low, y_high);
+  const double dx = options.x_step;
+  const Range xr = padded(dx, dx * double(episodes)), yr = padded(y_low, y_high);
 
   // Layout, from the outside in: the text sizes fix the margins, the plot takes the rest.
   const int text_height = measure("0123456789", kTickScale).size.height;
@@ -284,7 +312,7 @@ cv::Mat draw_learning_curves(const std::vector<Curve>& curves, const PlotOptions
   const int legend_width = 2 * legend_padding + columns * column_width + (columns - 1) * legend_column_gap;
   const int legend_height = 2 * legend_padding + rows * row_height;
   // The last x tick label may stand out half its width beyond the frame.
-  const int x_label_width = measure(tick_label(double(episodes), 1), kTickScale).size.width;
+  const int x_label_width = measure(tick_label(dx * double(episodes), 1), kTickScale).size.width;
   const int legend_gap = std::max(2 * kGap, x_label_width / 2 + kGap);
   const int right = options.width - (kMargin + legend_width + legend_gap);
   const int plot_width = right - left;
@@ -322,8 +350,8 @@ cv::Mat draw_learning_curves(const std::vector<Curve>& curves, const PlotOptions
     std::vector<std::vector<cv::Point>> polygons;
     for (const auto [begin, end] : stretches(s)) {
       std::vector<cv::Point> polygon;
-      for (std::size_t e = begin; e < end; ++e) polygon.push_back(fixed({px(e + 1.0), py(s.high[e])}));
-      for (std::size_t e = end; e-- > begin;) polygon.push_back(fixed({px(e + 1.0), py(s.low[e])}));
+      for (std::size_t e = begin; e < end; ++e) polygon.push_back(fixed({px((e + 1.0) * dx), py(s.high[e])}));
+      for (std::size_t e = end; e-- > begin;) polygon.push_back(fixed({px((e + 1.0) * dx), py(s.low[e])}));
       polygons.push_back(std::move(polygon));
     }
     translucent(img, bgr(i), [&](cv::Mat& overlay, const cv::Scalar& colour) {
@@ -334,7 +362,7 @@ cv::Mat draw_learning_curves(const std::vector<Curve>& curves, const PlotOptions
     const CurveSummary& s = summaries[i];
     for (const auto [begin, end] : stretches(s)) {
       std::vector<cv::Point2d> line;
-      for (std::size_t e = begin; e < end; ++e) line.push_back({px(e + 1.0), py(s.mean[e])});
+      for (std::size_t e = begin; e < end; ++e) line.push_back({px((e + 1.0) * dx), py(s.mean[e])});
       draw_line(img, line, bgr(i), dash_of(i));
     }
   }

@@ -17,6 +17,9 @@ struct Curve {
   // y for episode 1, 2, 3, ... one vector per run; runs may differ in length and only the
   // episodes every run has are plotted. Non-finite values (NaN for a missing episode) are skipped.
   std::vector<std::vector<double>> runs;
+  // Optional, for plots against environment steps: per run, the steps taken by the end of
+  // each of its episodes.
+  std::vector<std::vector<double>> steps;
 };
 
 struct PlotOptions {
@@ -26,6 +29,7 @@ struct PlotOptions {
   std::string x_label = "episode";
   std::string y_label = "discounted return";
   int smooth = 10;  // trailing moving-average window in episodes; 1 = no smoothing
+  double x_step = 1;  // entry i of a curve is at x = (i + 1)·x_step: episodes, or steps (resample_to_steps)
   Band band = Band::min_max;
   int width = 1000, height = 600;  // of the PNG, in pixels; at least 400x300
 };
@@ -43,6 +47,13 @@ std::vector<double> smooth(const std::vector<double>& y, int window);
 // Tick positions inside [low, high]: the multiples of the smallest step of the form
 // {1, 2, 5}·10^k that gives at most max_ticks of them.
 std::vector<double> nice_ticks(double low, double high, int max_ticks);
+
+// The curves against environment steps rather than episodes, as papers and rl-zoo compare
+// runs: each run smoothed over `smooth` episodes, then read at `points` steps spread evenly
+// up to the shortest run's total, each point taking the last episode that ended by then
+// (NaN before the first). Every run needs its `steps`. Returns the steps between points,
+// the plot's x_step (plot with smooth 1: the runs are smoothed already).
+double resample_to_steps(std::vector<Curve>& curves, int smooth, int points);
 
 // Each run smoothed, then per episode the mean across runs and the band edges.
 CurveSummary summarize(const Curve& curve, int smooth_window, PlotOptions::Band band);

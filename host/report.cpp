@@ -203,14 +203,28 @@ PlotOptions plot_options(const ReportSettings& report) {
 // One curve per variant: a y per episode of each of its runs (seeds).
 template <class Y>
 Curve curve_of(const Sweep& sweep, const std::string& variant, const std::string& label, Y EpisodeResult::*y) {
-  Curve curve{label, {}};
+  Curve curve{label, {}, {}};
   for (const auto& run : sweep.runs) {
     if (run.variant != variant) continue;
-    std::vector<double> values;
-    for (const auto& e : episodes_of(run)) values.push_back(static_cast<double>(e.*y));
-    if (!values.empty()) curve.runs.push_back(std::move(values));
+    std::vector<double> values, steps;
+    double taken = 0;
+    for (const auto& e : episodes_of(run)) {
+      values.push_back(static_cast<double>(e.*y));
+      steps.push_back(taken += static_cast<double>(e.steps));
+    }
+    if (values.empty()) continue;
+    curve.runs.push_back(std::move(values));
+    curve.steps.push_back(std::move(steps));
   }
   return curve;
+}
+
+// With report.x steps, the curves read at equal environment steps (about 500 points).
+void put_on_axis(std::vector<Curve>& curves, const ReportSettings& report, PlotOptions& options) {
+  if (report.x != "steps") return;
+  options.x_step = resample_to_steps(curves, options.smooth, 500);
+  options.smooth = 1;
+  options.x_label = "environment steps";
 }
 
 // The paper's layout (Figures 8, 11 and 12): per compared key, one panel per pair with the
@@ -238,6 +252,16 @@ void write_compared_figures(const Sweep& sweep, const std::vector<PairComparison
       }
       if (panels.empty()) continue;
       PlotOptions options = plot_options(sweep.report);
+      if (sweep.report.x == "steps") {
+        // One step grid for every panel: the shortest run of all sets it.
+        std::vector<Curve> all;
+        for (Panel& p : panels) all.insert(all.end(), p.curves.begin(), p.curves.end());
+        put_on_axis(all, sweep.report, options);
+        std::size_t next = 0;
+        for (Panel& p : panels) {
+          for (Curve& c : p.curves) c = all[next++];
+        }
+      }
       options.y_label = success ? "success rate" : "discounted return";
       options.width = 560;
       options.height = 360;
@@ -310,6 +334,7 @@ void write_report(const Sweep& sweep) {
   write_compared_figures(sweep, pairs);
   PlotOptions options = plot_options(sweep.report);
   options.title = "sweep " + sweep.name + ": mean across " + std::to_string(sweep.seeds.size()) + " seed(s)";
+  put_on_axis(curves, sweep.report, options);
   write_learning_curves(curves, options, sweep.folder / "learning_curves.png");
 }
 

@@ -30,7 +30,8 @@ const Schema& report_schema() {
       Schema{}
           .integer("last_episodes", 100, "final performance: mean over each run's last K episodes", {.min = 1})
           .integer("smooth", 10, "moving-average window of the learning curves (episodes)", {.min = 1})
-          .string("band", "min_max", "band around each curve across seeds", {"min_max", "std", "none"});
+          .string("band", "min_max", "band around each curve across seeds", {"min_max", "std", "none"})
+          .string("x", "episodes", "the learning curves' axis: episodes, or environment steps", {"episodes", "steps"});
   return schema;
 }
 
@@ -70,7 +71,8 @@ Sweep plan_sweep(const fs::path& file) {
   sweep.name = p.string("name").empty() ? file.stem().string() : p.string("name");
   sweep.folder = fs::path(p.string("output")) / sweep.name;
   sweep.seeds = p.integer_list("seeds");
-  sweep.report = {report.integer("last_episodes"), report.integer("smooth"), report.string("band")};
+  sweep.report = {report.integer("last_episodes"), report.integer("smooth"), report.string("band"),
+                  report.string("x")};
   const bool grid_of_configs = config.root()["grid"] && config.root()["grid"]["config"];
   if (p.string("config").empty() && !grid_of_configs) {
     throw Error(config.where("") + ": a sweep names the experiment it runs: config: path/to/experiment.yaml (or a "
@@ -199,6 +201,7 @@ void write_manifest(const Sweep& sweep) {
   root["report"]["last_episodes"] = sweep.report.last_episodes;
   root["report"]["smooth"] = sweep.report.smooth;
   root["report"]["band"] = sweep.report.band;
+  root["report"]["x"] = sweep.report.x;
   for (const auto& c : sweep.compare) {
     YAML::Node pair;
     pair["key"] = c.key;
@@ -233,7 +236,8 @@ Sweep read_manifest(const fs::path& folder) {
     sweep.variants = root["variants"].as<std::vector<std::string>>();
     sweep.seeds = root["seeds"].as<std::vector<std::int64_t>>();
     sweep.report = {root["report"]["last_episodes"].as<std::int64_t>(), root["report"]["smooth"].as<std::int64_t>(),
-                    root["report"]["band"].as<std::string>()};
+                    root["report"]["band"].as<std::string>(),
+                    root["report"]["x"] ? root["report"]["x"].as<std::string>() : "episodes"};
     for (const auto& c : root["compare"]) {
       sweep.compare.push_back({c["key"].as<std::string>(), c["a"].as<std::string>(), c["b"].as<std::string>()});
     }

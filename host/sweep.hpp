@@ -31,6 +31,7 @@ struct ReportSettings {
   std::int64_t last_episodes;  // K: final performance is the mean over each run's last K episodes
   std::int64_t smooth;         // moving-average window of the learning curves
   std::string band;            // across seeds: min_max, std or none
+  std::string x = "episodes";  // the learning curves' axis: episodes or (environment) steps
 };
 
 // A pair of values of one grid key that the report compares: every variant with key=a

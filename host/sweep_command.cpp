@@ -47,8 +47,9 @@ void sweep_command(const SweepOptions& options) {
   fmt::print("report in {}/: summary.csv summary.md learning_curves.png\n", sweep.folder.string());
 }
 
-void report_command(const fs::path& folder) {
-  const Sweep sweep = read_manifest(folder);
+void report_command(const fs::path& folder, const std::string& x) {
+  Sweep sweep = read_manifest(folder);
+  if (!x.empty()) sweep.report.x = x;
   write_report(sweep);
   fmt::print("report in {}/: summary.csv summary.md learning_curves.png\n", folder.string());
 }
@@ -57,9 +58,11 @@ void plot_command(const PlotCommandOptions& options) {
   std::vector<Curve> curves;
   for (const auto& run : options.runs) {
     const auto rows = read_episodes(run / "episodes.csv");
-    Curve curve{run.filename().string() == "" ? run.parent_path().filename().string() : run.filename().string(), {}};
-    std::vector<double> y;
+    Curve curve{run.filename().string() == "" ? run.parent_path().filename().string() : run.filename().string(), {}, {}};
+    std::vector<double> y, steps;
+    double taken = 0;
     for (const auto& e : rows) {
+      steps.push_back(taken += static_cast<double>(e.steps));
       if (options.metric == "discounted_return") y.push_back(e.discounted_return);
       else if (options.metric == "return") y.push_back(e.total_return);
       else if (options.metric == "success") y.push_back(e.success);
@@ -68,6 +71,7 @@ void plot_command(const PlotCommandOptions& options) {
       else throw Error("--metric " + options.metric + ": choose discounted_return, return, success, collided or steps");
     }
     curve.runs.push_back(std::move(y));
+    curve.steps.push_back(std::move(steps));
     curves.push_back(std::move(curve));
   }
   PlotOptions plot;
@@ -75,6 +79,11 @@ void plot_command(const PlotCommandOptions& options) {
   plot.title = "learning curves";
   plot.smooth = options.smooth;
   plot.band = PlotOptions::Band::none;
+  if (options.x == "steps") {
+    plot.x_step = resample_to_steps(curves, options.smooth, 500);
+    plot.smooth = 1;
+    plot.x_label = "environment steps";
+  }
   write_learning_curves(curves, plot, options.out);
   fmt::print("plot in {}\n", options.out.string());
 }

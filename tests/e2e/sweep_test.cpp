@@ -95,6 +95,15 @@ TEST(Sweep, RunsInParallelIntoTheirOwnFoldersAndReports) {
                                (dir / "curves.png").string() + " --metric return");
   ASSERT_EQ(plot.exit_code, 0) << plot.err;
   EXPECT_GT(fs::file_size(dir / "curves.png"), 5000u);
+  // And against steps, as the report can.
+  const auto steps = run_vnhost("plot " + (sweep / "exploration.noise_sigma=0.0/seed_1").string() + " -o " +
+                                (dir / "steps.png").string() + " --x steps");
+  ASSERT_EQ(steps.exit_code, 0) << steps.err;
+  EXPECT_GT(fs::file_size(dir / "steps.png"), 5000u);
+  const std::string curves_before = read_file(sweep / "learning_curves.png");
+  ASSERT_EQ(run_vnhost("report " + sweep.string() + " --x steps").exit_code, 0);
+  EXPECT_NE(read_file(sweep / "learning_curves.png"), curves_before);
+  EXPECT_NE(run_vnhost("report " + sweep.string() + " --x step").exit_code, 0);
 }
 
 TEST(Sweep, OverMpiRanksReportsWhatALocalSweepReports) {

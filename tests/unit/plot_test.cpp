@@ -237,6 +237,39 @@ TEST_F(Plot, EachCurveIsALineInItsColourAtItsHeightAndLength) {
   EXPECT_NEAR(double(low.last - low.first) / (high.last - high.first), 24.0 / 49.0, 0.03);
 }
 
+// Against steps, each run is read at equal steps: run A's episodes end at 10, 20, 30 and
+// 40 steps, run B's at 5, 25 and 50; the shortest run (40) sets the grid, 10 steps apart,
+// and each point takes the last episode ended by then.
+TEST(ResampleToSteps, ReadsEachRunAtEqualStepsFromItsLastEndedEpisode) {
+  std::vector<Curve> curves{{"a", {{1, 2, 3, 4}}, {{10, 20, 30, 40}}}, {"b", {{10, 20, 30}}, {{5, 25, 50}}}};
+  const double x_step = vn::host::resample_to_steps(curves, 1, 4);
+  EXPECT_DOUBLE_EQ(x_step, 10);
+  EXPECT_EQ(curves[0].runs[0], (std::vector<double>{1, 2, 3, 4}));
+  EXPECT_EQ(curves[1].runs[0], (std::vector<double>{10, 10, 20, 20}));
+  // Smoothed over 2 episodes first: A is 1, 1.5, 2.5, 3.5 by episode.
+  std::vector<Curve> smoothed{{"a", {{1, 2, 3, 4}}, {{10, 20, 30, 40}}}};
+  vn::host::resample_to_steps(smoothed, 2, 4);
+  EXPECT_EQ(smoothed[0].runs[0], (std::vector<double>{1, 1.5, 2.5, 3.5}));
+  // Before a run's first episode ends there is nothing to read.
+  std::vector<Curve> late{{"a", {{1, 2}}, {{30, 40}}}};
+  vn::host::resample_to_steps(late, 1, 4);
+  EXPECT_TRUE(std::isnan(late[0].runs[0][0]));
+  EXPECT_EQ(late[0].runs[0][2], 1);
+}
+
+TEST_F(Plot, AgainstStepsTheAxisSpansTheSteps) {
+  // Same data twice: once with x_step 1 and once with 1000 — only the axis labels differ,
+  // and the line spans the same pixels.
+  PlotOptions by_steps = options();
+  by_steps.x_step = 1000;
+  const cv::Mat a = draw({{"a", {constant(5, 50)}}}, options());
+  const cv::Mat b = draw({{"a", {constant(5, 50)}}}, by_steps);
+  const Row ra = densest_row(a, vn::host::curve_colour(0)), rb = densest_row(b, vn::host::curve_colour(0));
+  EXPECT_NEAR(ra.first, rb.first, 30);
+  EXPECT_NEAR(ra.last, rb.last, 30);
+  EXPECT_GT(cv::norm(a, b, cv::NORM_L1), 0) << "the tick labels read steps";
+}
+
 TEST_F(Plot, BandShowsTheSpreadOfRunsAndOnlyWhereThereAreSeveral) {
   const std::vector<Curve> curves{{"one run", {constant(4, 40)}}, {"two runs", {constant(0, 40), constant(1, 40)}}};
   const Rgb one = vn::host::curve_colour(0), two = vn::host::curve_colour(1);
