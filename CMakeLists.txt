@@ -24,7 +24,7 @@ endif()
 # Every dependency is a Debian package (scripts/install-deps.sh holds the list).
 find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-# Bullet in double precision (see plugins/envs/uav/CMakeLists.txt).
+# Bullet in double precision (see libs/uav/CMakeLists.txt).
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl glesv2)
@@ -46,6 +46,7 @@ set(VN_PLUGIN_OUTPUT_DIR ${PROJECT_BINARY_DIR}/${VN_PLUGIN_INSTALL_DIR})
 include(cmake/VizNavPlugin.cmake)
 
 add_subdirectory(plugin_api)
+add_subdirectory(libs)
 add_subdirectory(host)
 add_subdirectory(plugins)
 # Everything the shipped plugins are: what tests and benchmarks need built.

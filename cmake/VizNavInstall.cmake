@@ -10,7 +10,7 @@ set(VN_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/VizNav)
 # The headers (vn/ with the compact transition store, vn/nn/ the NN toolkit) and the
 # libraries: plugin_api (every plugin), hosting (programs that load plugins), nn (agents).
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/plugin_api/include/vn
-                  ${PROJECT_SOURCE_DIR}/plugins/agents/nn/include/vn
+                  ${PROJECT_SOURCE_DIR}/libs/nn/include/vn
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 set_target_properties(vn_plugin_api PROPERTIES EXPORT_NAME plugin_api)
 set_target_properties(vn_hosting PROPERTIES EXPORT_NAME hosting)

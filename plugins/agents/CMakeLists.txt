@@ -1,6 +1,4 @@
 add_subdirectory(random)
-add_subdirectory(nn)
-add_subdirectory(actor_critic)
 add_subdirectory(td3)
 add_subdirectory(ddpg)
 add_subdirectory(pilot)

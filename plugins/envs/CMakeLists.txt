@@ -1,4 +1,3 @@
 add_subdirectory(pendulum)
-add_subdirectory(uav)
 add_subdirectory(neighborhood)
 add_subdirectory(city)

@@ -1,40 +1,30 @@
 # vn-conform against every shipped plugin (the first test of each), and against plugins
 # broken on purpose, each of which must fail the check that names its fault.
 
-# vn_conform_test(KIND NAME [AS TEST_NAME] [ARGS...]): vn-conform on a shipped plugin must pass.
-function(vn_conform_test kind name)
-  cmake_parse_arguments(PARSE_ARGV 2 arg "" "AS" "")
-  if(NOT arg_AS)
-    set(arg_AS ${name})
+# Every shipped plugin, with the arguments and variants declared beside it
+# (vn_conform and friends, plugins/CMakeLists.txt).
+foreach(target ${VN_SHIPPED_PLUGINS})
+  string(REGEX REPLACE "^vn_([a-z]+)_(.+)$" "\\1;\\2" kind_name ${target})
+  list(GET kind_name 0 kind)
+  list(GET kind_name 1 name)
+  get_target_property(skip ${target} VN_CONFORM_SKIP)
+  if(skip)
+    message(STATUS "vn-conform: no test for ${kind} ${name}: ${skip}")
+    continue()
   endif()
-  add_test(NAME conform.${kind}.${arg_AS}
-           COMMAND vn-conform $<TARGET_FILE:vn_${kind}_${name}> ${arg_UNPARSED_ARGUMENTS})
-endfunction()
-
-vn_conform_test(env pendulum)
-vn_conform_test(buffer er)
-vn_conform_test(buffer per)
-vn_conform_test(reward env_reward)
-vn_conform_test(reward collision)
-vn_conform_test(reward distance)
-vn_conform_test(reward orientation)
-vn_conform_test(reward time_step)
-vn_conform_test(reward progress)
-# The start is fixed unless start_jitter > 0: checked both ways.
-vn_conform_test(env neighborhood --deterministic)
-vn_conform_test(env neighborhood AS neighborhood_jitter --set start_jitter=2)
-# The city's traffic varies with the episode seed unless vary_traffic=false: checked both ways.
-vn_conform_test(env city)
-vn_conform_test(env city AS city_fixed_traffic --set vary_traffic=false --deterministic)
-# The learning agents on synthetic features, and on the drone world's images (64x64 RGB and
-# depth through the paper's conv streams).
-foreach(agent td3 ddpg)
-  vn_conform_test(agent ${agent})
-  vn_conform_test(agent ${agent} AS ${agent}_images --env neighborhood)
-  vn_conform_test(agent ${agent} AS ${agent}_shared_encoder --env neighborhood --set encoder=shared)
+  get_target_property(args ${target} VN_CONFORM_ARGS)
+  if(NOT args)
+    set(args "")
+  endif()
+  add_test(NAME conform.${kind}.${name} COMMAND vn-conform $<TARGET_FILE:${target}> ${args})
+  get_target_property(variants ${target} VN_CONFORM_VARIANTS)
+  if(variants)
+    foreach(variant ${variants})
+      get_target_property(variant_args ${target} VN_CONFORM_VARIANT_${variant})
+      add_test(NAME conform.${kind}.${variant} COMMAND vn-conform $<TARGET_FILE:${target}> ${variant_args})
+    endforeach()
+  endif()
 endforeach()
-# Not a learning agent: its policy draws afresh each call and learn() does nothing.
-vn_conform_test(agent random --gtest_filter=-Agent.Deterministic*:Agent.Learn*:Agent.MovesToward*:Agent.Sends*)
 
 # vn_conform_must_fail(KIND NAME CHECK): vn-conform on a broken plugin must report CHECK failed.
 function(vn_conform_must_fail kind name check)
