@@ -33,6 +33,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 # The build tree is laid out like the install tree, so vnhost finds the shipped
 # plugins the same way in both: <bin>/../lib/viznav/plugins.

@@ -1,12 +1,13 @@
 # vnhost: the library the tests and benchmarks use, and the executable.
 add_library(vnhost_core STATIC
   config.cpp settings.cpp experiment.cpp exploration.cpp trainer.cpp checkpoint.cpp
-  run_files.cpp console.cpp run_command.cpp plugins_command.cpp figure.cpp plot.cpp
+  run_files.cpp console.cpp run_command.cpp plugins_command.cpp plugin_contract.cpp figure.cpp plot.cpp
   sweep.cpp sweep_runner.cpp report.cpp sweep_command.cpp
   pictures.cpp trajectories.cpp episode_video.cpp picture_commands.cpp)
 target_include_directories(vnhost_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vnhost_core PUBLIC
   VizNav::hosting yaml-cpp spdlog::spdlog fmt::fmt opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)
+target_link_libraries(vnhost_core PRIVATE nlohmann_json::nlohmann_json)
 
 # Sweeps over the ranks of mpirun when Open MPI is there; without it sweeps run locally.
 find_package(MPI COMPONENTS CXX)

@@ -74,8 +74,18 @@ struct TrajectoriesOptions {
 // vnhost trajectories RUN_DIR: trajectories.png again, from the run's trajectories.csv.
 void trajectories_command(const TrajectoriesOptions& options);
 
-// vnhost plugins [show NAME]
+// vnhost plugins: every plugin found, and where it looked.
 void plugins_command(const std::vector<std::filesystem::path>& plugin_path);
-void plugins_show_command(const std::string& name, const std::vector<std::filesystem::path>& plugin_path);
+
+struct PluginsShowOptions {
+  std::string name;                     // a plugin name, or the path of its .so
+  std::vector<std::string> sets;        // --set key=value, the plugin's params to build it with
+  std::string env = "pendulum";         // agents and buffers are built for this env's specs
+  bool json = false;
+  std::vector<std::filesystem::path> plugin_path;
+};
+
+// vnhost plugins show NAME: its params, and what it declares when built with them.
+void plugins_show_command(const PluginsShowOptions& options);
 
 }  // namespace vn::host

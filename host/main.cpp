@@ -71,9 +71,13 @@ int main(int argc, char** argv) {
   std::vector<std::filesystem::path> plugin_path;
   auto* plugins_cmd = app.add_subcommand("plugins", "list the plugins found, or show one's parameters");
   plugins_cmd->add_option("--plugin-path", plugin_path, "extra plugin folder, searched first (repeatable)");
-  std::string show_name;
-  auto* show_cmd = plugins_cmd->add_subcommand("show", "a plugin's parameters: types, defaults, docs");
-  show_cmd->add_option("name", show_name, "plugin name, or path to its .so")->required();
+  vn::host::PluginsShowOptions show;
+  auto* show_cmd = plugins_cmd->add_subcommand(
+      "show", "a plugin's contract: its parameters, and what it declares when built (specs, signals, learning)");
+  show_cmd->add_option("name", show.name, "plugin name, or path to its .so")->required();
+  show_cmd->add_option("--set", show.sets, "build it with this parameter value: --set width=32 (repeatable)");
+  show_cmd->add_option("--env", show.env, "an agent or buffer is built for this env's specs (default pendulum)");
+  show_cmd->add_flag("--json", show.json, "write it as JSON, for tools");
 
   try {
     app.parse(argc, argv);
@@ -109,7 +113,8 @@ int main(int argc, char** argv) {
       if (!trajectories_out.empty()) trajectories.out = trajectories_out;
       vn::host::trajectories_command(trajectories);
     } else if (*show_cmd) {
-      vn::host::plugins_show_command(show_name, plugin_path);
+      show.plugin_path = plugin_path;
+      vn::host::plugins_show_command(show);
     } else if (*plugins_cmd) {
       vn::host::plugins_command(plugin_path);
     }
