@@ -1,6 +1,7 @@
 # The installed SDK: cmake --install build --prefix P gives P/bin/{vnhost,vn-conform}, the
 # shipped plugins in P/lib/viznav/plugins, the headers in P/include/vn, the SDK libraries,
-# and a CMake package, so that an outside project can write
+# a CMake package, and the example plugins in P/share/viznav/examples (the guide builds
+# one from there), so that an outside project can write
 #   find_package(VizNav REQUIRED)
 #   vn_add_plugin(my_reward reward my_reward.cpp)
 include(CMakePackageConfigHelpers)
@@ -25,3 +26,6 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/VizNavConfigVersion.cmake
 install(FILES ${PROJECT_BINARY_DIR}/VizNavConfig.cmake ${PROJECT_BINARY_DIR}/VizNavConfigVersion.cmake
               ${PROJECT_SOURCE_DIR}/cmake/VizNavPlugin.cmake
         DESTINATION ${VN_CMAKE_INSTALL_DIR})
+
+# The examples docs/writing-a-plugin.md starts from: complete plugin projects to copy.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/examples/ DESTINATION ${CMAKE_INSTALL_DATADIR}/viznav/examples)

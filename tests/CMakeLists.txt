@@ -45,5 +45,5 @@ add_subdirectory(plugins/rewards)
 # The SDK: a plugin built outside the tree against the installed SDK, used by the
 # installed vnhost.
 add_test(NAME sdk.out_of_tree_plugin
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sdk/out_of_tree.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sdk/out_of_tree.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(sdk.out_of_tree_plugin PROPERTIES TIMEOUT 300)

@@ -1,25 +1,33 @@
 #!/usr/bin/env bash
-# The SDK promise, end to end: install VizNav into a fresh prefix, build the example plugin
-# outside the tree with only find_package(VizNav), check it with the installed vn-conform,
-# and use it in a run of the installed vnhost. Nothing of the host is rebuilt.
-#   out_of_tree.sh BUILD_DIR SOURCE_DIR
+# The SDK promise, end to end, by the steps of docs/writing-a-plugin.md: install VizNav into
+# a fresh prefix, copy the installed example plugin, build it outside the tree with only
+# find_package(VizNav) and no build type, check it with the installed vn-conform, use it in
+# a run of the installed vnhost, and install it where that vnhost finds it by name.
+# Nothing of the host is rebuilt.
+#   out_of_tree.sh BUILD_DIR
 set -euo pipefail
 build=$1
-source=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+prefix="$work/prefix"
 
-cmake --install "$build" --prefix "$work/prefix" >/dev/null
-cmake -S "$source/examples/upright_bonus" -B "$work/plugin" -G Ninja -DCMAKE_BUILD_TYPE=Release \
-      -DCMAKE_PREFIX_PATH="$work/prefix" >/dev/null
-cmake --build "$work/plugin" >/dev/null
-plugin="$work/plugin/reward_upright_bonus.so"
+cmake --install "$build" --prefix "$prefix" >/dev/null
+cp -r "$prefix/share/viznav/examples/upright_bonus" "$work/my_plugin"
+cd "$work/my_plugin"
+cmake -S . -B build -DCMAKE_PREFIX_PATH="$prefix" >/dev/null
+compile=$(cmake --build build --verbose)
+plugin="$work/my_plugin/build/reward_upright_bonus.so"
 test -f "$plugin"
 
-"$work/prefix/bin/vn-conform" "$plugin"
+# No build type given: vn_add_plugin chose Release, so the plugin is optimised as vnhost is.
+grep -q '^CMAKE_BUILD_TYPE:STRING=Release$' build/CMakeCache.txt \
+  || { echo "the plugin project's build type is not Release"; exit 1; }
+grep -q -- ' -O3 ' <<<"$compile" || { echo "the plugin was not compiled with -O3: $compile"; exit 1; }
+
+"$prefix/bin/vn-conform" build/reward_upright_bonus.so
 
 cat > "$work/experiment.yaml" <<YAML
-plugin_path: [plugin]
+plugin_path: [my_plugin/build]
 run: {name: upright, episodes: 5, max_steps: 200, learn_start: 100000}
 env: {plugin: pendulum}
 agent: {plugin: random}
@@ -28,7 +36,7 @@ rewards:
   - {plugin: env_reward}
   - {plugin: upright_bonus, weight: 0.5, params: {angle: 0.5}}
 YAML
-"$work/prefix/bin/vnhost" run "$work/experiment.yaml" --out "$work/run"
+"$prefix/bin/vnhost" run "$work/experiment.yaml" --out "$work/run"
 
 # The installed vnhost found the shipped plugins beside itself and the new one on the
 # config's plugin_path; the new term has its column, and each return is the weighted sum.
@@ -39,5 +47,13 @@ awk -F, 'NR > 1 {
   if ($10 < 0 || $10 > 200 || $10 != int($10)) { print "bonus sum " $10 " is not a count of steps"; exit 1 }
   d = $3 - ($9 + 0.5 * $10); if (d < -1e-3 || d > 1e-3) { print "return " $3 " != env_reward + 0.5 bonus"; exit 1 }
   n++ } END { if (n != 5) { print n " episodes"; exit 1 } }' "$work/run/episodes.csv"
-grep -q "upright_bonus" <("$work/prefix/bin/vnhost" plugins --plugin-path "$work/plugin")
-echo "out-of-tree plugin built, conformant and used by the installed vnhost"
+grep -q "upright_bonus" <("$prefix/bin/vnhost" plugins --plugin-path "$work/my_plugin/build")
+
+# Installed with no prefix given, it lands beside the shipped plugins, and the installed
+# vnhost knows it by name with no plugin path at all.
+cmake --install build >/dev/null
+test -f "$prefix/lib/viznav/plugins/reward_upright_bonus.so" \
+  || { echo "cmake --install put the plugin elsewhere than $prefix/lib/viznav/plugins"; exit 1; }
+shown=$(cd / && "$prefix/bin/vnhost" plugins show upright_bonus)
+grep -q "reads the signals: theta" <<<"$shown" || { echo "plugins show upright_bonus: $shown"; exit 1; }
+echo "out-of-tree plugin built, conformant, used and installed for the installed vnhost"
