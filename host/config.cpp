@@ -40,7 +40,18 @@ std::string join_path(std::string_view parent, std::string_view key) {
   return parent.empty() ? std::string(key) : std::string(parent) + "." + std::string(key);
 }
 
-void Config::record_origins(const YAML::Node& node, const std::string& path, const std::string& file) {
+void Config::record_origins(const YAML::Node& node, const std::string& path, const std::string& file, int depth) {
+  // YAML aliases make a tree a graph: `a: &a [*a]` refers to itself, and nine aliases of
+  // ten aliases each ("billion laughs") stand for 10^9 values. A config is a few levels
+  // deep and a few hundred values big, so both caps leave real configs far inside.
+  if (depth > kMaxDepth) {
+    throw Error(location(file, node.Mark()) + ": the config is nested deeper than " + std::to_string(kMaxDepth) +
+                " levels at " + shorten(path) + " (does a YAML alias refer to itself?)");
+  }
+  if (origins_.size() >= kMaxValues) {
+    throw Error(location(file, node.Mark()) + ": the config holds more than " + std::to_string(kMaxValues) +
+                " values (do YAML aliases repeat each other?)");
+  }
   origins_[path] = location(file, node.Mark());
   if (node.IsMap()) {
     std::set<std::string> keys;
@@ -48,13 +59,15 @@ void Config::record_origins(const YAML::Node& node, const std::string& path, con
       const std::string key = entry.first.Scalar();
       // yaml-cpp keeps the first of two equal keys and drops the second without a word.
       if (!keys.insert(key).second) {
-        throw Error(location(file, entry.first.Mark()) + ": key '" + join_path(path, key) +
+        throw Error(location(file, entry.first.Mark()) + ": key '" + shorten(join_path(path, key)) +
                     "' appears twice in this map; keep one");
       }
-      record_origins(entry.second, join_path(path, key), file);
+      record_origins(entry.second, join_path(path, key), file, depth + 1);
     }
   } else if (node.IsSequence()) {
-    for (std::size_t i = 0; i < node.size(); ++i) record_origins(node[i], join_path(path, std::to_string(i)), file);
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      record_origins(node[i], join_path(path, std::to_string(i)), file, depth + 1);
+    }
   }
 }
 
@@ -80,9 +93,9 @@ Config Config::load(const fs::path& file) {
   for (;;) {
     std::error_code ec;
     const fs::path canonical = fs::weakly_canonical(current, ec);
-    if (!fs::is_regular_file(current)) {
+    if (!fs::is_regular_file(current, ec)) {
       const std::string named_by = chain.empty() ? "" : " (the base of " + chain.back().string() + ")";
-      throw Error("config file " + current.string() + " not found" + named_by);
+      throw Error("config file " + shorten(current.string()) + " not found" + named_by);
     }
     if (!seen.insert(canonical).second) {
       throw Error("config " + chain.back().string() + ": its base chain comes back to " + current.string() +
@@ -114,7 +127,9 @@ Config Config::load(const fs::path& file) {
 void Config::set(std::string_view assignment) {
   const std::string text(assignment);
   const auto equals = text.find('=');
-  const std::string usage = "--set '" + text + "': expected KEY.PATH=VALUE, e.g. --set agent.params.gamma=0.98";
+  // What messages echo of it: a pasted 100k-character value must not bury them.
+  const std::string shown = shorten(text);
+  const std::string usage = "--set '" + shown + "': expected KEY.PATH=VALUE, e.g. --set agent.params.gamma=0.98";
   if (equals == std::string::npos || equals == 0) throw Error(usage);
   const std::string key_path = text.substr(0, equals);
   const std::string value_text = text.substr(equals + 1);
@@ -131,7 +146,7 @@ void Config::set(std::string_view assignment) {
   try {
     value = YAML::Load(value_text);
   } catch (const YAML::ParserException& e) {
-    throw Error("--set '" + text + "': the value is not valid YAML: " + e.msg);
+    throw Error("--set '" + shown + "': the value is not valid YAML: " + e.msg);
   }
 
   // Walk down, making sections that do not exist yet; validation later names any key
@@ -148,11 +163,11 @@ void Config::set(std::string_view assignment) {
         index = std::stoul(key, &used);
         if (used != key.size()) throw std::invalid_argument(key);
       } catch (const std::exception&) {
-        throw Error("--set '" + text + "': " + walked + " is a list; address its entries by position (" +
+        throw Error("--set '" + shown + "': " + walked + " is a list; address its entries by position (" +
                     walked + ".0)");
       }
       if (index >= node.size()) {
-        throw Error("--set '" + text + "': " + walked + " has " + std::to_string(node.size()) +
+        throw Error("--set '" + shown + "': " + walked + " has " + std::to_string(node.size()) +
                     " entries, so there is no entry " + key);
       }
       if (last) node[index] = value;
@@ -164,19 +179,19 @@ void Config::set(std::string_view assignment) {
         node.reset(node[key]);
       }
     } else {
-      throw Error("--set '" + text + "': " + walked + " is a value, not a section");
+      throw Error("--set '" + shown + "': " + walked + " is a value, not a section");
     }
     walked = join_path(walked, key);
   }
   // A --set value has no line: every path in it is credited to the --set itself.
   record_origins(value, key_path, "");
   for (auto& [path, origin] : origins_) {
-    if (path == key_path || path.starts_with(key_path + ".")) origin = "--set " + text;
+    if (path == key_path || path.starts_with(key_path + ".")) origin = "--set " + shown;
   }
   // Sections the --set made are credited to it too.
   for (std::string path = key_path; path.find('.') != std::string::npos;) {
     path = path.substr(0, path.rfind('.'));
-    origins_.try_emplace(path, "--set " + text);
+    origins_.try_emplace(path, "--set " + shown);
   }
 }
 

@@ -37,7 +37,9 @@ class Config {
 
  private:
   Config() = default;
-  void record_origins(const YAML::Node& node, const std::string& path, const std::string& file);
+  static constexpr int kMaxDepth = 32;
+  static constexpr std::size_t kMaxValues = 100000;
+  void record_origins(const YAML::Node& node, const std::string& path, const std::string& file, int depth = 0);
 
   YAML::Node root_;
   std::filesystem::path file_;

@@ -26,7 +26,7 @@ std::string describe(const YAML::Node& node) {
   if (node.IsMap()) return "a map";
   if (node.IsSequence()) return "a list";
   if (node.IsNull()) return "empty";
-  return "'" + node.Scalar() + "'";
+  return "'" + shorten(node.Scalar()) + "'";
 }
 
 std::string unknown_key_hint(const std::string& key, const std::vector<std::string>& known) {
@@ -111,16 +111,16 @@ Params params_from_yaml(const YAML::Node& node, const std::string& key_path, con
       std::vector<std::string> known = schema.names();
       known.insert(known.end(), sections.begin(), sections.end());
       const char* what = key_path.ends_with("params") ? "parameter" : "key";
-      throw Error(where(path) + ": unknown " + what + " '" + key + "' at " + path + " for " + owner +
+      throw Error(where(path) + ": unknown " + what + " '" + shorten(key) + "' at " + shorten(path) + " for " + owner +
                   unknown_key_hint(key, known) + " (" + help + ")");
     }
     ParamValue value;
     if (!value_from_yaml(entry.second, spec->type, value)) {
-      throw Error(where(path) + ": " + path + " must be of type " + std::string(to_string(spec->type)) + ", not " +
+      throw Error(where(path) + ": " + shorten(path) + " must be of type " + std::string(to_string(spec->type)) + ", not " +
                   describe(entry.second) + " (" + spec->doc + ")");
     }
     if (auto problem = spec->check(value)) {
-      throw Error(where(path) + ": " + path + " = " + to_string(value) + " " + *problem + " (" + spec->doc + ")");
+      throw Error(where(path) + ": " + shorten(path) + " = " + shorten(to_string(value)) + " " + *problem + " (" + spec->doc + ")");
     }
     params.set(key, std::move(value));
   }
