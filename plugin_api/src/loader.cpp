@@ -1,10 +1,13 @@
 #include <vn/loader.hpp>
 
 #include <dlfcn.h>
+#include <elf.h>
 
 #include <boost/dll/import.hpp>
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <cstdlib>
+#include <cstring>
+#include <fstream>
 #include <map>
 #include <mutex>
 #include <set>
@@ -27,6 +30,37 @@ std::string a_kind(Kind kind) {
 
 std::string file_name(Kind kind, const std::string& name) { return std::string(to_string(kind)) + "_" + name + ".so"; }
 
+// A .so cut short (an interrupted copy or build) is mapped past its end by dlopen, and the
+// first touch of such a page kills the process with SIGBUS: no message, and `vnhost
+// plugins` lists nothing. Its ELF headers say how long it must be; check that first. A file
+// that is not 64-bit ELF is left to dlopen, which says what it is.
+void check_not_truncated(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::error_code ec;
+  const std::uintmax_t size = fs::file_size(file, ec);
+  Elf64_Ehdr header;
+  if (ec || !in.read(reinterpret_cast<char*>(&header), sizeof header) ||
+      std::memcmp(header.e_ident, ELFMAG, SELFMAG) != 0 || header.e_ident[EI_CLASS] != ELFCLASS64 ||
+      header.e_phentsize != sizeof(Elf64_Phdr)) {
+    return;
+  }
+  auto need = [&](std::uintmax_t end, const char* what) {
+    if (end > size) {
+      throw Error(file.string() + " is cut short: its " + what + " end at byte " + std::to_string(end) +
+                  ", but the file has " + std::to_string(size) + " bytes (an interrupted copy or build?); rebuild "
+                  "or reinstall it");
+    }
+  };
+  need(header.e_phoff + std::uintmax_t{header.e_phnum} * header.e_phentsize, "program headers");
+  in.seekg(static_cast<std::streamoff>(header.e_phoff));
+  for (int i = 0; i < header.e_phnum; ++i) {
+    Elf64_Phdr segment;
+    in.read(reinterpret_cast<char*>(&segment), sizeof segment);
+    need(segment.p_offset + segment.p_filesz, "segments");
+  }
+  need(header.e_shoff + std::uintmax_t{header.e_shnum} * header.e_shentsize, "section headers");
+}
+
 }  // namespace
 
 bool is_plugin_path(const std::string& name) {
@@ -45,6 +79,7 @@ const LoadedPlugin& load_plugin(const fs::path& file) {
 
   auto plugin = std::make_unique<LoadedPlugin>();
   plugin->file = canonical;
+  check_not_truncated(canonical);
   boost::dll::fs::error_code ec;
   dlerror();
   plugin->library.load(canonical.string(), ec, boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);

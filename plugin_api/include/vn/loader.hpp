@@ -23,8 +23,8 @@ struct LoadedPlugin {
   Schema schema;
 };
 
-// Loads one .so and checks, in this order, that it is a shared library, that it is a
-// VizNav plugin, its ABI version, and its Eigen alignment. Throws vn::Error saying which
+// Loads one .so and checks, in this order, that it is whole (not cut short), that it is a
+// shared library, that it is a VizNav plugin, its ABI version, and its Eigen alignment. Throws vn::Error saying which
 // and what to do. Loaded libraries stay loaded until the process ends.
 const LoadedPlugin& load_plugin(const std::filesystem::path& file);
 
