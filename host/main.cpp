@@ -3,9 +3,18 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <vn/error.hpp>
 #include <vn/plugin.hpp>
 
 #include "commands.hpp"
+
+namespace {
+
+// Every count on the command line has a range, so that a slip of the keyboard (0, -1, an
+// extra nine) is refused at once instead of running for days or being quietly replaced.
+constexpr std::int64_t kMaxEpisodes = 1'000'000;
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"vnhost: train vision-based drone navigation agents with off-policy deep RL"};
@@ -29,14 +38,15 @@ int main(int argc, char** argv) {
   auto* eval_cmd = app.add_subcommand("eval", "evaluate a trained agent: deterministic policy, no learning");
   eval_cmd->add_option("config", eval.config, "config (or run folder) giving the env and agent")->required();
   eval_cmd->add_option("--checkpoint", eval.checkpoint, "run folder holding checkpoint.bin")->required();
-  eval_cmd->add_option("--episodes", eval_episodes, "episodes (default: the config's run.eval_episodes)");
+  eval_cmd->add_option("--episodes", eval_episodes, "episodes (default: the config's run.eval_episodes)")
+      ->check(CLI::Range(std::int64_t{1}, kMaxEpisodes));
   eval_cmd->add_option("--set", eval.sets, "override a config value (repeatable)");
   eval_cmd->add_option("--out", eval_out, "output folder (default: CHECKPOINT/evaluation)");
 
   vn::host::SweepOptions sweep;
   auto* sweep_cmd = app.add_subcommand("sweep", "run a sweep (seeds × grid × reward ablations), then report it");
   sweep_cmd->add_option("sweep", sweep.file, "sweep file (YAML)")->required();
-  sweep_cmd->add_option("--jobs", sweep.jobs, "runs at once (default: one per core)");
+  sweep_cmd->add_option("--jobs", sweep.jobs, "runs at once (default: one per core)")->check(CLI::Range(1, 1024));
 
   std::filesystem::path report_folder;
   auto* report_cmd = app.add_subcommand("report", "write a sweep's summary.csv, summary.md and learning curves");
@@ -47,7 +57,8 @@ int main(int argc, char** argv) {
   plot_cmd->add_option("runs", plot.runs, "run folders")->required();
   plot_cmd->add_option("-o,--out", plot.out, "PNG file (default: learning_curves.png)");
   plot_cmd->add_option("--metric", plot.metric, "discounted_return, return, success, collided or steps");
-  plot_cmd->add_option("--smooth", plot.smooth, "moving-average window in episodes (default 10)");
+  plot_cmd->add_option("--smooth", plot.smooth, "moving-average window in episodes (default 10)")
+      ->check(CLI::Range(1, 1000000));
 
   vn::host::SnapshotOptions snapshot;
   auto* snapshot_cmd =
@@ -64,7 +75,8 @@ int main(int argc, char** argv) {
   auto* trajectories_cmd =
       app.add_subcommand("trajectories", "draw a run's trajectories.png again from its trajectories.csv");
   trajectories_cmd->add_option("run_dir", trajectories.run, "the run folder")->required();
-  trajectories_cmd->add_option("--last", trajectories_last, "the last N episodes (default: its run.trajectories)");
+  trajectories_cmd->add_option("--last", trajectories_last, "the last N episodes (default: its run.trajectories)")
+      ->check(CLI::Range(std::int64_t{1}, kMaxEpisodes));
   trajectories_cmd->add_option("--size", trajectories.size, "WIDTHxHEIGHT (default 900x700)");
   trajectories_cmd->add_option("-o,--out", trajectories_out, "PNG file (default: RUN_DIR/trajectories.png)");
 
@@ -84,7 +96,7 @@ int main(int argc, char** argv) {
     std::cout << app.version() << "\n";
     return 0;
   } catch (const CLI::ParseError& e) {
-    std::cerr << "vnhost: error: " << e.what() << " (vnhost --help lists the commands and options)\n";
+    std::cerr << "vnhost: error: " << vn::shorten(e.what(), 200) << " (vnhost --help lists the commands and options)\n";
     return 2;
   }
 
@@ -94,7 +106,7 @@ int main(int argc, char** argv) {
       vn::host::run_command(run);
     } else if (*eval_cmd) {
       if (!eval_out.empty()) eval.out = eval_out;
-      if (eval_episodes > 0) eval.episodes = eval_episodes;
+      if (eval_cmd->count("--episodes") > 0) eval.episodes = eval_episodes;
       vn::host::eval_command(eval);
     } else if (*sweep_cmd) {
       vn::host::sweep_command(sweep);

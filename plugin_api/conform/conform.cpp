@@ -1,4 +1,5 @@
-// vn-conform PLUGIN.so [--set key=value]... [--env NAME] [gtest flags]
+// vn-conform PLUGIN.so [--set key=value]... [--env NAME] [--deterministic] [--episodes N]
+//            [--max-steps N] [gtest flags]
 //
 // Loads the plugin, finds its kind, and runs the checks of that kind (and those of every
 // plugin) with GoogleTest: its output, and a non-zero exit when a check fails.
@@ -6,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <CLI/CLI.hpp>
 #include <cstring>
 #include <iostream>
 #include <vn/params_yaml.hpp>
@@ -44,13 +46,6 @@ void specs_from_env(const std::string& env) {
   auto made = create<Environment>(p, p.schema.defaults(), Context{logger(), 1, {}, {}});
   g_observation = made->observation_spec();
   g_action = made->action_spec();
-}
-
-[[noreturn]] void usage(const std::string& problem) {
-  std::cerr << "vn-conform: error: " << problem
-            << "\nusage: vn-conform PLUGIN.so [--set key=value]... [--env NAME|PATH] [--deterministic] "
-               "[--episodes N] [--max-steps N] [gtest flags]\n";
-  std::exit(2);
 }
 
 }  // namespace
@@ -94,25 +89,34 @@ Observation random_observation(const ObservationSpec& spec, Rng& rng) {
 
 int main(int argc, char** argv) {
   using namespace vn::conform;
-  // Our options first; whatever is left goes to GoogleTest.
-  std::vector<char*> rest{argv[0]};
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) usage(arg + " needs a value");
-      return argv[++i];
-    };
-    if (arg == "--set") g_options.sets.push_back(value());
-    else if (arg == "--env") g_options.env = value();
-    else if (arg == "--deterministic") g_options.deterministic_env = true;
-    else if (arg == "--episodes") g_options.episodes = std::stoi(value());
-    else if (arg == "--max-steps") g_options.max_steps = std::stoi(value());
-    else if (arg == "--help" || arg == "-h") usage("");
-    else if (arg.rfind("--gtest", 0) == 0) rest.push_back(argv[i]);
-    else if (g_options.plugin.empty() && arg.rfind("--", 0) != 0) g_options.plugin = arg;
-    else usage("unknown argument '" + arg + "'");
+  // The same parsing as vnhost's: types and ranges checked, one line and exit 2 when wrong.
+  CLI::App app{"vn-conform: run the conformance checks of a plugin's kind against the plugin"};
+  app.allow_extras();  // GoogleTest's own flags (--gtest_filter=...) pass through
+  app.add_option("plugin", g_options.plugin, "the plugin .so to check")->required();
+  app.add_option("--set", g_options.sets, "a plugin parameter, key=value (repeatable)");
+  app.add_option("--env", g_options.env, "agents and buffers: take the specs from this env (name or .so)");
+  app.add_flag("--deterministic", g_options.deterministic_env, "envs: the episode does not depend on the seed");
+  app.add_option("--episodes", g_options.episodes, "envs: random episodes to run")->check(CLI::Range(1, 10000));
+  app.add_option("--max-steps", g_options.max_steps, "envs: steps per episode")->check(CLI::Range(1, 1000000));
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::cout << app.help();
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "vn-conform: error: " << e.what() << " (vn-conform --help lists the options)\n";
+    return 2;
   }
-  if (g_options.plugin.empty()) usage("name the plugin .so to check");
+  std::vector<std::string> extras = app.remaining();
+  std::vector<char*> rest{argv[0]};
+  for (auto& extra : extras) {
+    if (!extra.starts_with("--gtest")) {
+      std::cerr << "vn-conform: error: unknown argument '" << vn::shorten(extra)
+                << "' (vn-conform --help lists the options)\n";
+      return 2;
+    }
+    rest.push_back(extra.data());
+  }
 
   try {
     g_plugin = &vn::load_plugin(g_options.plugin);
