@@ -1,7 +1,7 @@
 # vnhost: the library the tests and benchmarks use, and the executable.
 add_library(vnhost_core STATIC
   config.cpp settings.cpp experiment.cpp exploration.cpp trainer.cpp checkpoint.cpp
-  run_files.cpp console.cpp run_command.cpp plugins_command.cpp figure.cpp plot.cpp
+  run_files.cpp file_writes.cpp console.cpp run_command.cpp plugins_command.cpp figure.cpp plot.cpp
   sweep.cpp sweep_runner.cpp report.cpp sweep_command.cpp
   pictures.cpp trajectories.cpp episode_video.cpp picture_commands.cpp)
 target_include_directories(vnhost_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,12 +1,11 @@
 #include "checkpoint.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <array>
 #include <cstring>
 #include <fstream>
 #include <sstream>
+
+#include "file_writes.hpp"
 
 namespace vn::host {
 namespace fs = std::filesystem;
@@ -76,28 +75,18 @@ void write_checkpoint(const fs::path& run_folder, const TrainerState& state, con
   put_section(file, body);
   put(file, checksum(body));
 
-  const fs::path final_path = run_folder / "checkpoint.bin";
-  const fs::path temporary = run_folder / "checkpoint.bin.tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out.write(file.data(), static_cast<std::streamsize>(file.size()));
-    if (!out.flush()) throw Error("cannot write checkpoint " + temporary.string());
-  }
-  // On disk before the rename, so a power cut cannot leave a renamed but empty file.
-  const int fd = ::open(temporary.c_str(), O_RDONLY);
-  if (fd >= 0) {
-    ::fsync(fd);
-    ::close(fd);
-  }
-  fs::rename(temporary, final_path);
+  write_atomically(run_folder / "checkpoint.bin", file);
 }
 
 bool read_checkpoint(const fs::path& run_folder, TrainerState& state, Agent& agent, ReplayBuffer* buffer) {
   const fs::path path = run_folder / "checkpoint.bin";
   if (!fs::exists(path)) return false;
+  const std::string name = path.string();
+  // A folder opens as a file would and fails on the first read, with a message that
+  // names neither the file nor the problem.
+  if (!fs::is_regular_file(path)) throw Error(name + " is a folder, not a checkpoint file; move it out of the run folder");
   std::ifstream in(path, std::ios::binary);
   const std::string file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::string name = path.string();
   if (file.size() < sizeof(kMagic) || std::memcmp(file.data(), kMagic, sizeof(kMagic)) != 0) {
     throw Error(name + " is not a VizNav checkpoint; delete it to start the run afresh");
   }

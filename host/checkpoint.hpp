@@ -1,9 +1,9 @@
 // A run's checkpoint: checkpoint.bin in the run folder, holding the trainer's counters and
 // random streams, the agent (networks, optimiser, counters) and the replay buffer.
 //
-// It is written to a temporary file, flushed to disk and renamed over the previous one, so
-// the last good checkpoint stays until the new one is complete, and a run killed at any
-// moment resumes from a whole checkpoint. A truncated or corrupted file is a clear error.
+// It is written atomically (write_atomically: a temporary file, flushed to disk, renamed
+// over the previous one), so the last good checkpoint stays until the new one is complete,
+// and a run killed at any moment resumes from a whole checkpoint. A truncated or corrupted file is a clear error.
 #pragma once
 
 #include <filesystem>

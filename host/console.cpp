@@ -7,6 +7,7 @@
 
 #include <cstdio>
 #include <numeric>
+#include <vn/error.hpp>
 
 namespace vn::host {
 
@@ -25,6 +26,9 @@ void RunLog::add_file(const std::filesystem::path& file) {
   logger_->set_level(spdlog::level::debug);
   logger_->sinks().front()->set_level(spdlog::level::info);
   logger_->flush_on(spdlog::level::info);
+  // spdlog's default prints a failed write and goes on; a run that cannot keep its log
+  // (a full disk) stops instead, with spdlog's words: the file and the cause.
+  logger_->set_error_handler([](const std::string& message) { throw Error(message); });
 }
 
 void RunLog::log(Level level, std::string_view message) {

@@ -7,6 +7,7 @@
 #include <vn/error.hpp>
 
 #include "pictures.hpp"
+#include "run_files.hpp"
 
 namespace vn::host {
 namespace fs = std::filesystem;
@@ -54,6 +55,7 @@ void EpisodeVideo::on_step(std::int64_t episode, std::int64_t step, const EnvSte
               0.5, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
   if (step == 0) {
     const fs::path file = file_of(folder_, episode);
+    add_run_file(folder_, file.filename().string());  // --overwrite removes it with the run
     writer_ =
         std::make_unique<cv::VideoWriter>(file.string(), cv::CAP_OPENCV_MJPEG,
                                           cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), kFramesPerSecond, frame.size());

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <numeric>
+#include <sstream>
 
 #include "plot.hpp"
 #include "run_files.hpp"
@@ -86,7 +87,7 @@ void write_report(const Sweep& sweep) {
   const auto summaries = summarize_sweep(sweep);
   const auto k = sweep.report.last_episodes;
   {
-    std::ofstream csv(sweep.folder / "summary.csv");
+    std::ostringstream csv;
     csv << "variant,seeds,final_discounted_return_mean,final_discounted_return_std,success_rate,collision_rate,"
            "wall_time_s\n";
     for (const auto& s : summaries) {
@@ -94,9 +95,10 @@ void write_report(const Sweep& sweep) {
       csv << fmt::format("\"{}\",{},{:.9g},{:.9g},{:.6g},{:.6g},{:.3f}\n", s.variant, s.seeds, s.final_mean,
                          s.final_std, s.success_rate, s.collision_rate, s.wall_time_s);
     }
+    write_atomically(sweep.folder / "summary.csv", csv.str());
   }
   {
-    std::ofstream md(sweep.folder / "summary.md");
+    std::ostringstream md;
     md << "# Sweep " << sweep.name << "\n\n"
        << "Final performance: the mean discounted return over each run's last " << k
        << " episodes, mean ± std across seeds; success and collision rates over the same episodes.\n\n"
@@ -106,6 +108,7 @@ void write_report(const Sweep& sweep) {
       md << fmt::format("| {} | {} | {:.2f} ± {:.2f} | {:.0f}% | {:.0f}% | {:.1f} |\n", s.variant, s.seeds, s.final_mean,
                         s.final_std, 100 * s.success_rate, 100 * s.collision_rate, s.wall_time_s);
     }
+    write_atomically(sweep.folder / "summary.md", md.str());
   }
   std::vector<Curve> curves;
   for (const auto& variant : sweep.variants) {

@@ -67,7 +67,8 @@ std::vector<std::string> term_names(const Experiment& ex) {
 // The config a run or an evaluation starts from: a config file with its --set values, or,
 // given a run folder, the config.yaml that run wrote.
 Config load_config(const fs::path& path, const std::vector<std::string>& sets) {
-  Config config = Config::load(fs::is_directory(path) ? path / "config.yaml" : path);
+  std::error_code ec;  // a path too long to look at is, like a missing one, for Config::load to name
+  Config config = Config::load(fs::is_directory(path, ec) ? path / "config.yaml" : path);
   for (const auto& assignment : sets) config.set(assignment);
   return config;
 }
@@ -82,6 +83,7 @@ void evaluate_into(Trainer& trainer, Experiment& ex, std::int64_t episodes, cons
 
 void run_command(const RunOptions& options) {
   // Everything that can be wrong with the input is found here, before any file is written.
+  if (std::error_code ec; fs::is_directory(options.config, ec)) refuse_foreign_folder(options.config);
   const Config config = load_config(options.config, options.sets);
   RunLog log;
   Experiment ex = build_experiment(config, log);
@@ -90,10 +92,12 @@ void run_command(const RunOptions& options) {
                                                                  : fs::path(ex.run.output) / ex.run.name;
   const std::string resolved = emitted(ex.resolved);
 
+  refuse_foreign_folder(folder);
+  const RunFolderLock lock(folder);
   Trainer trainer(ex);
   std::vector<EpisodeResult> kept;  // rows of the run before it was resumed
   bool resumed = false;
-  if (options.resume && fs::exists(folder / "summary.json")) {
+  if (options.resume && run_finished(folder)) {
     log.info("run " + folder.string() + " has finished already: nothing to resume");
     return;
   }
@@ -156,11 +160,16 @@ void run_command(const RunOptions& options) {
       last_training.push_back(e);
       if (last_training.size() > 10) last_training.erase(last_training.begin());
       if (ex.run.checkpoint_every > 0 && e.episode % ex.run.checkpoint_every == 0) {
+        // The rows the checkpoint counts are on disk before it is: resuming needs them.
+        csv.sync();
+        if (learn_csv) learn_csv->sync();
         write_checkpoint(folder, trainer.state(), *ex.agent, *ex.buffer);
         if (paths.records()) write_trajectories(folder / "trajectories.csv", paths.trajectories());
       }
     });
     progress.finish();
+    csv.sync();
+    if (learn_csv) learn_csv->sync();
   }
   write_checkpoint(folder, trainer.state(), *ex.agent, *ex.buffer);
 

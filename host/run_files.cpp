@@ -1,8 +1,14 @@
 #include "run_files.hpp"
 
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <sys/file.h>
+#include <unistd.h>
 
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <vn/error.hpp>
@@ -10,38 +16,120 @@
 namespace vn::host {
 namespace fs = std::filesystem;
 
-void make_run_folder(const fs::path& folder, bool overwrite) {
+namespace {
+
+constexpr const char* kMarker = ".vnrun";
+
+// What a run writes into its folder; a video adds its own name (add_run_file).
+const std::vector<std::string> kRunFiles = {
+    "config.yaml",      "episodes.csv",     "learn.csv",        "eval.csv", "summary.json",
+    "log.txt",          "checkpoint.bin",   "trajectories.csv", "trajectories.png"};
+
+std::vector<std::string> named_files(const fs::path& folder) {
+  std::ifstream in(folder / kMarker);
+  std::vector<std::string> names;
+  for (std::string line; std::getline(in, line);) {
+    // Plain names only: a marker someone edited to name ../x deletes nothing outside.
+    if (!line.empty() && line[0] != '#' && line.find('/') == std::string::npos && line != "." && line != "..") {
+      names.push_back(line);
+    }
+  }
+  return names;
+}
+
+}  // namespace
+
+bool is_run_folder(const fs::path& folder) {
   std::error_code ec;
-  const bool holds_run = fs::exists(folder / "config.yaml", ec) || fs::exists(folder / "episodes.csv", ec);
-  if (holds_run) {
+  return fs::is_regular_file(folder / kMarker, ec);
+}
+
+void refuse_foreign_folder(const fs::path& folder) {
+  std::error_code ec;
+  if (is_run_folder(folder) || !fs::is_directory(folder, ec)) return;
+  for (const auto& name : kRunFiles) {
+    if (fs::exists(fs::symlink_status(folder / name, ec))) {
+      throw Error("folder " + folder.string() + " holds " + name + " but is not a vnhost run folder (it has no " +
+                  kMarker + "): nothing in it was changed; name another folder with --out, or move its files away");
+    }
+  }
+}
+
+void make_run_folder(const fs::path& folder, bool overwrite) {
+  refuse_foreign_folder(folder);
+  std::error_code ec;
+  if (is_run_folder(folder)) {
     if (!overwrite) {
       throw Error("run folder " + folder.string() +
                   " already holds a run: pass --overwrite to replace it, or --out DIR for a new folder");
     }
-    fs::remove_all(folder, ec);
+    for (const auto& name : named_files(folder)) {
+      for (const fs::path file : {folder / name, folder / (name + ".tmp")}) {
+        fs::remove(file, ec);
+        if (ec && ec != std::errc::no_such_file_or_directory) {
+          throw Error("cannot remove " + file.string() + " of the earlier run: " + ec.message());
+        }
+      }
+    }
   }
   fs::create_directories(folder, ec);
   if (ec) throw Error("cannot create run folder " + folder.string() + ": " + ec.message());
+  std::string marker = "# A vnhost run folder. --overwrite deletes the files named here, and only those.\n";
+  for (const auto& name : kRunFiles) marker += name + "\n";
+  write_atomically(folder / kMarker, marker);
+}
+
+void add_run_file(const fs::path& folder, const std::string& name) {
+  LineFile(folder / kMarker, true).write(name + "\n");
+}
+
+RunFolderLock::RunFolderLock(const fs::path& folder) {
+  std::error_code ec;
+  fs::create_directories(folder, ec);
+  if (ec) throw Error("cannot create run folder " + folder.string() + ": " + ec.message());
+  const fs::path file = folder / ".vnrun.lock";
+  fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw Error("cannot open " + file.string() + ": " + std::strerror(errno));
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    char pid[32] = {};
+    const ssize_t n = ::pread(fd_, pid, sizeof pid - 1, 0);
+    ::close(fd_);
+    std::string holder(pid, n > 0 ? static_cast<std::size_t>(n) : 0);
+    while (!holder.empty() && holder.back() == '\n') holder.pop_back();
+    throw Error("run folder " + folder.string() + " is in use by another vnhost (pid " +
+                (holder.empty() ? "unknown" : holder) + "); wait for it to end, or stop it");
+  }
+  const std::string pid = std::to_string(::getpid()) + "\n";
+  if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, pid.data(), pid.size(), 0) != static_cast<ssize_t>(pid.size())) {
+    const int error = errno;
+    ::close(fd_);
+    throw Error("cannot write " + file.string() + ": " + std::strerror(error));
+  }
+}
+
+RunFolderLock::~RunFolderLock() { ::close(fd_); }
+
+bool run_finished(const fs::path& folder) {
+  std::error_code ec;
+  const auto size = fs::file_size(folder / "summary.json", ec);
+  return !ec && size > 0;
 }
 
 void write_config(const fs::path& file, const YAML::Node& resolved) {
   YAML::Emitter out;
   out << resolved;
-  std::ofstream stream(file);
-  stream << "# The resolved config of this run: every value, defaults included. vnhost run FILE repeats it.\n"
-         << out.c_str() << "\n";
-  if (!stream) throw Error("cannot write " + file.string());
+  write_atomically(file, std::string("# The resolved config of this run: every value, defaults included. "
+                                     "vnhost run FILE repeats it.\n") +
+                             out.c_str() + "\n");
 }
 
 EpisodeCsv::EpisodeCsv(const fs::path& file, const std::vector<std::string>& term_names, bool append)
-    : file_(std::fopen(file.c_str(), append ? "a" : "w")) {
-  if (!file_) throw Error("cannot write " + file.string());
+    : file_(file, append) {
   if (!append) {
     std::string header = "episode,steps,return,discounted_return,success,collided,epsilon,wall_time_s";
     for (const auto& name : term_names) header += ",r_" + name;
-    fmt::print(file_, "{}\n", header);
+    file_.write(header + "\n");
   }
-  std::fflush(file_);
 }
 
 void keep_first_rows(const fs::path& file, std::size_t rows) {
@@ -49,43 +137,30 @@ void keep_first_rows(const fs::path& file, std::size_t rows) {
   std::string kept, line;
   for (std::size_t n = 0; n <= rows && std::getline(in, line); ++n) kept += line + "\n";
   in.close();
-  const fs::path temporary = file.string() + ".tmp";
-  std::ofstream(temporary) << kept;
-  fs::rename(temporary, file);
+  write_atomically(file, kept);
 }
-
-EpisodeCsv::~EpisodeCsv() { std::fclose(file_); }
 
 void EpisodeCsv::write(const EpisodeResult& e) {
   // {:.9g}: enough digits to tell rewards apart, short enough to read.
-  fmt::print(file_, "{},{},{:.9g},{:.9g},{},{},{:.6g},{:.6g}", e.episode, e.steps, e.total_return,
-             e.discounted_return, int(e.success), int(e.collided), e.epsilon, e.wall_time_s);
-  for (double term : e.terms) fmt::print(file_, ",{:.9g}", term);
-  std::fputc('\n', file_);
-  std::fflush(file_);
+  std::string row = fmt::format("{},{},{:.9g},{:.9g},{},{},{:.6g},{:.6g}", e.episode, e.steps, e.total_return,
+                                e.discounted_return, int(e.success), int(e.collided), e.epsilon, e.wall_time_s);
+  for (double term : e.terms) row += fmt::format(",{:.9g}", term);
+  file_.write(row + "\n");
 }
 
 LearnCsv::LearnCsv(const fs::path& file, const std::vector<std::string>& stat_names, bool append)
-    : file_(std::fopen(file.c_str(), append ? "a" : "w")) {
-  if (!file_) throw Error("cannot write " + file.string());
+    : file_(file, append) {
   if (!append) {
     std::string header = "episode";
     for (const auto& name : stat_names) header += "," + name;
-    fmt::print(file_, "{}\n", header);
+    file_.write(header + "\n");
   }
-  std::fflush(file_);
 }
 
-LearnCsv::~LearnCsv() { std::fclose(file_); }
-
 void LearnCsv::write(const EpisodeResult& e) {
-  fmt::print(file_, "{}", e.episode);
-  for (double stat : e.learn_stats) {
-    if (std::isfinite(stat)) fmt::print(file_, ",{:.9g}", stat);
-    else std::fputc(',', file_);
-  }
-  std::fputc('\n', file_);
-  std::fflush(file_);
+  std::string row = std::to_string(e.episode);
+  for (double stat : e.learn_stats) row += std::isfinite(stat) ? fmt::format(",{:.9g}", stat) : ",";
+  file_.write(row + "\n");
 }
 
 std::vector<EpisodeResult> read_episodes(const fs::path& file) {
@@ -94,6 +169,7 @@ std::vector<EpisodeResult> read_episodes(const fs::path& file) {
   if (!in || !std::getline(in, line) || !line.starts_with("episode,steps,return,discounted_return,")) {
     throw Error(file.string() + " is not an episodes file written by vnhost run");
   }
+  const auto columns = static_cast<std::size_t>(std::count(line.begin(), line.end(), ',') + 1);
   std::vector<EpisodeResult> rows;
   for (int number = 2; std::getline(in, line); ++number) {
     std::vector<double> f;
@@ -104,6 +180,10 @@ std::vector<EpisodeResult> read_episodes(const fs::path& file) {
       throw Error(file.string() + ":" + std::to_string(number) + ": not a row of numbers");
     }
     if (f.size() < 8) throw Error(file.string() + ":" + std::to_string(number) + ": a row needs at least 8 columns");
+    if (f.size() != columns) {
+      throw Error(file.string() + ":" + std::to_string(number) + ": the row has " + std::to_string(f.size()) +
+                  " columns, the header " + std::to_string(columns));
+    }
     EpisodeResult e;
     e.episode = static_cast<std::int64_t>(f[0]);
     e.steps = static_cast<std::int64_t>(f[1]);
@@ -141,13 +221,11 @@ JsonObject& JsonObject::string(const std::string& key, const std::string& value)
 }
 
 void JsonObject::write(const fs::path& file) const {
-  std::ofstream out(file);
-  out << "{\n";
+  std::string text = "{\n";
   for (std::size_t i = 0; i < entries_.size(); ++i) {
-    out << "  \"" << entries_[i].first << "\": " << entries_[i].second << (i + 1 < entries_.size() ? ",\n" : "\n");
+    text += "  \"" + entries_[i].first + "\": " + entries_[i].second + (i + 1 < entries_.size() ? ",\n" : "\n");
   }
-  out << "}\n";
-  if (!out) throw Error("cannot write " + file.string());
+  write_atomically(file, text + "}\n");
 }
 
 }  // namespace vn::host

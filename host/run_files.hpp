@@ -1,22 +1,53 @@
-// The files of a run folder: config.yaml, episodes.csv (and eval.csv), summary.json.
-// log.txt is written by the logger (console.hpp).
+// The files of a run folder: config.yaml, episodes.csv (and eval.csv), summary.json, and
+// the folder itself: its marker and its lock. log.txt is written by the logger (console.hpp).
 #pragma once
 
 #include <yaml-cpp/yaml.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "file_writes.hpp"
 #include "trainer.hpp"
 
 namespace vn::host {
 
-// Makes the run folder. An existing folder that holds a run is an error unless
-// `overwrite`, so an earlier run's results are never replaced by accident.
+// A folder that vnhost made for a run holds a marker, .vnrun, that names the files the run
+// wrote there. Only those files are ever deleted, and only such a folder is resumed, so a
+// mistyped --out never costs anyone their files.
+bool is_run_folder(const std::filesystem::path& folder);
+
+// Throws when `folder` holds a file a run writes (config.yaml, episodes.csv, ...) but no
+// marker: those files are someone else's, and the run must not mix with or delete them.
+void refuse_foreign_folder(const std::filesystem::path& folder);
+
+// Makes the run folder and its marker. An existing run is an error unless `overwrite`, so
+// an earlier run's results are never replaced by accident; with it, the files its marker
+// names are removed, and anything else in the folder is left.
 void make_run_folder(const std::filesystem::path& folder, bool overwrite);
+
+// Adds `name` to the files the marker names: a file known only when it is written (a video).
+void add_run_file(const std::filesystem::path& folder, const std::string& name);
+
+// An exclusive lock on a run folder (flock on its .vnrun.lock) for as long as it lives, so
+// that two vnhost processes never write one run. The second one is refused with the pid of
+// the first. The lock goes with the process, however it ends.
+class RunFolderLock {
+ public:
+  explicit RunFolderLock(const std::filesystem::path& folder);
+  ~RunFolderLock();
+  RunFolderLock(const RunFolderLock&) = delete;
+  RunFolderLock& operator=(const RunFolderLock&) = delete;
+
+ private:
+  int fd_;
+};
+
+// True once the run wrote its summary.json, which it writes last and whole; a missing or
+// empty summary is an unfinished run, to be resumed.
+bool run_finished(const std::filesystem::path& folder);
 
 void write_config(const std::filesystem::path& file, const YAML::Node& resolved);
 
@@ -27,13 +58,11 @@ class EpisodeCsv {
  public:
   // append: continue a file that holds a header already (a resumed run).
   EpisodeCsv(const std::filesystem::path& file, const std::vector<std::string>& term_names, bool append = false);
-  ~EpisodeCsv();
-  EpisodeCsv(const EpisodeCsv&) = delete;
-  EpisodeCsv& operator=(const EpisodeCsv&) = delete;
   void write(const EpisodeResult& episode);
+  void sync() { file_.sync(); }
 
  private:
-  std::FILE* file_;
+  LineFile file_;
 };
 
 // Cuts a CSV file down to its header and first `rows` rows (a resumed run redoes the rest).
@@ -44,20 +73,18 @@ void keep_first_rows(const std::filesystem::path& file, std::size_t rows);
 class LearnCsv {
  public:
   LearnCsv(const std::filesystem::path& file, const std::vector<std::string>& stat_names, bool append);
-  ~LearnCsv();
-  LearnCsv(const LearnCsv&) = delete;
-  LearnCsv& operator=(const LearnCsv&) = delete;
   void write(const EpisodeResult& episode);
+  void sync() { file_.sync(); }
 
  private:
-  std::FILE* file_;
+  LineFile file_;
 };
 
 // The rows of an episodes.csv (or eval.csv) written by EpisodeCsv; throws on a file that
 // is not one.
 std::vector<EpisodeResult> read_episodes(const std::filesystem::path& file);
 
-// A flat JSON object, numbers and strings, written in the order given.
+// A flat JSON object, numbers and strings, written in the order given, atomically.
 class JsonObject {
  public:
   JsonObject& number(const std::string& key, double value);  // NaN is written as null

@@ -37,7 +37,7 @@ void check_keys(const Config& config, const std::string& key_path, const std::ve
     const std::string key = entry.first.Scalar();
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
       const std::string path = join_path(key_path, key);
-      throw Error(config.where(path) + ": unknown key '" + path + "'" + unknown_key_hint(key, allowed));
+      throw Error(config.where(path) + ": unknown key '" + shorten(path) + "'" + unknown_key_hint(key, allowed));
     }
   }
 }
@@ -105,6 +105,15 @@ const Schema& epsilon_schema() {
   return schema;
 }
 
+void check_folder_name(const Config& config, const std::string& key_path, const std::string& name) {
+  const bool control = std::any_of(name.begin(), name.end(), [](unsigned char c) { return c < 0x20; });
+  if (name.empty() || name == "." || name == ".." || name.find('/') != std::string::npos || control) {
+    throw Error(config.where(key_path) + ": " + key_path + " '" + shorten(name) +
+                "' must be one plain folder name (no '/', not '.' or '..'): the folder is made under " +
+                key_path.substr(0, key_path.rfind('.') + 1) + "output");
+  }
+}
+
 void check_top_level(const Config& config) {
   check_keys(config, "", {"plugin_path", "run", "exploration", "env", "agent", "buffer", "rewards"});
   for (const char* section : {"env", "agent", "buffer", "rewards"}) {
@@ -134,6 +143,7 @@ RunSettings read_run(const Config& config) {
       .checkpoint_every = p.integer("checkpoint_every"),
   };
   if (run.name.empty()) run.name = config.file().stem().string();
+  check_folder_name(config, "run.name", run.name);
   if (run.episodes == 0 && run.total_steps == 0) {
     throw Error(config.where("run") + ": run.episodes and run.total_steps are both 0: set one of them");
   }

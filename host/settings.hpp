@@ -68,6 +68,11 @@ ExplorationSettings read_exploration(const Config& config);
 ComponentConfig read_component(const Config& config, const std::string& section);
 std::vector<RewardConfig> read_rewards(const Config& config);
 
+// Throws unless `name`, the value at `key_path`, is one plain folder name. A run or sweep
+// folder is made under its output folder: a name such as "..", "." or "a/b" would put it
+// somewhere else, and --overwrite would then delete files there.
+void check_folder_name(const Config& config, const std::string& key_path, const std::string& name);
+
 // The top level: these sections and no others.
 void check_top_level(const Config& config);
 

@@ -7,6 +7,8 @@
 #include <vn/params_yaml.hpp>
 
 #include "config.hpp"
+#include "experiment.hpp"
+#include "file_writes.hpp"
 #include "settings.hpp"
 
 namespace vn::host {
@@ -68,6 +70,7 @@ Sweep plan_sweep(const fs::path& file) {
 
   Sweep sweep;
   sweep.name = p.string("name").empty() ? file.stem().string() : p.string("name");
+  check_folder_name(config, "name", sweep.name);
   sweep.folder = fs::path(p.string("output")) / sweep.name;
   sweep.seeds = p.integer_list("seeds");
   sweep.report = {report.integer("last_episodes"), report.integer("smooth"), report.string("band")};
@@ -153,11 +156,16 @@ Sweep plan_sweep(const fs::path& file) {
       sweep.runs.push_back(std::move(run));
     }
   }
-  // Every run must be valid before the first starts: a typo in a grid key fails here.
+  // Every run must be valid before the first starts: a typo in a grid key or a value out
+  // of range in set: fails here, not hours into the sweep.
   for (const auto& run : sweep.runs) {
-    Config c = Config::load(run.config);
-    for (const auto& s : run.sets) c.set(s);
-    check_top_level(c);
+    try {
+      Config c = Config::load(run.config);
+      for (const auto& s : run.sets) c.set(s);
+      check_experiment(c);
+    } catch (const Error& e) {
+      throw Error(file.string() + ": run " + run.variant + " seed " + std::to_string(run.seed) + ": " + e.what());
+    }
   }
   return sweep;
 }
@@ -182,8 +190,8 @@ void write_manifest(const Sweep& sweep) {
   fs::create_directories(sweep.folder);
   YAML::Emitter out;
   out << root;
-  std::ofstream(sweep.folder / "sweep.yaml") << "# The runs of this sweep, as vnhost sweep planned them.\n"
-                                             << out.c_str() << "\n";
+  write_atomically(sweep.folder / "sweep.yaml",
+                   std::string("# The runs of this sweep, as vnhost sweep planned them.\n") + out.c_str() + "\n");
 }
 
 Sweep read_manifest(const fs::path& folder) {

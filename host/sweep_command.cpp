@@ -22,7 +22,7 @@ void sweep_command(const SweepOptions& options) {
 
   std::vector<const SweepRun*> todo;
   for (const auto& run : sweep.runs) {
-    if (!fs::exists(run.folder / "summary.json")) todo.push_back(&run);
+    if (!run_finished(run.folder)) todo.push_back(&run);
   }
   bool report = true;
   std::vector<const SweepRun*> failed;

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <vn/error.hpp>
 
+#include "file_writes.hpp"
 #include "pictures.hpp"
 #include "trainer.hpp"
 
@@ -93,19 +94,15 @@ void TrajectoryRecorder::restore(const std::vector<Trajectory>& earlier) {
 }
 
 void write_trajectories(const std::filesystem::path& csv, const std::vector<Trajectory>& trajectories) {
-  std::FILE* file = std::fopen(csv.c_str(), "w");
-  if (!file) throw Error("cannot write " + csv.string() + "; check that its folder exists and can be written");
-  fmt::print(file, "{}\n", kHeader);
+  std::string text = std::string(kHeader) + "\n";
   for (const Trajectory& t : trajectories) {
     for (std::size_t step = 0; step < t.points.size(); ++step) {
       // {:.9g}: centimetres within a few kilometres, and short.
-      fmt::print(file, "{},{},{:.9g},{:.9g},{}\n", t.episode, step, t.points[step].first, t.points[step].second,
-                 to_string(t.outcome));
+      text += fmt::format("{},{},{:.9g},{:.9g},{}\n", t.episode, step, t.points[step].first, t.points[step].second,
+                          to_string(t.outcome));
     }
   }
-  const bool ok = std::fflush(file) == 0;
-  std::fclose(file);
-  if (!ok) throw Error("cannot write " + csv.string() + "; is the disk full?");
+  write_atomically(csv, text);
 }
 
 std::vector<Trajectory> read_trajectories(const std::filesystem::path& csv) {

@@ -21,15 +21,15 @@ endfunction()
 # The SDK and the host.
 vn_add_test(unit_tests
   unit/rng_test.cpp unit/params_test.cpp unit/config_test.cpp unit/exploration_test.cpp
-  unit/trainer_test.cpp unit/plugin_loader_test.cpp unit/sweep_test.cpp)
+  unit/trainer_test.cpp unit/plugin_loader_test.cpp unit/sweep_test.cpp unit/file_writes_test.cpp)
 vn_add_test(plot_tests unit/plot_test.cpp)
 
 # End to end: the vnhost executable as a user runs it, good input and bad.
 vn_add_test(e2e_tests e2e/run_test.cpp e2e/bad_input_test.cpp e2e/cli_test.cpp e2e/resume_test.cpp
-  e2e/sweep_test.cpp e2e/pictures_test.cpp e2e/paper_configs_test.cpp e2e/run_vnhost.cpp)
+  e2e/sweep_test.cpp e2e/pictures_test.cpp e2e/paper_configs_test.cpp e2e/run_folder_test.cpp e2e/run_vnhost.cpp)
 target_include_directories(e2e_tests PRIVATE e2e)
-target_compile_definitions(e2e_tests PRIVATE VNHOST="$<TARGET_FILE:vnhost>")
-add_dependencies(e2e_tests vnhost)
+target_compile_definitions(e2e_tests PRIVATE VNHOST="$<TARGET_FILE:vnhost>" VN_CONFORM="$<TARGET_FILE:vn-conform>")
+add_dependencies(e2e_tests vnhost vn-conform)
 
 # The conformance suite on every shipped plugin and on broken ones.
 add_subdirectory(conformance)

@@ -36,12 +36,14 @@ std::vector<std::string> split(const std::string& line, char separator) {
   return parts;
 }
 
-Outcome run_vnhost(const std::string& args, const std::string& env) {
+Outcome run_vnhost(const std::string& args, const std::string& env) { return run_program(VNHOST, args, env); }
+
+Outcome run_program(const std::string& program, const std::string& args, const std::string& env) {
   static int calls = 0;
   const fs::path dir = fs::temp_directory_path() /
                        ("vn_e2e_capture_" + std::to_string(::getpid()) + "_" + std::to_string(++calls));
   fs::create_directories(dir);
-  const std::string command = env + " " + VNHOST + " " + args + " >" + (dir / "out").string() + " 2>" +
+  const std::string command = env + " " + program + " " + args + " >" + (dir / "out").string() + " 2>" +
                               (dir / "err").string() + " </dev/null";
   const int status = std::system(command.c_str());
   Outcome outcome{WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), read_file(dir / "out"),

@@ -17,6 +17,9 @@ struct Outcome {
 // prefixed, e.g. "VN_PLUGIN_PATH=/x".
 Outcome run_vnhost(const std::string& args, const std::string& env = "");
 
+// The same for another program of the project (VN_CONFORM, ...).
+Outcome run_program(const std::string& program, const std::string& args, const std::string& env = "");
+
 std::string read_file(const std::filesystem::path& file);
 std::vector<std::string> lines_of(const std::string& text);
 std::vector<std::string> split(const std::string& line, char separator);

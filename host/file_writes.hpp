@@ -1,0 +1,36 @@
+// Writing files so that no failed write goes unnoticed: every write is checked, and a
+// failure is a vn::Error naming the file and the cause ("cannot write runs/x/episodes.csv:
+// No space left on device"). A full disk must stop a run, never leave it looking whole.
+#pragma once
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string_view>
+
+namespace vn::host {
+
+// Writes `bytes` to a temporary file beside `file`, flushes it to disk and renames it over
+// `file`: `file` is its old self or the whole new text, never half written, even when the
+// disk fills or the power goes.
+void write_atomically(const std::filesystem::path& file, std::string_view bytes);
+
+// A file written a line at a time (episodes.csv and the like). Each write is flushed to
+// the kernel, so a killed run keeps its rows, and checked.
+class LineFile {
+ public:
+  // append: continue the file; otherwise it is truncated.
+  LineFile(const std::filesystem::path& file, bool append);
+  void write(std::string_view text);
+  // On disk, not only in the kernel's cache: before a checkpoint that counts these rows.
+  void sync();
+
+ private:
+  struct Close {
+    void operator()(std::FILE* f) const { std::fclose(f); }
+  };
+  std::filesystem::path path_;
+  std::unique_ptr<std::FILE, Close> file_;
+};
+
+}  // namespace vn::host

@@ -1,0 +1,228 @@
+// The run folder is the one place vnhost writes and deletes: a name never leads it out of
+// run.output, it deletes only what it wrote, a full disk is an error and never a finished
+// run, two processes never share a folder, and every CSV it writes reads back.
+#include <gtest/gtest.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <fstream>
+#include <thread>
+
+#include "run_files.hpp"
+#include "run_vnhost.hpp"
+
+extern char** environ;
+
+namespace {
+namespace fs = std::filesystem;
+using vn::test::lines_of;
+using vn::test::read_file;
+using vn::test::run_vnhost;
+
+const std::string kConfig =
+    "run: {name: folder, episodes: 3, max_steps: 10, eval_episodes: 2}\n"
+    "env: {plugin: pendulum}\n"
+    "agent: {plugin: random}\n"
+    "buffer: {plugin: er}\n"
+    "rewards:\n"
+    "  - {plugin: env_reward}\n";
+
+fs::path write_config(const fs::path& dir, const std::string& text = kConfig) {
+  std::ofstream(dir / "experiment.yaml") << text;
+  return dir / "experiment.yaml";
+}
+
+// The one line of a refusal, checked for its pieces.
+void expect_refusal(const vn::test::Outcome& outcome, const std::vector<std::string>& pieces) {
+  EXPECT_NE(outcome.exit_code, 0);
+  EXPECT_LT(outcome.exit_code, 128) << "killed by a signal";
+  const auto lines = lines_of(outcome.err);
+  ASSERT_EQ(lines.size(), 1u) << outcome.err;
+  for (const auto& piece : pieces) EXPECT_NE(lines[0].find(piece), std::string::npos) << piece << " in " << lines[0];
+}
+
+class RunNames : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(RunNames, ANameThatIsNotOnePlainFolderNameIsRefusedAndNothingIsWritten) {
+  // A working folder holding someone's file, and run.output inside it: "--overwrite" with
+  // run.name ".." once deleted everything here.
+  const fs::path dir = vn::test::test_dir();
+  std::ofstream(dir / "precious.txt") << "keep me";
+  const fs::path config = write_config(dir, "run: {name: '" + GetParam() + "', output: " + (dir / "runs/deep").string() +
+                                                ", episodes: 2, max_steps: 5}\n" + kConfig.substr(kConfig.find('\n') + 1));
+  for (const char* flags : {"", " --overwrite"}) {
+    expect_refusal(run_vnhost("run " + config.string() + flags),
+                   {"experiment.yaml:1:", "run.name '" + GetParam() + "' must be one plain folder name"});
+  }
+  EXPECT_EQ(read_file(dir / "precious.txt"), "keep me");
+  std::vector<fs::path> written;
+  for (const auto& entry : fs::recursive_directory_iterator(dir)) written.push_back(entry.path());
+  EXPECT_EQ(written.size(), 2u) << "only experiment.yaml and precious.txt";
+}
+
+INSTANTIATE_TEST_SUITE_P(Names, RunNames, ::testing::Values("..", ".", "../../escaped", "a/b/c"),
+                         [](const auto& info) { return "case_" + std::to_string(info.index); });
+
+TEST(RunFolder, ASweepNameThatLeavesTheOutputFolderIsRefused) {
+  const fs::path dir = vn::test::test_dir();
+  write_config(dir);
+  std::ofstream(dir / "sweep.yaml") << "name: ../../../x\noutput: " << (dir / "sweeps").string()
+                                    << "\nconfig: experiment.yaml\n";
+  expect_refusal(run_vnhost("sweep " + (dir / "sweep.yaml").string()),
+                 {"sweep.yaml:1:", "name '../../../x' must be one plain folder name"});
+  EXPECT_FALSE(fs::exists(dir / "sweeps"));
+}
+
+TEST(RunFolder, AFolderThatIsNotARunIsNeitherResumedNorOverwritten) {
+  const fs::path dir = vn::test::test_dir();
+  const fs::path config = write_config(dir);
+  const fs::path theirs = dir / "theirs";
+  fs::create_directories(theirs);
+  std::ofstream(theirs / "config.yaml") << "someone's config\n";
+  std::ofstream(theirs / "notes.txt") << "someone's notes\n";
+  for (const char* flags : {"--resume", "--overwrite", ""}) {
+    expect_refusal(run_vnhost("run " + config.string() + " --out " + theirs.string() + " " + flags),
+                   {"holds config.yaml but is not a vnhost run folder", "nothing in it was changed"});
+  }
+  expect_refusal(run_vnhost("run " + theirs.string() + " --resume"), {"is not a vnhost run folder"});
+  EXPECT_EQ(read_file(theirs / "config.yaml"), "someone's config\n");
+  EXPECT_EQ(read_file(theirs / "notes.txt"), "someone's notes\n");
+  std::size_t files = 0;
+  for ([[maybe_unused]] const auto& entry : fs::directory_iterator(theirs)) ++files;
+  EXPECT_EQ(files, 2u);
+}
+
+TEST(RunFolder, OverwriteDeletesOnlyTheFilesTheRunWrote) {
+  const fs::path dir = vn::test::test_dir();
+  const fs::path config = write_config(dir);
+  const fs::path out = dir / "run";
+  ASSERT_EQ(run_vnhost("run " + config.string() + " --out " + out.string()).exit_code, 0);
+  std::ofstream(out / "notes.txt") << "my notes on this run\n";
+  const auto again = run_vnhost("run " + config.string() + " --out " + out.string() + " --overwrite --set run.seed=2");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(read_file(out / "notes.txt"), "my notes on this run\n");
+  EXPECT_TRUE(vn::host::run_finished(out));
+}
+
+// A full disk, without root: the file the run writes is a link to /dev/full, whose every
+// write fails with ENOSPC.
+TEST(RunFolder, AFullDiskStopsTheRunWithOneLineAndNeverLooksFinished) {
+  const fs::path dir = vn::test::test_dir();
+  const fs::path config = write_config(dir);
+  const fs::path out = dir / "run";
+  ASSERT_EQ(run_vnhost("run " + config.string() + " --out " + out.string()).exit_code, 0);
+
+  // The summary, written last: the run resumes from its final checkpoint to write it.
+  fs::remove(out / "summary.json");
+  fs::create_symlink("/dev/full", out / "summary.json.tmp");
+  const auto full = run_vnhost("run " + out.string() + " --resume");
+  expect_refusal(full, {"cannot write " + (out / "summary.json.tmp").string() + ": No space left on device"});
+  EXPECT_FALSE(vn::host::run_finished(out));
+
+  // Not "finished already": --resume writes the summary once there is room.
+  fs::remove(out / "summary.json.tmp");
+  const auto resumed = run_vnhost("run " + out.string() + " --resume");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_EQ(resumed.out.find("finished already"), std::string::npos) << resumed.out;
+  EXPECT_TRUE(vn::host::run_finished(out));
+
+  // The rows of episodes.csv: the first one that does not fit stops the run. (A marker that
+  // names no file, so that --overwrite leaves the link.)
+  const fs::path rows = dir / "rows";
+  fs::create_directories(rows);
+  std::ofstream(rows / ".vnrun") << "# names nothing\n";
+  fs::create_symlink("/dev/full", rows / "episodes.csv");
+  expect_refusal(run_vnhost("run " + config.string() + " --out " + rows.string() + " --overwrite"),
+                 {"cannot write " + (rows / "episodes.csv").string() + ": No space left on device"});
+  EXPECT_FALSE(vn::host::run_finished(rows));
+}
+
+TEST(RunFolder, AnEmptySummaryIsAnUnfinishedRunThatResumes) {
+  const fs::path dir = vn::test::test_dir();
+  const fs::path config = write_config(dir);
+  const fs::path out = dir / "run";
+  ASSERT_EQ(run_vnhost("run " + config.string() + " --out " + out.string()).exit_code, 0);
+  std::ofstream(out / "summary.json", std::ios::trunc).close();
+  const auto resumed = run_vnhost("run " + out.string() + " --resume");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_EQ(resumed.out.find("finished already"), std::string::npos) << resumed.out;
+  EXPECT_NE(read_file(out / "summary.json").find("\"eval_episodes\": 2"), std::string::npos);
+}
+
+TEST(RunFolder, ACheckpointThatIsAFolderIsNamedAsSuch) {
+  const fs::path dir = vn::test::test_dir();
+  const fs::path config = write_config(dir);
+  const fs::path out = dir / "run";
+  ASSERT_EQ(run_vnhost("run " + config.string() + " --out " + out.string()).exit_code, 0);
+  fs::remove(out / "summary.json");
+  fs::remove(out / "checkpoint.bin");
+  fs::create_directories(out / "checkpoint.bin");
+  expect_refusal(run_vnhost("run " + out.string() + " --resume"),
+                 {(out / "checkpoint.bin").string() + " is a folder, not a checkpoint file"});
+}
+
+TEST(RunFolder, ASecondProcessOnALiveRunFolderIsRefusedWithTheFirstOnesPid) {
+  const fs::path dir = vn::test::test_dir();
+  const fs::path config = write_config(dir,
+                                       "plugin_path: [" VN_FIXTURE_DIR "]\n"
+                                       "run: {episodes: 100000, max_steps: 10, learn_start: 1}\n"
+                                       "env: {plugin: pendulum}\n"
+                                       "agent: {plugin: slow, params: {learn_ms: 1}}\n"
+                                       "buffer: {plugin: er}\n"
+                                       "rewards:\n"
+                                       "  - {plugin: env_reward}\n");
+  const fs::path out = dir / "run";
+  std::vector<std::string> args{VNHOST, "run", config.string(), "--out", out.string()};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  pid_t pid;
+  ASSERT_EQ(posix_spawn(&pid, VNHOST, &actions, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&actions);
+  const std::string holder = std::to_string(pid);
+  bool live = false;
+  for (int i = 0; i < 2500 && !live; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    live = fs::exists(out / "episodes.csv") && read_file(out / ".vnrun.lock") == holder + "\n";
+  }
+  const auto overwrite = run_vnhost("run " + config.string() + " --out " + out.string() + " --overwrite");
+  const auto resume = run_vnhost("run " + out.string() + " --resume");
+  ::kill(pid, SIGKILL);
+  ::waitpid(pid, nullptr, 0);
+  ASSERT_TRUE(live) << "the first run never started";
+  for (const auto& second : {overwrite, resume}) {
+    expect_refusal(second, {"run folder " + out.string() + " is in use by another vnhost (pid " + holder + ")"});
+  }
+  // The lock went with the process.
+  EXPECT_EQ(run_vnhost("run " + config.string() + " --out " + out.string() +
+                       " --overwrite --set run.episodes=2 --set agent.params.learn_ms=0")
+                .exit_code,
+            0);
+}
+
+TEST(RunFolder, EveryCsvOfARunReadsBackWithItsReader) {
+  const fs::path dir = vn::test::test_dir();
+  const fs::path config = write_config(dir);
+  const fs::path out = dir / "run";
+  ASSERT_EQ(run_vnhost("run " + config.string() + " --out " + out.string() +
+                       " --set 'rewards=[{plugin: env_reward, name: swing_up_2}, {plugin: env_reward, name: again}]'")
+                .exit_code,
+            0);
+  EXPECT_EQ(lines_of(read_file(out / "episodes.csv"))[0],
+            "episode,steps,return,discounted_return,success,collided,epsilon,wall_time_s,r_swing_up_2,r_again");
+  const auto train = vn::host::read_episodes(out / "episodes.csv");
+  ASSERT_EQ(train.size(), 3u);
+  EXPECT_EQ(train[2].episode, 3);
+  EXPECT_EQ(train[2].terms.size(), 2u);
+  const auto eval = vn::host::read_episodes(out / "eval.csv");
+  ASSERT_EQ(eval.size(), 2u);
+  EXPECT_EQ(eval[1].terms.size(), 2u);
+}
+
+}  // namespace
