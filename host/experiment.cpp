@@ -26,7 +26,7 @@ YAML::Node resolved_section(const Params& params, const Schema& schema) {
 constexpr std::uint64_t kEnvSeed = 1;
 
 struct Built {
-  const LoadedPlugin* plugin;
+  const LoadedPlugin* plugin = nullptr;
   Params params;
 };
 
@@ -101,54 +101,97 @@ std::shared_ptr<Environment> build_env(const Config& config, Logger& log) {
   return make<Environment>(env, log, derive_seed(run.seed, kEnvSeed), {}, {}, "env");
 }
 
-Experiment build_experiment(const Config& config, Logger& log) {
+namespace {
+
+// A config read and checked as far as it can be without building a plugin: every section,
+// every plugin found and its params validated, the reward terms' names.
+struct Plan {
+  RunSettings run;
+  ExplorationSettings exploration;
+  ComponentConfig env_config, agent_config, buffer_config, guide_config;
+  std::vector<RewardConfig> reward_configs;
+  bool guided = false;
+  Built env, agent, buffer, guide;
+  std::vector<Built> terms;
+  std::vector<std::string> term_names;  // the r_<name> columns
+};
+
+Plan plan_experiment(const Config& config) {
   check_top_level(config);
-  Experiment ex;
-  ex.run = read_run(config);
-  ex.exploration = read_exploration(config);
+  Plan p;
+  p.run = read_run(config);
+  p.exploration = read_exploration(config);
   const PluginFinder finder = plugin_finder(config);
 
-  const ComponentConfig env_config = read_component(config, "env");
-  const ComponentConfig agent_config = read_component(config, "agent");
-  const ComponentConfig buffer_config = read_component(config, "buffer");
-  const std::vector<RewardConfig> reward_configs = read_rewards(config);
+  p.env_config = read_component(config, "env");
+  p.agent_config = read_component(config, "agent");
+  p.buffer_config = read_component(config, "buffer");
+  p.reward_configs = read_rewards(config);
   const YAML::Node& root = config.root();
-  const bool guided = root["exploration"] && root["exploration"]["guide"] && !root["exploration"]["guide"].IsNull();
-  const ComponentConfig guide_config = guided ? read_component(config, "exploration.guide") : ComponentConfig{};
+  p.guided = root["exploration"] && root["exploration"]["guide"] && !root["exploration"]["guide"].IsNull();
+  if (p.guided) p.guide_config = read_component(config, "exploration.guide");
 
   // Load and validate every plugin before building any, so a typo anywhere is found
   // before the (possibly slow) env is built.
-  const Built env = load_component(config, finder, Kind::env, env_config);
-  const Built agent = load_component(config, finder, Kind::agent, agent_config);
-  const Built buffer = load_component(config, finder, Kind::buffer, buffer_config);
-  const Built guide = guided ? load_component(config, finder, Kind::agent, guide_config) : Built{};
-  std::vector<Built> terms;
-  for (const auto& r : reward_configs) terms.push_back(load_component(config, finder, Kind::reward, r.component));
+  p.env = load_component(config, finder, Kind::env, p.env_config);
+  p.agent = load_component(config, finder, Kind::agent, p.agent_config);
+  p.buffer = load_component(config, finder, Kind::buffer, p.buffer_config);
+  if (p.guided) p.guide = load_component(config, finder, Kind::agent, p.guide_config);
+  for (const auto& r : p.reward_configs) p.terms.push_back(load_component(config, finder, Kind::reward, r.component));
 
-  const std::uint64_t seed = ex.run.seed;
-  ex.env = make<Environment>(env, log, derive_seed(seed, kEnvSeed), {}, {}, "env");
-  const ObservationSpec& obs = ex.env->observation_spec();
-  const ActionSpec& action = ex.env->action_spec();
-  if (action.low.size() != action.size() || action.high.size() != action.size() ||
-      !(action.low.array() < action.high.array()).all()) {
-    throw Error("env '" + std::string(env.plugin->descriptor->name) +
-                "' declares invalid action bounds (each low must be below its high)");
-  }
-  ex.agent = make<Agent>(agent, log, derive_seed(seed, 2), obs, action, "agent");
-  ex.buffer = make<ReplayBuffer>(buffer, log, derive_seed(seed, 3), obs, action, "buffer");
-  if (guided) ex.guide = make<Agent>(guide, log, derive_seed(seed, 9), obs, action, "exploration.guide");
-
-  const std::vector<std::string>& signals = ex.env->signal_names();
   std::set<std::string> names;
-  for (std::size_t i = 0; i < terms.size(); ++i) {
-    const RewardConfig& r = reward_configs[i];
-    const Descriptor& d = *terms[i].plugin->descriptor;
+  for (std::size_t i = 0; i < p.terms.size(); ++i) {
+    const RewardConfig& r = p.reward_configs[i];
+    const Descriptor& d = *p.terms[i].plugin->descriptor;
     const std::string name = r.name.empty() ? d.name : r.name;
+    // The name heads a column of episodes.csv: a comma, quote or newline in it would break
+    // every reader of the file.
+    const bool identifier = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+      return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+    });
+    if (!identifier) {
+      const std::string where = config.where(r.component.key_path + (r.name.empty() ? ".plugin" : ".name"));
+      throw Error(where + ": the reward term name '" + shorten(name) +
+                  "' must be lower-case letters, digits and _ (it heads the column r_<name> of episodes.csv); "
+                  "give it one: - {plugin: " + d.name + ", name: NAME}");
+    }
     if (!names.insert(name).second) {
       throw Error(config.where(r.component.key_path) + ": two reward terms are called '" + name +
                   "'; give one its own column name: - {plugin: " + d.name + ", name: OTHER}");
     }
-    auto term = make<RewardTerm>(terms[i], log, derive_seed(seed, 4, i), obs, action, r.component.key_path);
+    p.term_names.push_back(name);
+  }
+  return p;
+}
+
+}  // namespace
+
+void check_experiment(const Config& config) { plan_experiment(config); }
+
+Experiment build_experiment(const Config& config, Logger& log) {
+  const Plan p = plan_experiment(config);
+  Experiment ex;
+  ex.run = p.run;
+  ex.exploration = p.exploration;
+
+  const std::uint64_t seed = ex.run.seed;
+  ex.env = make<Environment>(p.env, log, derive_seed(seed, kEnvSeed), {}, {}, "env");
+  const ObservationSpec& obs = ex.env->observation_spec();
+  const ActionSpec& action = ex.env->action_spec();
+  if (action.low.size() != action.size() || action.high.size() != action.size() ||
+      !(action.low.array() < action.high.array()).all()) {
+    throw Error("env '" + std::string(p.env.plugin->descriptor->name) +
+                "' declares invalid action bounds (each low must be below its high)");
+  }
+  ex.agent = make<Agent>(p.agent, log, derive_seed(seed, 2), obs, action, "agent");
+  ex.buffer = make<ReplayBuffer>(p.buffer, log, derive_seed(seed, 3), obs, action, "buffer");
+  if (p.guided) ex.guide = make<Agent>(p.guide, log, derive_seed(seed, 9), obs, action, "exploration.guide");
+
+  const std::vector<std::string>& signals = ex.env->signal_names();
+  for (std::size_t i = 0; i < p.terms.size(); ++i) {
+    const RewardConfig& r = p.reward_configs[i];
+    const std::string& name = p.term_names[i];
+    auto term = make<RewardTerm>(p.terms[i], log, derive_seed(seed, 4, i), obs, action, r.component.key_path);
     std::vector<std::size_t> positions;
     for (const auto& needed : term->required_signals()) {
       auto it = std::find(signals.begin(), signals.end(), needed);
@@ -156,7 +199,7 @@ Experiment build_experiment(const Config& config, Logger& log) {
         std::string published;
         for (const auto& s : signals) published += (published.empty() ? "" : ", ") + s;
         throw Error(config.where(r.component.key_path) + ": reward term '" + name + "' needs the signal '" +
-                    needed + "', which env '" + env.plugin->descriptor->name +
+                    needed + "', which p.env '" + p.env.plugin->descriptor->name +
                     "' does not publish (it publishes: " + published + ")");
       }
       positions.push_back(static_cast<std::size_t>(it - signals.begin()));
@@ -182,12 +225,12 @@ Experiment build_experiment(const Config& config, Logger& log) {
     node["params"] = to_yaml(b.params);
     return node;
   };
-  out["env"] = component(env, env_config.plugin);
-  out["agent"] = component(agent, agent_config.plugin);
-  out["buffer"] = component(buffer, buffer_config.plugin);
-  if (guided) out["exploration"]["guide"] = component(guide, guide_config.plugin);
-  for (std::size_t i = 0; i < terms.size(); ++i) {
-    YAML::Node node = component(terms[i], reward_configs[i].component.plugin);
+  out["env"] = component(p.env, p.env_config.plugin);
+  out["agent"] = component(p.agent, p.agent_config.plugin);
+  out["buffer"] = component(p.buffer, p.buffer_config.plugin);
+  if (p.guided) out["exploration"]["guide"] = component(p.guide, p.guide_config.plugin);
+  for (std::size_t i = 0; i < p.terms.size(); ++i) {
+    YAML::Node node = component(p.terms[i], p.reward_configs[i].component.plugin);
     node["name"] = ex.rewards[i].name;
     node["weight"] = to_yaml(ParamValue(ex.rewards[i].weight));
     out["rewards"].push_back(node);

@@ -37,6 +37,11 @@ struct Experiment {
 // signals). `log` receives the plugins' messages.
 Experiment build_experiment(const Config& config, Logger& log);
 
+// What build_experiment checks before it builds anything: every section, every plugin
+// found with its params validated, the reward terms' names. A sweep checks each of its
+// runs so before the first one starts.
+void check_experiment(const Config& config);
+
 // Only the env of `config`, as build_experiment builds it (the same seed), for pictures of
 // its world: the rest of the config is not looked at beyond its run section.
 std::shared_ptr<Environment> build_env(const Config& config, Logger& log);

@@ -2,7 +2,11 @@
 // run folder written.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <fstream>
+
+#include <vn/loader.hpp>
 
 #include "run_vnhost.hpp"
 
@@ -54,9 +58,32 @@ TEST_P(BadInput, OneClearLineNonZeroExitNothingWritten) {
     EXPECT_NE(line.find(piece), std::string::npos) << "missing '" << piece << "' in: " << line;
   }
   EXPECT_FALSE(fs::exists(out)) << "a run folder was written for bad input";
+  EXPECT_LT(line.size(), 1000u) << "the message echoes too much of its input";
 }
 
 const std::string fixtures = VN_FIXTURE_DIR;
+
+// Nine levels of ten aliases each: a billion values from a few hundred bytes.
+const std::string kBillionLaughs = [] {
+  std::string yaml = "l0: &l0 [lol]\n";
+  for (int level = 1; level <= 9; ++level) {
+    const std::string below = "*l" + std::to_string(level - 1);
+    yaml += "l" + std::to_string(level) + ": &l" + std::to_string(level) + " [";
+    for (int i = 0; i < 10; ++i) yaml += (i ? ", " : "") + below;
+    yaml += "]\n";
+  }
+  return yaml;
+}();
+
+// The random agent's .so cut to half its size, as an interrupted copy leaves it.
+std::string truncated_plugin() {
+  const fs::path file = fs::temp_directory_path() / ("vn_truncated_" + std::to_string(::getpid())) / "agent_cut.so";
+  fs::create_directories(file.parent_path());
+  fs::copy_file(vn::PluginFinder::standard().find(vn::Kind::agent, "random").file, file,
+                fs::copy_options::overwrite_existing);
+  fs::resize_file(file, fs::file_size(file) / 2);
+  return file.string();
+}
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, BadInput,
@@ -107,8 +134,42 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"no_limits", replace(kGood, "episodes: 2", "episodes: 0"), "",
                 {"run.episodes and run.total_steps are both 0"}},
         BadCase{"duplicate_reward_names", kGood + "  - {plugin: env_reward}\n", "",
-                {"two reward terms are called 'env_reward'", "name: OTHER"}}),
+                {"two reward terms are called 'env_reward'", "name: OTHER"}},
+        // Each a crash, a hang or a hidden fault once; now one line.
+        BadCase{"yaml_alias_of_itself", "a: &a [*a]\n", "", {"experiment.yaml:1:", "nested deeper than 32 levels"}},
+        BadCase{"yaml_alias_bomb", kBillionLaughs, "", {"experiment.yaml:", "more than 100000 values"}},
+        BadCase{"yaml_nested_too_deep", kGood + "x: " + std::string(40, '[') + std::string(40, ']') + "\n", "",
+                {"experiment.yaml:7:", "nested deeper than 32 levels"}},
+        BadCase{"run_name_up", replace(kGood, "name: bad", "name: '..'"), "",
+                {"experiment.yaml:1:", "run.name '..' must be one plain folder name"}},
+        BadCase{"reward_name_with_comma", replace(kGood, "{plugin: env_reward}", "{plugin: env_reward, name: 'a,b'}"),
+                "", {"experiment.yaml:6:", "reward term name 'a,b' must be lower-case letters, digits and _"}},
+        BadCase{"reward_name_with_newline",
+                replace(kGood, "{plugin: env_reward}", "{plugin: env_reward, name: \"a\\nb\"}"), "",
+                {"experiment.yaml:6:", "reward term name 'a\\nb' must be lower-case letters, digits and _"}},
+        BadCase{"per_alpha_not_finite", replace(kGood, "buffer: {plugin: er}", "buffer: {plugin: per, params: {alpha: 1e300}}"),
+                "", {"experiment.yaml:4:", "buffer.params.alpha = 1e+300 must be <= 1"}},
+        BadCase{"long_value", replace(kGood, "episodes: 2", "episodes: " + std::string(100000, 'v')), "",
+                {"experiment.yaml:1:", "run.episodes must be of type int, not 'vvvv", "…", "vvvv'"}},
+        BadCase{"long_set", kGood, "--set run." + std::string(100000, 's') + "=1",
+                {"unknown key 'ssss", "…"}},
+        BadCase{"world_file_is_a_folder",
+                replace(kGood, "env: {plugin: pendulum}", "env: {plugin: neighborhood, params: {world_file: " +
+                                                              fixtures + "}}"),
+                "", {"world file " + fixtures + " is a folder, not a file"}},
+        BadCase{"truncated_plugin", replace(kGood, "agent: {plugin: random}", "agent: {plugin: " + truncated_plugin() + "}"),
+                "", {"agent_cut.so is cut short: its segments end at byte", "rebuild or reinstall it"}}),
     [](const auto& info) { return info.param.name; });
+
+TEST(BadInput, AHugePathIsCutShortInTheMessage) {
+  const fs::path config = vn::test::test_dir() / (std::string(100000, 'p') + ".yaml");
+  const auto outcome = run_vnhost("run " + config.string());
+  EXPECT_EQ(outcome.exit_code, 1);
+  const auto lines = lines_of(outcome.err);
+  ASSERT_EQ(lines.size(), 1u) << outcome.err.substr(0, 300);
+  EXPECT_LT(lines[0].size(), 200u) << lines[0].substr(0, 300);
+  EXPECT_NE(lines[0].find("pppp.yaml not found"), std::string::npos) << lines[0];
+}
 
 TEST(BadInputRunFolder, AnEarlierRunIsNeverReplacedWithoutOverwrite) {
   const fs::path dir = vn::test::test_dir();

@@ -1,6 +1,8 @@
 // The vnhost command line: plugin listing and documentation, usage errors.
 #include <gtest/gtest.h>
 
+#include <vn/loader.hpp>
+
 #include "run_vnhost.hpp"
 
 namespace {
@@ -51,6 +53,51 @@ TEST(Cli, UnknownPluginAndUsageErrorsAreOneLine) {
   const auto no_config = run_vnhost("run");
   EXPECT_EQ(no_config.exit_code, 2);
   EXPECT_EQ(lines_of(no_config.err).size(), 1u) << no_config.err;
+}
+
+// Counts out of range, of the wrong type or too big for their type: once a hang, a run
+// "until killed", a silent default or an uncaught exception; now one line and exit 2.
+TEST(Cli, EveryNumericOptionHasARangeAndAOneLineRefusal) {
+  const std::string run_folder = "/nonexistent";  // never reached: the options are refused first
+  for (const std::string& args :
+       {"eval " + run_folder + " --checkpoint " + run_folder + " --episodes 0",
+        "eval " + run_folder + " --checkpoint " + run_folder + " --episodes -1",
+        "eval " + run_folder + " --checkpoint " + run_folder + " --episodes 99999999999999999999",
+        "eval " + run_folder + " --checkpoint " + run_folder + " --episodes 99999999999",
+        std::string("sweep x.yaml --jobs 0"), std::string("sweep x.yaml --jobs -1"),
+        std::string("plot " + run_folder + " --smooth 0"), std::string("trajectories " + run_folder + " --last 0")}) {
+    const auto outcome = run_vnhost(args);
+    EXPECT_EQ(outcome.exit_code, 2) << args << "\n" << outcome.err;
+    EXPECT_EQ(lines_of(outcome.err).size(), 1u) << args << "\n" << outcome.err;
+  }
+}
+
+TEST(Cli, ConformRefusesBadCountsAsVnhostDoes) {
+  const std::string plugin = VN_FIXTURE_DIR "/env_counter.so";
+  for (const std::string& args : {plugin + " --episodes abc", plugin + " --max-steps 99999999999",
+                                  plugin + " --max-steps -5", plugin + " --episodes 0", plugin + " --frobnicate"}) {
+    const auto outcome = vn::test::run_program(VN_CONFORM, args);
+    EXPECT_EQ(outcome.exit_code, 2) << args << "\n" << outcome.out << outcome.err;
+    const auto lines = lines_of(outcome.err);
+    ASSERT_EQ(lines.size(), 1u) << args << "\n" << outcome.err;
+    EXPECT_EQ(lines[0].rfind("vn-conform: error: ", 0), 0u) << lines[0];
+  }
+  // GoogleTest's flags still pass through.
+  const auto listed = vn::test::run_program(VN_CONFORM, plugin + " --gtest_list_tests");
+  EXPECT_EQ(listed.exit_code, 0) << listed.err;
+  EXPECT_NE(listed.out.find("Env."), std::string::npos) << listed.out;
+}
+
+TEST(Cli, ACutShortPluginIsSkippedInTheListingAndTheRestAreListed) {
+  const auto dir = vn::test::test_dir();
+  const auto& random = vn::PluginFinder::standard().find(vn::Kind::agent, "random").file;
+  std::filesystem::copy_file(random, dir / "agent_cut.so");
+  std::filesystem::resize_file(dir / "agent_cut.so", std::filesystem::file_size(random) / 2);
+  const auto outcome = run_vnhost("plugins --plugin-path " + dir.string());
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.err;
+  EXPECT_NE(outcome.out.find("agent   random"), std::string::npos) << outcome.out;
+  EXPECT_NE(outcome.out.find("skipped: " + (dir / "agent_cut.so").string() + " is cut short"), std::string::npos)
+      << outcome.out;
 }
 
 TEST(Cli, HelpAndVersion) {

@@ -79,6 +79,18 @@ TEST_F(SweepFiles, MistakesAreNamed) {
   EXPECT_NE(vn::test::error_of([&] { vn::host::plan_sweep(write("config: experiment.yaml\ngrid: {runn.seed: [1]}\n")); })
                 .find("unknown key 'runn'"),
             std::string::npos);
+  // The values of set: and grid: are checked for every run as its config is, plugin
+  // params included, before the first run starts.
+  const std::string bad_set = vn::test::error_of(
+      [&] { vn::host::plan_sweep(write("config: experiment.yaml\nset: {buffer.params.capacity: 0}\n")); });
+  EXPECT_NE(bad_set.find("sweep.yaml: run base seed 1: --set buffer.params.capacity=0: buffer.params.capacity = 0 "
+                         "must be >= 1"),
+            std::string::npos)
+      << bad_set;
+  EXPECT_NE(vn::test::error_of([&] {
+              vn::host::plan_sweep(write("config: experiment.yaml\ngrid: {buffer.params.capacity: [10, -1]}\n"));
+            }).find("buffer.params.capacity = -1 must be >= 1"),
+            std::string::npos);
 }
 
 TEST_F(SweepFiles, ReportNumbersEqualAHandComputation) {

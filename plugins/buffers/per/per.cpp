@@ -33,8 +33,10 @@ class PrioritizedReplay final : public vn::ReplayBuffer {
   static vn::Schema schema() {
     return vn::Schema{}
         .integer("capacity", 100000, "transitions kept; the oldest is overwritten", {.min = 1})
+        // At most 1 (the paper's range, full prioritisation): p^alpha then stays below
+        // max(p, 1), where alpha = 1e300 overflows a float at the first learn().
         .number("alpha", 0.6, "how much priorities count, P(i) = p_i^alpha / sum_k p_k^alpha; 0 samples uniformly",
-                {.min = 0})
+                {.min = 0, .max = 1})
         .number("beta0", 0.4, "importance-sampling exponent at the first sample; it rises linearly to 1",
                 {.min = 0, .max = 1})
         .integer("beta_steps", 100000, "samples (learning steps) over which beta rises from beta0 to 1", {.min = 1})

@@ -110,6 +110,11 @@ class Reader {
 
   World world() const {
     YAML::Node loaded;
+    // A folder opens as a file would and fails at the first read with the C++ library's
+    // words (basic_filebuf::underflow), which name neither the file nor the problem.
+    if (std::error_code ec; std::filesystem::exists(file_, ec) && !std::filesystem::is_regular_file(file_, ec)) {
+      throw vn::Error("world file " + file_.string() + " is a folder, not a file; name the world's YAML file");
+    }
     try {
       loaded = YAML::LoadFile(file_.string());
     } catch (const YAML::BadFile&) {
