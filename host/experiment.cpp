@@ -199,7 +199,7 @@ Experiment build_experiment(const Config& config, Logger& log) {
         std::string published;
         for (const auto& s : signals) published += (published.empty() ? "" : ", ") + s;
         throw Error(config.where(r.component.key_path) + ": reward term '" + name + "' needs the signal '" +
-                    needed + "', which p.env '" + p.env.plugin->descriptor->name +
+                    needed + "', which env '" + p.env.plugin->descriptor->name +
                     "' does not publish (it publishes: " + published + ")");
       }
       positions.push_back(static_cast<std::size_t>(it - signals.begin()));
