@@ -4,8 +4,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <fstream>
+#include <sstream>
 
+#include "file_writes.hpp"
 #include "plot.hpp"
 #include "run_files.hpp"
 
@@ -78,8 +79,10 @@ std::size_t find_part(const std::string& variant, const std::string& part) {
 std::string without_part(const std::string& variant, std::size_t at, std::size_t size) {
   std::string rest = variant;
   rest.erase(at, size);
-  if (at < rest.size() && rest[at] == ',') rest.erase(at, 1);
-  else if (at > 0 && at == rest.size()) rest.erase(at - 1, 1);
+  if (at < rest.size() && rest[at] == ',')
+    rest.erase(at, 1);
+  else if (at > 0 && at == rest.size())
+    rest.erase(at - 1, 1);
   return rest.empty() ? "-" : rest;
 }
 
@@ -114,20 +117,21 @@ std::string md_estimate(const Estimate& e, double scale, const char* format, con
 }
 
 void write_summary_csv(const fs::path& file, const std::vector<VariantSummary>& summaries) {
-  std::ofstream csv(file);
+  std::ostringstream csv;
   csv << "variant,seeds,final_discounted_return_mean,final_discounted_return_std,final_discounted_return_ci95,"
          "success_rate,success_rate_ci95,collision_rate,eval_success_rate,eval_success_rate_ci95,"
          "episodes_to_50pct_success,episodes_to_50pct_success_ci95,reached_50pct_success,wall_time_s\n";
   for (const auto& s : summaries) {
     // Variant names hold commas: quoted, as CSV readers expect.
     csv << fmt::format("\"{}\",{},{},{},{},{},{},{},{},{},{},{},{},{}\n", s.variant, s.seeds,
-                       csv_number(s.final_return.mean), csv_number(s.final_return.std),
-                       csv_number(s.final_return.ci95), csv_number(s.success.mean, "{:.6g}"),
-                       csv_number(s.success.ci95, "{:.6g}"), csv_number(s.collision.mean, "{:.6g}"),
-                       csv_number(s.eval_success.mean, "{:.6g}"), csv_number(s.eval_success.ci95, "{:.6g}"),
-                       csv_number(s.episodes_to_half.mean, "{:.6g}"), csv_number(s.episodes_to_half.ci95, "{:.6g}"),
-                       s.episodes_to_half.n, csv_number(s.wall_time_s.mean, "{:.3f}"));
+                       csv_number(s.final_return.mean), csv_number(s.final_return.std), csv_number(s.final_return.ci95),
+                       csv_number(s.success.mean, "{:.6g}"), csv_number(s.success.ci95, "{:.6g}"),
+                       csv_number(s.collision.mean, "{:.6g}"), csv_number(s.eval_success.mean, "{:.6g}"),
+                       csv_number(s.eval_success.ci95, "{:.6g}"), csv_number(s.episodes_to_half.mean, "{:.6g}"),
+                       csv_number(s.episodes_to_half.ci95, "{:.6g}"), s.episodes_to_half.n,
+                       csv_number(s.wall_time_s.mean, "{:.3f}"));
   }
+  write_atomically(file, csv.str());
 }
 
 struct NamedDifference {
@@ -141,21 +145,22 @@ constexpr NamedDifference kCompared[] = {{"final_discounted_return", &PairCompar
                                          {"episodes_to_50pct_success", &PairComparison::episodes_to_half}};
 
 void write_comparisons_csv(const fs::path& file, const std::vector<PairComparison>& pairs) {
-  std::ofstream csv(file);
+  std::ostringstream csv;
   csv << "key,a,b,with,metric,difference,ci95_low,ci95_high,welch_t,welch_df,p_value\n";
   for (const auto& c : pairs) {
     for (const auto& [metric, member] : kCompared) {
       const Difference& d = c.*member;
-      csv << fmt::format("{},{},{},\"{}\",{},{},{},{},{},{},{}\n", c.key, c.a, c.b, c.with, metric,
-                         csv_number(d.diff), csv_number(d.ci_low), csv_number(d.ci_high), csv_number(d.t, "{:.6g}"),
+      csv << fmt::format("{},{},{},\"{}\",{},{},{},{},{},{},{}\n", c.key, c.a, c.b, c.with, metric, csv_number(d.diff),
+                         csv_number(d.ci_low), csv_number(d.ci_high), csv_number(d.t, "{:.6g}"),
                          csv_number(d.df, "{:.6g}"), csv_number(d.p, "{:.4g}"));
     }
   }
+  write_atomically(file, csv.str());
 }
 
 void write_summary_md(const Sweep& sweep, const std::vector<VariantSummary>& summaries,
                       const std::vector<PairComparison>& pairs) {
-  std::ofstream md(sweep.folder / "summary.md");
+  std::ostringstream md;
   md << "# Sweep " << sweep.name << "\n\n"
      << "Per variant, mean ± the half-width of the 95% confidence interval (Student's t) across seeds: the "
         "discounted return (Eq. 1) and the success and collision rates over each run's last "
@@ -163,7 +168,8 @@ void write_summary_md(const Sweep& sweep, const std::vector<VariantSummary>& sum
      << " training episodes; eval success, the deterministic policy's after training; the first episode at which "
         "the success rate over "
      << sweep.report.smooth << " episodes reaches 50% (over the seeds that reach it: n of them).\n\n"
-     << "| variant | seeds | discounted return | success | collisions | eval success | episodes to 50% | wall time (s) |\n"
+     << "| variant | seeds | discounted return | success | collisions | eval success | episodes to 50% | wall time (s) "
+        "|\n"
      << "|---|---|---|---|---|---|---|---|\n";
   for (const auto& s : summaries) {
     md << fmt::format("| {} | {} | {} | {} | {} | {} | {} (n={}) | {:.1f} |\n", s.variant, s.seeds,
@@ -171,24 +177,27 @@ void write_summary_md(const Sweep& sweep, const std::vector<VariantSummary>& sum
                       md_estimate(s.collision, 100, "{:.0f}", "%"), md_estimate(s.eval_success, 100, "{:.0f}", "%"),
                       md_estimate(s.episodes_to_half, 1, "{:.0f}"), s.episodes_to_half.n, s.wall_time_s.mean);
   }
-  if (pairs.empty()) return;
-  md << "\n## Compared\n\nEach pair differs in one key; the difference is a − b across seeds, with its 95% "
-        "confidence interval and the two-sided p-value of Welch's t-test.\n\n"
-     << "| a − b | with | eval success | success | discounted return | episodes to 50% |\n|---|---|---|---|---|---|\n";
-  const auto cell = [](const Difference& d, double scale, const char* format) {
-    if (!std::isfinite(d.diff)) return std::string("–");
-    std::string out = fmt::format(fmt::runtime(format), scale * d.diff);
-    if (std::isfinite(d.p)) {
-      out += fmt::format(" [{}, {}] p={:.2g}", fmt::format(fmt::runtime(format), scale * d.ci_low),
-                         fmt::format(fmt::runtime(format), scale * d.ci_high), d.p);
+  if (!pairs.empty()) {
+    md << "\n## Compared\n\nEach pair differs in one key; the difference is a − b across seeds, with its 95% "
+          "confidence interval and the two-sided p-value of Welch's t-test.\n\n"
+       << "| a − b | with | eval success | success | discounted return | episodes to 50% "
+          "|\n|---|---|---|---|---|---|\n";
+    const auto cell = [](const Difference& d, double scale, const char* format) {
+      if (!std::isfinite(d.diff)) return std::string("–");
+      std::string out = fmt::format(fmt::runtime(format), scale * d.diff);
+      if (std::isfinite(d.p)) {
+        out += fmt::format(" [{}, {}] p={:.2g}", fmt::format(fmt::runtime(format), scale * d.ci_low),
+                           fmt::format(fmt::runtime(format), scale * d.ci_high), d.p);
+      }
+      return out;
+    };
+    for (const auto& c : pairs) {
+      md << fmt::format("| {}={} − {} | {} | {} | {} | {} | {} |\n", c.key, c.a, c.b, c.with,
+                        cell(c.eval_success, 100, "{:.0f}"), cell(c.success, 100, "{:.0f}"),
+                        cell(c.final_return, 1, "{:.1f}"), cell(c.episodes_to_half, 1, "{:.0f}"));
     }
-    return out;
-  };
-  for (const auto& c : pairs) {
-    md << fmt::format("| {}={} − {} | {} | {} | {} | {} | {} |\n", c.key, c.a, c.b, c.with,
-                      cell(c.eval_success, 100, "{:.0f}"), cell(c.success, 100, "{:.0f}"),
-                      cell(c.final_return, 1, "{:.1f}"), cell(c.episodes_to_half, 1, "{:.0f}"));
   }
+  write_atomically(sweep.folder / "summary.md", md.str());
 }
 
 PlotOptions plot_options(const ReportSettings& report) {
@@ -241,7 +250,8 @@ void write_compared_figures(const Sweep& sweep, const std::vector<PairComparison
           // The variant's name is the pair's with the key's part put back: find it among the variants.
           for (const std::string& variant : sweep.variants) {
             const std::size_t at = find_part(variant, c.key + "=" + value);
-            if (at == std::string::npos || without_part(variant, at, c.key.size() + 1 + value.size()) != p.with) continue;
+            if (at == std::string::npos || without_part(variant, at, c.key.size() + 1 + value.size()) != p.with)
+              continue;
             const std::string label = label_of(c.key + "=" + value);
             Curve curve = success ? curve_of(sweep, variant, label, &EpisodeResult::success)
                                   : curve_of(sweep, variant, label, &EpisodeResult::discounted_return);
