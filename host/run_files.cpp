@@ -44,9 +44,30 @@ bool is_run_folder(const fs::path& folder) {
   return fs::is_regular_file(folder / kMarker, ec);
 }
 
+// A run folder an older vnhost wrote, before run folders carried their marker: its
+// episodes.csv begins with the header only vnhost writes. Such a folder gets its marker
+// now, so that the runs and sweeps of earlier versions can be resumed and replaced.
+bool adopt_earlier_run_folder(const fs::path& folder) {
+  std::error_code ec;
+  if (!fs::is_regular_file(folder / "config.yaml", ec) || !fs::is_regular_file(folder / "episodes.csv", ec)) {
+    return false;
+  }
+  std::ifstream csv(folder / "episodes.csv");
+  std::string header;
+  if (!std::getline(csv, header) || !header.starts_with("episode,steps,return,discounted_return,")) return false;
+  std::string marker = "# A vnhost run folder (written by an earlier vnhost, marked later). --overwrite deletes the files named here, and only those.\n";
+  for (const auto& name : kRunFiles) marker += name + "\n";
+  for (const auto& entry : fs::directory_iterator(folder, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.starts_with("video_episode_") && name.ends_with(".avi")) marker += name + "\n";
+  }
+  write_atomically(folder / kMarker, marker);
+  return true;
+}
+
 void refuse_foreign_folder(const fs::path& folder) {
   std::error_code ec;
-  if (is_run_folder(folder) || !fs::is_directory(folder, ec)) return;
+  if (is_run_folder(folder) || !fs::is_directory(folder, ec) || adopt_earlier_run_folder(folder)) return;
   for (const auto& name : kRunFiles) {
     if (fs::exists(fs::symlink_status(folder / name, ec))) {
       throw Error("folder " + folder.string() + " holds " + name + " but is not a vnhost run folder (it has no " +

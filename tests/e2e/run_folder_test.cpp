@@ -107,6 +107,27 @@ TEST(RunFolder, OverwriteDeletesOnlyTheFilesTheRunWrote) {
   EXPECT_TRUE(vn::host::run_finished(out));
 }
 
+// A run an earlier vnhost wrote has no marker: its episodes.csv, with the header only
+// vnhost writes, is taken as its mark, so that it resumes and is replaced as a marked one,
+// and an old sweep carries on.
+TEST(RunFolder, ARunOfAnEarlierVersionWithoutAMarkerIsAdopted) {
+  const fs::path dir = vn::test::test_dir();
+  const fs::path config = write_config(dir);
+  const fs::path out = dir / "run";
+  ASSERT_EQ(run_vnhost("run " + config.string() + " --out " + out.string()).exit_code, 0);
+  fs::remove(out / ".vnrun");
+  std::ofstream(out / "summary.json", std::ios::trunc).close();  // killed before its end
+  const auto resumed = run_vnhost("run " + out.string() + " --resume");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_TRUE(vn::host::is_run_folder(out));
+  EXPECT_TRUE(vn::host::run_finished(out));
+  std::ofstream(out / "notes.txt") << "mine\n";
+  fs::remove(out / ".vnrun");
+  const auto replaced = run_vnhost("run " + config.string() + " --out " + out.string() + " --overwrite");
+  ASSERT_EQ(replaced.exit_code, 0) << replaced.err;
+  EXPECT_EQ(read_file(out / "notes.txt"), "mine\n");
+}
+
 // A full disk, without root: the file the run writes is a link to /dev/full, whose every
 // write fails with ENOSPC.
 TEST(RunFolder, AFullDiskStopsTheRunWithOneLineAndNeverLooksFinished) {
