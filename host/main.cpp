@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
   auto* plot_cmd = app.add_subcommand("plot", "learning curves of runs, one line per run");
   plot_cmd->add_option("runs", plot.runs, "run folders")->required();
   plot_cmd->add_option("-o,--out", plot.out, "PNG file (default: learning_curves.png)");
-  plot_cmd->add_option("--metric", plot.metric, "discounted_return, return, success, collided or steps");
+  plot_cmd->add_option("--metric", plot.metric, "discounted_return, return, success, collided, steps, or eval_success and eval_return (run.eval_every)");
   plot_cmd->add_option("--smooth", plot.smooth, "moving-average window in episodes (default 10)")
       ->check(CLI::Range(1, 1000000));
   plot_cmd->add_option("--x", plot.x, "the axis: episodes (default) or steps, the runs at equal environment steps")

@@ -1,5 +1,6 @@
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <numeric>
@@ -87,15 +88,16 @@ void run_command(const RunOptions& options) {
   const Config config = load_config(options.config, options.sets);
   RunLog log;
   Experiment ex = build_experiment(config, log);
-  const fs::path folder = options.out                           ? *options.out
+  const fs::path folder = options.out                        ? *options.out
                           : fs::is_directory(options.config) ? options.config
-                                                                 : fs::path(ex.run.output) / ex.run.name;
+                                                             : fs::path(ex.run.output) / ex.run.name;
   const std::string resolved = emitted(ex.resolved);
 
   refuse_foreign_folder(folder);
   const RunFolderLock lock(folder);
   Trainer trainer(ex);
   std::vector<EpisodeResult> kept;  // rows of the run before it was resumed
+  std::vector<EvalPoint> evals;     // evaluations during training, those before it was resumed first
   bool resumed = false;
   if (options.resume && run_finished(folder)) {
     log.info("run " + folder.string() + " has finished already: nothing to resume");
@@ -118,6 +120,11 @@ void run_command(const RunOptions& options) {
     kept.resize(static_cast<std::size_t>(state.totals.episodes));  // rows after the checkpoint are redone
     keep_first_rows(folder / "episodes.csv", kept.size());
     if (fs::exists(folder / "learn.csv")) keep_first_rows(folder / "learn.csv", kept.size());
+    if (fs::exists(folder / "eval_during_training.csv")) {
+      evals = read_evals_during_training(folder / "eval_during_training.csv");
+      std::erase_if(evals, [&](const EvalPoint& p) { return p.episode > static_cast<std::int64_t>(kept.size()); });
+      keep_first_rows(folder / "eval_during_training.csv", evals.size());
+    }
     resumed = true;
   } else {
     make_run_folder(folder, options.overwrite || options.resume);
@@ -150,6 +157,10 @@ void run_command(const RunOptions& options) {
     const std::vector<std::string> stat_names = ex.agent->stat_names();
     std::optional<LearnCsv> learn_csv;
     if (!stat_names.empty()) learn_csv.emplace(folder / "learn.csv", stat_names, resumed);
+    std::optional<EvalDuringTrainingCsv> eval_csv;
+    if (ex.run.eval_every > 0) {
+      eval_csv.emplace(folder / "eval_during_training.csv", resumed && fs::exists(folder / "eval_during_training.csv"));
+    }
     Progress progress(log, ex.run.episodes);
     std::int64_t steps = trainer.state().totals.steps;
     totals = trainer.train([&](const EpisodeResult& e) {
@@ -159,10 +170,18 @@ void run_command(const RunOptions& options) {
       progress.update(e, steps);
       last_training.push_back(e);
       if (last_training.size() > 10) last_training.erase(last_training.begin());
+      if (eval_csv && e.episode % ex.run.eval_every == 0) {
+        const Stats s = stats_of(trainer.evaluate(ex.run.eval_episodes, nullptr));
+        evals.push_back({steps, e.episode, s.mean, s.std, s.success_rate, s.collision_rate, s.out_of_bounds_rate});
+        eval_csv->write(evals.back());
+        log.info(fmt::format("episode {}: evaluated {} episodes: return {:.2f} ± {:.2f}, success {:.0f}%", e.episode,
+                             ex.run.eval_episodes, s.mean, s.std, 100 * s.success_rate));
+      }
       if (ex.run.checkpoint_every > 0 && e.episode % ex.run.checkpoint_every == 0) {
         // The rows the checkpoint counts are on disk before it is: resuming needs them.
         csv.sync();
         if (learn_csv) learn_csv->sync();
+        if (eval_csv) eval_csv->sync();
         write_checkpoint(folder, trainer.state(), *ex.agent, *ex.buffer);
         if (paths.records()) write_trajectories(folder / "trajectories.csv", paths.trajectories());
       }
@@ -170,6 +189,7 @@ void run_command(const RunOptions& options) {
     progress.finish();
     csv.sync();
     if (learn_csv) learn_csv->sync();
+    if (eval_csv) eval_csv->sync();
   }
   write_checkpoint(folder, trainer.state(), *ex.agent, *ex.buffer);
 
@@ -192,6 +212,13 @@ void run_command(const RunOptions& options) {
 
   const Stats last = stats_of(last_training);
   const Stats evaluated = stats_of(eval);
+  // The best evaluation during training: the highest success, then the highest return.
+  const EvalPoint none{0, 0, NAN, NAN, NAN, NAN, NAN};
+  const EvalPoint& latest = evals.empty() ? none : evals.back();
+  const EvalPoint& best =
+      evals.empty() ? none : *std::max_element(evals.begin(), evals.end(), [](const EvalPoint& a, const EvalPoint& b) {
+        return std::tie(a.success_rate, a.return_mean) < std::tie(b.success_rate, b.return_mean);
+      });
   const double steps_per_s = totals.wall_time_s > 0 ? totals.steps / totals.wall_time_s : NAN;
   JsonObject()
       .string("run", ex.run.name)
@@ -209,6 +236,13 @@ void run_command(const RunOptions& options) {
       .number("eval_success_rate", evaluated.success_rate)
       .number("eval_collision_rate", evaluated.collision_rate)
       .number("eval_out_of_bounds_rate", evaluated.out_of_bounds_rate)
+      .integer("evals_during_training", static_cast<std::int64_t>(evals.size()))
+      .integer("best_eval_episode", best.episode)
+      .integer("best_eval_step", best.step)
+      .number("best_eval_success_rate", best.success_rate)
+      .number("best_eval_return_mean", best.return_mean)
+      .number("last_eval_success_rate", latest.success_rate)
+      .number("last_eval_return_mean", latest.return_mean)
       .write(folder / "summary.json");
 
   log.info(fmt::format("trained {} episodes, {} steps in {:.1f} s ({:.0f} steps/s), {} learn() calls", totals.episodes,
@@ -219,9 +253,9 @@ void run_command(const RunOptions& options) {
         eval.size(), evaluated.mean, evaluated.std, 100 * evaluated.success_rate, 100 * evaluated.collision_rate,
         100 * evaluated.out_of_bounds_rate));
   }
-  log.info(fmt::format("outputs in {}/: config.yaml episodes.csv{}{} summary.json log.txt checkpoint.bin{}",
+  log.info(fmt::format("outputs in {}/: config.yaml episodes.csv{}{}{} summary.json log.txt checkpoint.bin{}",
                        folder.string(), ex.agent->stat_names().empty() ? "" : " learn.csv",
-                       eval.empty() ? "" : " eval.csv", pictures));
+                       eval.empty() ? "" : " eval.csv", evals.empty() ? "" : " eval_during_training.csv", pictures));
 }
 
 void eval_command(const EvalOptions& options) {
@@ -252,10 +286,11 @@ void eval_command(const EvalOptions& options) {
       .number("collision_rate", s.collision_rate)
       .number("out_of_bounds_rate", s.out_of_bounds_rate)
       .write(folder / "eval.json");
-  log.info(fmt::format("evaluated {} episodes after {} trained: return {:.2f} ± {:.2f}, success {:.0f}%, "
-                       "collisions {:.0f}%, out of bounds {:.0f}%",
-                       eval.size(), state.totals.episodes, s.mean, s.std, 100 * s.success_rate,
-                       100 * s.collision_rate, 100 * s.out_of_bounds_rate));
+  log.info(
+      fmt::format("evaluated {} episodes after {} trained: return {:.2f} ± {:.2f}, success {:.0f}%, "
+                  "collisions {:.0f}%, out of bounds {:.0f}%",
+                  eval.size(), state.totals.episodes, s.mean, s.std, 100 * s.success_rate, 100 * s.collision_rate,
+                  100 * s.out_of_bounds_rate));
   log.info("outputs in " + folder.string() + "/: eval.csv eval.json log.txt");
 }
 

@@ -22,8 +22,8 @@ constexpr const char* kMarker = ".vnrun";
 
 // What a run writes into its folder; a video adds its own name (add_run_file).
 const std::vector<std::string> kRunFiles = {
-    "config.yaml",      "episodes.csv",     "learn.csv",        "eval.csv", "summary.json",
-    "log.txt",          "checkpoint.bin",   "trajectories.csv", "trajectories.png"};
+    "config.yaml", "episodes.csv",   "learn.csv",        "eval.csv",         "summary.json",
+    "log.txt",     "checkpoint.bin", "trajectories.csv", "trajectories.png", "eval_during_training.csv"};
 
 std::vector<std::string> named_files(const fs::path& folder) {
   std::ifstream in(folder / kMarker);
@@ -55,7 +55,9 @@ bool adopt_earlier_run_folder(const fs::path& folder) {
   std::ifstream csv(folder / "episodes.csv");
   std::string header;
   if (!std::getline(csv, header) || !header.starts_with("episode,steps,return,discounted_return,")) return false;
-  std::string marker = "# A vnhost run folder (written by an earlier vnhost, marked later). --overwrite deletes the files named here, and only those.\n";
+  std::string marker =
+      "# A vnhost run folder (written by an earlier vnhost, marked later). --overwrite deletes the files named here, "
+      "and only those.\n";
   for (const auto& name : kRunFiles) marker += name + "\n";
   for (const auto& entry : fs::directory_iterator(folder, ec)) {
     const std::string name = entry.path().filename().string();
@@ -184,6 +186,39 @@ void LearnCsv::write(const EpisodeResult& e) {
   file_.write(row + "\n");
 }
 
+namespace {
+constexpr const char* kEvalPointHeader =
+    "step,episode,return_mean,return_std,success_rate,collision_rate,out_of_bounds_rate";
+}  // namespace
+
+EvalDuringTrainingCsv::EvalDuringTrainingCsv(const fs::path& file, bool append) : file_(file, append) {
+  if (!append) file_.write(std::string(kEvalPointHeader) + "\n");
+}
+
+void EvalDuringTrainingCsv::write(const EvalPoint& p) {
+  file_.write(fmt::format("{},{},{:.9g},{:.9g},{:.6g},{:.6g},{:.6g}\n", p.step, p.episode, p.return_mean, p.return_std,
+                          p.success_rate, p.collision_rate, p.out_of_bounds_rate));
+}
+
+std::vector<EvalPoint> read_evals_during_training(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  if (!in || !std::getline(in, line) || line != kEvalPointHeader) {
+    throw Error(file.string() + " is not an eval_during_training.csv written by vnhost run");
+  }
+  std::vector<EvalPoint> points;
+  while (std::getline(in, line)) {
+    EvalPoint p;
+    char comma = 0;
+    std::istringstream row(line);
+    row >> p.step >> comma >> p.episode >> comma >> p.return_mean >> comma >> p.return_std >> comma >> p.success_rate >>
+        comma >> p.collision_rate >> comma >> p.out_of_bounds_rate;
+    if (!row) throw Error(file.string() + ": row '" + shorten(line) + "' is not step,episode and five numbers");
+    points.push_back(p);
+  }
+  return points;
+}
+
 std::vector<EpisodeResult> read_episodes(const fs::path& file) {
   std::ifstream in(file);
   std::string line;
@@ -234,8 +269,10 @@ JsonObject& JsonObject::string(const std::string& key, const std::string& value)
   std::string quoted = "\"";
   for (char c : value) {
     if (c == '"' || c == '\\') quoted += '\\';
-    if (static_cast<unsigned char>(c) < 0x20) quoted += fmt::format("\\u{:04x}", c);
-    else quoted += c;
+    if (static_cast<unsigned char>(c) < 0x20)
+      quoted += fmt::format("\\u{:04x}", c);
+    else
+      quoted += c;
   }
   entries_.emplace_back(key, quoted + "\"");
   return *this;

@@ -80,6 +80,28 @@ class LearnCsv {
   LineFile file_;
 };
 
+// One evaluation during training (run.eval_every): run.eval_episodes deterministic episodes
+// after training episode `episode`, `step` training steps in.
+struct EvalPoint {
+  std::int64_t step = 0, episode = 0;
+  double return_mean = 0, return_std = 0;
+  double success_rate = 0, collision_rate = 0, out_of_bounds_rate = 0;
+};
+
+// eval_during_training.csv: a row per evaluation during training.
+class EvalDuringTrainingCsv {
+ public:
+  EvalDuringTrainingCsv(const std::filesystem::path& file, bool append);
+  void write(const EvalPoint& point);
+  void sync() { file_.sync(); }
+
+ private:
+  LineFile file_;
+};
+
+// Its rows; throws on a file that is not one.
+std::vector<EvalPoint> read_evals_during_training(const std::filesystem::path& file);
+
 // The rows of an episodes.csv (or eval.csv) written by EpisodeCsv; throws on a file that
 // is not one.
 std::vector<EpisodeResult> read_episodes(const std::filesystem::path& file);

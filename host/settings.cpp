@@ -42,10 +42,11 @@ void check_keys(const Config& config, const std::string& key_path, const std::ve
   }
 }
 
-Params read_params(const Config& config, const std::string& key_path, const Schema& schema,
-                   const std::string& owner, const std::string& help, const std::vector<std::string>& sections) {
-  return params_from_yaml(lookup(config, key_path), key_path, schema,
-                          [&](const std::string& path) { return config.where(path); }, owner, help, sections);
+Params read_params(const Config& config, const std::string& key_path, const Schema& schema, const std::string& owner,
+                   const std::string& help, const std::vector<std::string>& sections) {
+  return params_from_yaml(
+      lookup(config, key_path), key_path, schema, [&](const std::string& path) { return config.where(path); }, owner,
+      help, sections);
 }
 
 const Schema& run_schema() {
@@ -64,6 +65,12 @@ const Schema& run_schema() {
                    {.min = 1})
           .integer("gradient_steps", 1, "agent.learn() calls each time it learns", {.min = 1})
           .integer("eval_episodes", 0, "deterministic episodes after training, reported in summary.json", {.min = 0})
+          // sfujim/TD3's eval_freq and SB3's EvalCallback, counted in episodes as the rest
+          // of the run's settings are.
+          .integer("eval_every", 0,
+                   "every N training episodes, run.eval_episodes deterministic episodes into "
+                   "eval_during_training.csv (best and last in summary.json); 0: none",
+                   {.min = 0})
           .number("discount", 0.99, "gamma of the discounted_return column (Eq. 1)", {.min = 0, .max = 1})
           .integer("checkpoint_every", 100,
                    "episodes between checkpoints (agent, buffer, counters) in the run folder; 0: only at the end",
@@ -83,8 +90,7 @@ const Schema& exploration_schema() {
   static const Schema schema =
       Schema{}
           .number("noise_sigma", 0.1,
-                  "std of the Gaussian noise added to every action, as a fraction of half the action range",
-                  {.min = 0})
+                  "std of the Gaussian noise added to every action, as a fraction of half the action range", {.min = 0})
           .number("random_scale", 1.0,
                   "an epsilon-random action is uniform within the middle of the bounds ± random_scale × half the "
                   "range; 1: anywhere within the bounds (Algorithm 1)",
@@ -139,10 +145,16 @@ RunSettings read_run(const Config& config) {
       .train_freq = p.integer("train_freq"),
       .gradient_steps = p.integer("gradient_steps"),
       .eval_episodes = p.integer("eval_episodes"),
+      .eval_every = p.integer("eval_every"),
       .discount = p.number("discount"),
       .checkpoint_every = p.integer("checkpoint_every"),
   };
   if (run.name.empty()) run.name = config.file().stem().string();
+  if (run.eval_every > 0 && run.eval_episodes == 0) {
+    throw Error(config.where("run.eval_every") +
+                ": run.eval_every evaluates run.eval_episodes episodes, which is 0: "
+                "set run.eval_episodes too");
+  }
   check_folder_name(config, "run.name", run.name);
   if (run.episodes == 0 && run.total_steps == 0) {
     throw Error(config.where("run") + ": run.episodes and run.total_steps are both 0: set one of them");
@@ -151,10 +163,10 @@ RunSettings read_run(const Config& config) {
 }
 
 ExplorationSettings read_exploration(const Config& config) {
-  const Params eps = read_params(config, "exploration.epsilon", epsilon_schema(), "the epsilon-greedy schedule",
-                                 "see docs/config.md");
-  const Params other =
-      read_params(config, "exploration", exploration_schema(), "exploration", "see docs/config.md", {"epsilon", "guide"});
+  const Params eps =
+      read_params(config, "exploration.epsilon", epsilon_schema(), "the epsilon-greedy schedule", "see docs/config.md");
+  const Params other = read_params(config, "exploration", exploration_schema(), "exploration", "see docs/config.md",
+                                   {"epsilon", "guide"});
   ExplorationSettings settings{
       .epsilon_start = eps.number("start"),
       .epsilon_end = eps.number("end"),

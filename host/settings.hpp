@@ -35,6 +35,7 @@ struct RunSettings {
   std::int64_t train_freq;      // learn every train_freq training steps
   std::int64_t gradient_steps;  // learn() calls each time
   std::int64_t eval_episodes;
+  std::int64_t eval_every;  // training episodes between evaluations during training; 0: none
   double discount;                // γ of the discounted_return column (Eq. 1)
   std::int64_t checkpoint_every;  // episodes; 0: only at the end
 };

@@ -84,12 +84,15 @@ EpisodeResult Trainer::run_episode(std::uint64_t seed, double epsilon, Mode mode
   double discount = 1;
   for (std::int64_t t = 1;; ++t) {
     // Lines 14-16: ε-greedy choice, noise, clipping.
-    if (!training || !exploration_.explores(epsilon, explore_rng_)) agent.policy(now->obs, action_);
-    else if (ex_.guide) ex_.guide->policy(now->obs, action_);
-    else exploration_.random_action(action_, explore_rng_);
+    if (!training || !exploration_.explores(epsilon, explore_rng_))
+      agent.policy(now->obs, action_);
+    else if (ex_.guide)
+      ex_.guide->policy(now->obs, action_);
+    else
+      exploration_.random_action(action_, explore_rng_);
     if (training) exploration_.add_noise_and_clip(action_, explore_rng_);
 
-    env.step(action_, *next);                                   // lines 17-18
+    env.step(action_, *next);                                            // lines 17-18
     const double r = reward(next->signals, now->signals, result.terms);  // line 19
     result.total_return += r;
     result.discounted_return += discount * r;
@@ -145,6 +148,10 @@ TrainingTotals Trainer::train(const EpisodeCallback& on_episode) {
 }
 
 std::vector<EpisodeResult> Trainer::evaluate(std::int64_t episodes, const EpisodeCallback& on_episode) {
+  // Evaluation episodes time themselves from their start; training's clock, which an
+  // evaluation during training interrupts, carries on afterwards (counting the evaluation).
+  const auto training_start = start_;
+  const double training_before = elapsed_before_;
   start_ = std::chrono::steady_clock::now();
   elapsed_before_ = 0;
   std::vector<EpisodeResult> results;
@@ -155,6 +162,8 @@ std::vector<EpisodeResult> Trainer::evaluate(std::int64_t episodes, const Episod
     if (on_episode) on_episode(result);
     results.push_back(std::move(result));
   }
+  start_ = training_start;
+  elapsed_before_ = training_before;
   return results;
 }
 

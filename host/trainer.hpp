@@ -63,7 +63,8 @@ class Trainer {
   TrainingTotals train(const EpisodeCallback& on_episode);
 
   // Deterministic episodes: the policy's own actions, no noise, no storing, no learning,
-  // on episode seeds apart from training's.
+  // on episode seeds apart from training's. Between training episodes (run.eval_every) it
+  // leaves training as it was: the same episodes follow as without it.
   std::vector<EpisodeResult> evaluate(std::int64_t episodes, const EpisodeCallback& on_episode);
 
   // Between episodes (in an on_episode callback, or before train()): the state to save, and

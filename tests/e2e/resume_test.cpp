@@ -25,7 +25,7 @@ using vn::test::split;
 const std::string kConfig =
     "plugin_path: [" VN_FIXTURE_DIR "]\n"
     "run: {name: resume, seed: 3, episodes: 60, max_steps: 20, learn_start: 1, checkpoint_every: 10,"
-    " eval_episodes: 2}\n"
+    " eval_episodes: 2, eval_every: 5}\n"
     "env: {plugin: pendulum}\n"
     "agent: {plugin: slow, params: {learn_ms: 0.5}}\n"
     "buffer: {plugin: er, params: {capacity: 5000}}\n"
@@ -89,6 +89,11 @@ TEST(Resume, AKilledRunResumesToTheRowsOfAnUninterruptedOne) {
   for (std::size_t i = 1; i < rows.size(); ++i) EXPECT_EQ(std::stoi(split(rows[i], ',')[0]), static_cast<int>(i));
   EXPECT_EQ(rows, rows_without_time(dir / "reference/episodes.csv"));
   EXPECT_EQ(rows_without_time(killed / "eval.csv"), rows_without_time(dir / "reference/eval.csv"));
+  // The evaluations during training after the checkpoint are redone, not doubled.
+  const auto evals = lines_of(read_file(killed / "eval_during_training.csv"));
+  ASSERT_EQ(evals.size(), 13u);  // the header and episodes 5, 10, ..., 60
+  EXPECT_EQ(split(evals[12], ',')[1], "60");
+  EXPECT_EQ(read_file(killed / "eval_during_training.csv"), read_file(dir / "reference/eval_during_training.csv"));
   const auto learn_rows = lines_of(read_file(killed / "learn.csv"));
   ASSERT_EQ(learn_rows.size(), 61u);
   EXPECT_EQ(learn_rows[0], "episode,sampled_reward");

@@ -119,6 +119,53 @@ TEST(PendulumRun, TheDiscountIsTheAgentsGamma) {
   EXPECT_FALSE(fs::exists(dir.string() + "_apart"));
 }
 
+// Evaluation during training (run.eval_every) leaves training as it was: the same
+// episodes, row for row; its rows come every N episodes, the last equals the final
+// evaluation (same policy, same seeds), and summary.json keeps the best and the last.
+TEST(PendulumRun, EvaluationDuringTrainingLeavesTrainingAsItWas) {
+  const fs::path dir = vn::test::test_dir() / "eval_every";
+  const std::string run = "run " VN_SOURCE_DIR "/configs/pendulum_td3.yaml --set run.total_steps=0 "
+                          "--set run.episodes=6 --set run.learn_start=200 --set run.eval_episodes=2 --out ";
+  ASSERT_EQ(run_vnhost(run + (dir / "plain").string()).exit_code, 0);
+  const auto evaluated = run_vnhost(run + (dir / "evaluated").string() + " --set run.eval_every=2");
+  ASSERT_EQ(evaluated.exit_code, 0) << evaluated.err;
+  const auto plain_rows = lines_of(read_file(dir / "plain/episodes.csv"));
+  ASSERT_EQ(plain_rows.size(), 7u);
+  EXPECT_EQ(read_file(dir / "plain/learn.csv"), read_file(dir / "evaluated/learn.csv"));
+  for (std::size_t i = 1; i < plain_rows.size(); ++i) {
+    const auto a = split(plain_rows[i], ','), b = split(lines_of(read_file(dir / "evaluated/episodes.csv"))[i], ',');
+    EXPECT_EQ(a[2], b[2]) << "episode " << i << "'s return";
+  }
+  const auto evals = lines_of(read_file(dir / "evaluated/eval_during_training.csv"));
+  ASSERT_EQ(evals.size(), 4u);
+  EXPECT_EQ(evals[0], "step,episode,return_mean,return_std,success_rate,collision_rate,out_of_bounds_rate");
+  EXPECT_EQ(evals[1].rfind("400,2,", 0), 0u) << evals[1];  // 200 steps an episode
+  EXPECT_EQ(evals[3].rfind("1200,6,", 0), 0u) << evals[3];
+  const YAML::Node summary = YAML::LoadFile((dir / "evaluated/summary.json").string());
+  EXPECT_NEAR(std::stod(split(evals[3], ',')[2]), summary["eval_return_mean"].as<double>(), 1e-3);
+  EXPECT_EQ(summary["evals_during_training"].as<int>(), 3);
+  double best = -1e9;
+  int best_episode = 0;
+  for (std::size_t i = 1; i < evals.size(); ++i) {  // pendulum has no success: the best return
+    const double r = std::stod(split(evals[i], ',')[2]);
+    if (r > best) best = r, best_episode = std::stoi(split(evals[i], ',')[1]);
+  }
+  EXPECT_EQ(summary["best_eval_episode"].as<int>(), best_episode);
+  EXPECT_NEAR(summary["best_eval_return_mean"].as<double>(), best, 1e-3);
+  EXPECT_FALSE(fs::exists(dir / "plain/eval_during_training.csv"));
+  const auto plot = run_vnhost("plot " + (dir / "evaluated").string() + " --metric eval_return -o " +
+                               (dir / "eval.png").string());
+  ASSERT_EQ(plot.exit_code, 0) << plot.err;
+  EXPECT_GT(fs::file_size(dir / "eval.png"), 5000u);
+  EXPECT_NE(run_vnhost("plot " + (dir / "plain").string() + " --metric eval_success").err.find(
+                "has no eval_during_training.csv"),
+            std::string::npos);
+
+  const auto refused = run_vnhost(run + (dir / "refused").string() + " --set run.eval_every=2 --set run.eval_episodes=0");
+  EXPECT_NE(refused.exit_code, 0);
+  EXPECT_NE(refused.err.find("set run.eval_episodes too"), std::string::npos) << refused.err;
+}
+
 TEST(Quickstart, FliesTheDroneAndWritesEveryOutput) {
   const fs::path dir = vn::test::test_dir() / "run";
   const auto outcome = run_vnhost("run " VN_SOURCE_DIR "/configs/quickstart.yaml --set run.episodes=12 "
