@@ -74,6 +74,24 @@ Config load_config(const fs::path& path, const std::vector<std::string>& sets) {
   return config;
 }
 
+// A learn.csv of an earlier vnhost, without its step column, gets one from the run's own
+// episodes, so that the rows a resumed run appends match its header.
+void add_step_column(const fs::path& file, const std::vector<EpisodeResult>& episodes) {
+  std::ifstream in(file);
+  std::string header;
+  if (!std::getline(in, header) || header.starts_with("episode,step")) return;
+  std::string text = "episode,step" + header.substr(std::string("episode").size()) + "\n";
+  std::int64_t steps = 0;
+  std::size_t i = 0;
+  for (std::string line; std::getline(in, line) && i < episodes.size(); ++i) {
+    steps += episodes[i].steps;
+    const auto comma = line.find(',');
+    text += line.substr(0, comma) + "," + std::to_string(steps) +
+            (comma == std::string::npos ? "" : line.substr(comma)) + "\n";
+  }
+  write_atomically(file, text);
+}
+
 void evaluate_into(Trainer& trainer, Experiment& ex, std::int64_t episodes, const fs::path& csv_file,
                    std::vector<EpisodeResult>& results) {
   EpisodeCsv csv(csv_file, term_names(ex));
@@ -119,7 +137,10 @@ void run_command(const RunOptions& options) {
     }
     kept.resize(static_cast<std::size_t>(state.totals.episodes));  // rows after the checkpoint are redone
     keep_first_rows(folder / "episodes.csv", kept.size());
-    if (fs::exists(folder / "learn.csv")) keep_first_rows(folder / "learn.csv", kept.size());
+    if (fs::exists(folder / "learn.csv")) {
+      keep_first_rows(folder / "learn.csv", kept.size());
+      add_step_column(folder / "learn.csv", kept);
+    }
     if (fs::exists(folder / "eval_during_training.csv")) {
       evals = read_evals_during_training(folder / "eval_during_training.csv");
       std::erase_if(evals, [&](const EvalPoint& p) { return p.episode > static_cast<std::int64_t>(kept.size()); });
@@ -165,8 +186,8 @@ void run_command(const RunOptions& options) {
     std::int64_t steps = trainer.state().totals.steps;
     totals = trainer.train([&](const EpisodeResult& e) {
       csv.write(e);
-      if (learn_csv) learn_csv->write(e);
       steps += e.steps;
+      if (learn_csv) learn_csv->write(e, steps);
       progress.update(e, steps);
       last_training.push_back(e);
       if (last_training.size() > 10) last_training.erase(last_training.begin());

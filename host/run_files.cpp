@@ -174,14 +174,14 @@ void EpisodeCsv::write(const EpisodeResult& e) {
 LearnCsv::LearnCsv(const fs::path& file, const std::vector<std::string>& stat_names, bool append)
     : file_(file, append) {
   if (!append) {
-    std::string header = "episode";
+    std::string header = "episode,step";
     for (const auto& name : stat_names) header += "," + name;
     file_.write(header + "\n");
   }
 }
 
-void LearnCsv::write(const EpisodeResult& e) {
-  std::string row = std::to_string(e.episode);
+void LearnCsv::write(const EpisodeResult& e, std::int64_t step) {
+  std::string row = std::to_string(e.episode) + "," + std::to_string(step);
   for (double stat : e.learn_stats) row += std::isfinite(stat) ? fmt::format(",{:.9g}", stat) : ",";
   file_.write(row + "\n");
 }

@@ -69,11 +69,12 @@ class EpisodeCsv {
 void keep_first_rows(const std::filesystem::path& file, std::size_t rows);
 
 // learn.csv: per training episode, the mean of each statistic the agent's learn() reports
-// (critic_loss, ...), empty where it did not learn yet. Header: episode,<stat names>.
+// (critic_loss, ...), empty where it did not learn yet. Header: episode,step,<stat names>.
 class LearnCsv {
  public:
   LearnCsv(const std::filesystem::path& file, const std::vector<std::string>& stat_names, bool append);
-  void write(const EpisodeResult& episode);
+  // `step`: the training steps taken by the end of the episode, for plots against steps.
+  void write(const EpisodeResult& episode, std::int64_t step);
   void sync() { file_.sync(); }
 
  private:

@@ -96,7 +96,8 @@ TEST(Resume, AKilledRunResumesToTheRowsOfAnUninterruptedOne) {
   EXPECT_EQ(read_file(killed / "eval_during_training.csv"), read_file(dir / "reference/eval_during_training.csv"));
   const auto learn_rows = lines_of(read_file(killed / "learn.csv"));
   ASSERT_EQ(learn_rows.size(), 61u);
-  EXPECT_EQ(learn_rows[0], "episode,sampled_reward");
+  EXPECT_EQ(learn_rows[0], "episode,step,sampled_reward");
+  EXPECT_EQ(learn_rows[60].rfind("60,1200,", 0), 0u) << learn_rows[60];  // 20 steps an episode
   EXPECT_EQ(read_file(killed / "learn.csv"), read_file(dir / "reference/learn.csv"));
   const YAML::Node a = YAML::LoadFile((killed / "summary.json").string());
   const YAML::Node b = YAML::LoadFile((dir / "reference/summary.json").string());
