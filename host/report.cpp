@@ -43,14 +43,18 @@ RunFigures figures_of(const SweepRun& run, const std::vector<EpisodeResult>& row
   f.collision /= static_cast<double>(k);
   f.eval_success = eval_success_of(run);
   // A window of `smooth` episodes, as the learning curves are smoothed; the first full one
-  // counts from its last episode.
+  // counts from its last episode. Only episodes once ε has come to its final value count:
+  // while a schedule (or a guide, exploration.guide) still flies most episodes, their
+  // successes are the exploration's, not the policy's.
   const auto window = static_cast<std::size_t>(report.smooth);
   f.episodes_to_half = NAN;
+  std::size_t first = rows.size() - 1;
+  while (first > 0 && rows[first - 1].epsilon == rows.back().epsilon) --first;
   double in_window = 0;
-  for (std::size_t i = 0; i < rows.size(); ++i) {
+  for (std::size_t i = first; i < rows.size(); ++i) {
     in_window += rows[i].success;
-    if (i >= window) in_window -= rows[i - window].success;
-    if (i + 1 >= window && in_window >= 0.5 * static_cast<double>(window)) {
+    if (i >= first + window) in_window -= rows[i - window].success;
+    if (i + 1 >= first + window && in_window >= 0.5 * static_cast<double>(window)) {
       f.episodes_to_half = static_cast<double>(rows[i].episode);
       break;
     }

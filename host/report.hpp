@@ -18,7 +18,7 @@ struct RunFigures {
   double success = 0, collision = 0;  // rates over the same episodes
   double eval_success = 0;  // summary.json's eval_success_rate: the deterministic policy; NaN without
   // The first episode at which the success rate over the last `smooth` episodes reaches
-  // 50%; NaN if it never does.
+  // 50%, counting from the episode where ε reached its final value; NaN if it never does.
   double episodes_to_half = 0;
   double wall_time_s = 0;
 };

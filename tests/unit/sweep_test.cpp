@@ -199,6 +199,23 @@ TEST_F(SweepFiles, ComparedPairsGetTheirDifferenceWithAConfidenceIntervalAndWelc
   EXPECT_EQ(again.compare[0].b, "er");
 }
 
+// Episodes to 50% count from where ε reaches its final value: before it, the successes are
+// the exploration's (a guide's flights), not the policy's.
+TEST_F(SweepFiles, EpisodesToHalfCountOnceEpsilonHasEnded) {
+  Sweep s = vn::host::plan_sweep(write("config: experiment.yaml\noutput: " + dir_.string() +
+                                       "\nreport: {last_episodes: 2, smooth: 2}\n"));
+  fs::create_directories(s.runs[0].folder);
+  std::ofstream csv(s.runs[0].folder / "episodes.csv");
+  csv << "episode,steps,return,discounted_return,success,collided,epsilon,wall_time_s\n";
+  const int success[] = {1, 1, 1, 0, 1, 1};
+  const double epsilon[] = {1, 1, 0.5, 0.1, 0.1, 0.1};
+  for (int e = 0; e < 6; ++e) csv << e + 1 << ",5,-1,-1," << success[e] << ",0," << epsilon[e] << ",1\n";
+  csv.close();
+  const auto summary = vn::host::summarize_sweep(s);
+  ASSERT_EQ(summary[0].runs.size(), 1u);
+  EXPECT_DOUBLE_EQ(summary[0].runs[0].episodes_to_half, 5);  // episodes 4 and 5: one success in two
+}
+
 TEST_F(SweepFiles, ACompareOutsideTheGridIsAnErrorThatSaysWhere) {
   const auto error = [&](const std::string& compare) {
     return vn::test::error_of([&] {
