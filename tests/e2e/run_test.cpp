@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <fstream>
 #include <numeric>
 
 #include "run_vnhost.hpp"
@@ -19,10 +20,12 @@ constexpr double kWorstStepReward = -16.2736044;  // -(π² + 0.1·8² + 0.001·
 
 TEST(PendulumRun, WritesEveryOutputWithSaneNumbers) {
   const fs::path dir = vn::test::test_dir() / "run";
-  const auto outcome = run_vnhost("run " VN_SOURCE_DIR "/configs/pendulum.yaml --set run.episodes=50 "
+  const auto outcome = run_vnhost("run " VN_SOURCE_DIR
+                                  "/configs/pendulum.yaml --set run.episodes=50 "
                                   "--set run.eval_episodes=5 --set exploration.epsilon.schedule=linear "
                                   "--set exploration.epsilon.decay_episodes=40 --set exploration.epsilon.end=0.05 "
-                                  "--out " + dir.string());
+                                  "--out " +
+                                  dir.string());
   ASSERT_EQ(outcome.exit_code, 0) << outcome.err;
   EXPECT_EQ(outcome.err, "");
   EXPECT_NE(outcome.out.find("outputs in " + dir.string()), std::string::npos) << outcome.out;
@@ -68,12 +71,11 @@ TEST(PendulumRun, WritesEveryOutputWithSaneNumbers) {
 
 TEST(PendulumRun, TheResolvedConfigRepeatsTheRunExactly) {
   const fs::path dir = vn::test::test_dir();
-  ASSERT_EQ(run_vnhost("run " VN_SOURCE_DIR "/configs/pendulum.yaml --set run.episodes=6 --out " +
-                       (dir / "a").string())
+  ASSERT_EQ(run_vnhost("run " VN_SOURCE_DIR "/configs/pendulum.yaml --set run.episodes=6 --out " + (dir / "a").string())
                 .exit_code,
             0);
   const YAML::Node resolved = YAML::LoadFile((dir / "a/config.yaml").string());
-  EXPECT_EQ(resolved["run"]["episodes"].as<int>(), 6);                     // the --set
+  EXPECT_EQ(resolved["run"]["episodes"].as<int>(), 6);                          // the --set
   EXPECT_DOUBLE_EQ(resolved["env"]["params"]["max_torque"].as<double>(), 2.0);  // a default
   EXPECT_EQ(resolved["rewards"][0]["name"].as<std::string>(), "env_reward");
 
@@ -102,8 +104,10 @@ namespace {
 // follows agent.params.gamma, and a config that sets the two apart gets one line.
 TEST(PendulumRun, TheDiscountIsTheAgentsGamma) {
   const fs::path dir = vn::test::test_dir() / "discount";
-  const std::string run = "run " VN_SOURCE_DIR "/configs/pendulum_td3.yaml --set run.episodes=1 --set run.eval_episodes=0 "
-                          "--set agent.params.gamma=0.9 --out " + dir.string();
+  const std::string run = "run " VN_SOURCE_DIR
+                          "/configs/pendulum_td3.yaml --set run.episodes=1 --set run.eval_episodes=0 "
+                          "--set agent.params.gamma=0.9 --out " +
+                          dir.string();
   const auto followed = run_vnhost(run);
   ASSERT_EQ(followed.exit_code, 0) << followed.err;
   EXPECT_DOUBLE_EQ(YAML::LoadFile((dir / "config.yaml").string())["run"]["discount"].as<double>(), 0.9);
@@ -124,7 +128,8 @@ TEST(PendulumRun, TheDiscountIsTheAgentsGamma) {
 // evaluation (same policy, same seeds), and summary.json keeps the best and the last.
 TEST(PendulumRun, EvaluationDuringTrainingLeavesTrainingAsItWas) {
   const fs::path dir = vn::test::test_dir() / "eval_every";
-  const std::string run = "run " VN_SOURCE_DIR "/configs/pendulum_td3.yaml --set run.total_steps=0 "
+  const std::string run = "run " VN_SOURCE_DIR
+                          "/configs/pendulum_td3.yaml --set run.total_steps=0 "
                           "--set run.episodes=6 --set run.learn_start=200 --set run.eval_episodes=2 --out ";
   ASSERT_EQ(run_vnhost(run + (dir / "plain").string()).exit_code, 0);
   const auto evaluated = run_vnhost(run + (dir / "evaluated").string() + " --set run.eval_every=2");
@@ -153,23 +158,50 @@ TEST(PendulumRun, EvaluationDuringTrainingLeavesTrainingAsItWas) {
   EXPECT_EQ(summary["best_eval_episode"].as<int>(), best_episode);
   EXPECT_NEAR(summary["best_eval_return_mean"].as<double>(), best, 1e-3);
   EXPECT_FALSE(fs::exists(dir / "plain/eval_during_training.csv"));
-  const auto plot = run_vnhost("plot " + (dir / "evaluated").string() + " --metric eval_return -o " +
-                               (dir / "eval.png").string());
+  const auto plot =
+      run_vnhost("plot " + (dir / "evaluated").string() + " --metric eval_return -o " + (dir / "eval.png").string());
   ASSERT_EQ(plot.exit_code, 0) << plot.err;
   EXPECT_GT(fs::file_size(dir / "eval.png"), 5000u);
-  EXPECT_NE(run_vnhost("plot " + (dir / "plain").string() + " --metric eval_success").err.find(
-                "has no eval_during_training.csv"),
+  EXPECT_NE(run_vnhost("plot " + (dir / "plain").string() + " --metric eval_success")
+                .err.find("has no eval_during_training.csv"),
             std::string::npos);
 
-  const auto refused = run_vnhost(run + (dir / "refused").string() + " --set run.eval_every=2 --set run.eval_episodes=0");
+  const auto refused =
+      run_vnhost(run + (dir / "refused").string() + " --set run.eval_every=2 --set run.eval_episodes=0");
   EXPECT_NE(refused.exit_code, 0);
   EXPECT_NE(refused.err.find("set run.eval_episodes too"), std::string::npos) << refused.err;
 }
 
+// docs/config.md's rule for relative paths: what makes up the experiment (base) is read
+// from the config's folder, what the run writes (run.output) lands where vnhost runs; and a
+// run's config.yaml runs again from anywhere.
+TEST(PendulumRun, RelativePathsFollowTheDocumentedRule) {
+  const fs::path dir = vn::test::test_dir() / "paths";
+  fs::create_directories(dir / "configs");
+  fs::create_directories(dir / "elsewhere");
+  fs::create_directories(dir / "third");
+  std::ofstream(dir / "configs/base.yaml") << "env: {plugin: pendulum}\nagent: {plugin: random}\n"
+                                              "buffer: {plugin: er}\nrewards:\n  - {plugin: env_reward}\n";
+  std::ofstream(dir / "configs/exp.yaml")
+      << "base: base.yaml\nrun: {name: rel, episodes: 1, max_steps: 5, output: out}\n";
+  const auto ran = run_vnhost("run ../configs/exp.yaml", "cd " + (dir / "elsewhere").string() + " &&");
+  ASSERT_EQ(ran.exit_code, 0) << ran.err;
+  EXPECT_TRUE(fs::exists(dir / "elsewhere/out/rel/summary.json"));
+  EXPECT_FALSE(fs::exists(dir / "configs/out"));
+  const auto again =
+      run_vnhost("run ../elsewhere/out/rel/config.yaml --out again", "cd " + (dir / "third").string() + " &&");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  const auto first = split(lines_of(read_file(dir / "third/again/episodes.csv"))[1], ',');
+  const auto second = split(lines_of(read_file(dir / "elsewhere/out/rel/episodes.csv"))[1], ',');
+  EXPECT_EQ(first[2], second[2]) << "the same run, the same return";
+}
+
 TEST(Quickstart, FliesTheDroneAndWritesEveryOutput) {
   const fs::path dir = vn::test::test_dir() / "run";
-  const auto outcome = run_vnhost("run " VN_SOURCE_DIR "/configs/quickstart.yaml --set run.episodes=12 "
-                                  "--set run.learn_start=16 --set agent.params.batch_size=8 --out " + dir.string());
+  const auto outcome = run_vnhost("run " VN_SOURCE_DIR
+                                  "/configs/quickstart.yaml --set run.episodes=12 "
+                                  "--set run.learn_start=16 --set agent.params.batch_size=8 --out " +
+                                  dir.string());
   ASSERT_EQ(outcome.exit_code, 0) << outcome.err;
   EXPECT_NE(outcome.out.find("outputs in " + dir.string()), std::string::npos) << outcome.out;
   const auto rows = lines_of(read_file(dir / "episodes.csv"));
@@ -211,8 +243,10 @@ TEST(Quickstart, TheDroneLearnsToReachTheDestination) {
   EXPECT_GE(summary["eval_success_rate"].as<double>(), 0.6);  // 100% at seed 1 (docs/results.md)
 
   const fs::path random = vn::test::test_dir() / "random";
-  const auto baseline = run_vnhost("run " VN_SOURCE_DIR "/configs/quickstart.yaml --set agent='{plugin: random}' "
-                                   "--set exploration.guide=null --set run.episodes=1 --out " + random.string());
+  const auto baseline = run_vnhost("run " VN_SOURCE_DIR
+                                   "/configs/quickstart.yaml --set agent='{plugin: random}' "
+                                   "--set exploration.guide=null --set run.episodes=1 --out " +
+                                   random.string());
   ASSERT_EQ(baseline.exit_code, 0) << baseline.err;
   EXPECT_EQ(YAML::LoadFile((random / "summary.json").string())["eval_success_rate"].as<double>(), 0.0);
 }
