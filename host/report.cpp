@@ -250,17 +250,11 @@ void write_compared_figures(const Sweep& sweep, const std::vector<PairComparison
       for (const PairComparison& p : pairs) {
         if (p.key != c.key || p.a != c.a || p.b != c.b) continue;
         Panel panel{p.with, {}};
-        for (const std::string& value : {p.a, p.b}) {
-          // The variant's name is the pair's with the key's part put back: find it among the variants.
-          for (const std::string& variant : sweep.variants) {
-            const std::size_t at = find_part(variant, c.key + "=" + value);
-            if (at == std::string::npos || without_part(variant, at, c.key.size() + 1 + value.size()) != p.with)
-              continue;
-            const std::string label = label_of(c.key + "=" + value);
-            Curve curve = success ? curve_of(sweep, variant, label, &EpisodeResult::success)
-                                  : curve_of(sweep, variant, label, &EpisodeResult::discounted_return);
-            if (!curve.runs.empty()) panel.curves.push_back(std::move(curve));
-          }
+        for (const auto& [variant, value] : {std::pair{p.variant_a, p.a}, std::pair{p.variant_b, p.b}}) {
+          const std::string label = label_of(c.key + "=" + value);
+          Curve curve = success ? curve_of(sweep, variant, label, &EpisodeResult::success)
+                                : curve_of(sweep, variant, label, &EpisodeResult::discounted_return);
+          if (!curve.runs.empty()) panel.curves.push_back(std::move(curve));
         }
         if (!panel.curves.empty()) panels.push_back(std::move(panel));
       }
@@ -319,7 +313,7 @@ std::vector<PairComparison> compare_variants(const Sweep& sweep, const std::vect
       const std::string b_name = a.variant.substr(0, at) + part_b + a.variant.substr(at + part_a.size());
       for (const VariantSummary& b : summaries) {
         if (b.variant != b_name) continue;
-        PairComparison p{c.key, c.a, c.b, without_part(a.variant, at, part_a.size())};
+        PairComparison p{c.key, c.a, c.b, without_part(a.variant, at, part_a.size()), a.variant, b.variant};
         const auto differ = [&](double RunFigures::*figure) {
           return welch(column(a.runs, figure), column(b.runs, figure));
         };

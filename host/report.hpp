@@ -36,6 +36,7 @@ std::vector<VariantSummary> summarize_sweep(const Sweep& sweep);
 // (`with`) the same; each figure's difference a − b over seeds.
 struct PairComparison {
   std::string key, a, b, with;
+  std::string variant_a, variant_b;  // the two variants' names
   Difference final_return, success, eval_success, episodes_to_half;
 };
 
