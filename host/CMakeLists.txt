@@ -1,9 +1,21 @@
-# vnhost: the library the tests and benchmarks use, and the executable.
+# vnhost: the library the tests and benchmarks use, and the executable. One folder per
+# part of the host, so the folder says where a change goes:
+#   cli/         main and one file per subcommand
+#   experiment/  the config file, the run's settings, the plugins an experiment builds
+#   train/       the training loop (Algorithm 1), exploration noise, checkpoints
+#   outputs/     what a run writes: its CSV files, console lines, trajectories, videos
+#   sweep/       sweep files, running their runs (locally or over MPI), the report
+#   figures/     the pictures: learning curves, camera frames, maps
+# Headers are included by their room: #include "train/trainer.hpp".
 add_library(vnhost_core STATIC
-  config.cpp settings.cpp experiment.cpp exploration.cpp trainer.cpp checkpoint.cpp
-  run_files.cpp file_writes.cpp console.cpp run_command.cpp plugins_command.cpp plugin_contract.cpp figure.cpp
-  plot.cpp sweep.cpp sweep_runner.cpp report.cpp statistics.cpp sweep_command.cpp
-  pictures.cpp trajectories.cpp episode_video.cpp picture_commands.cpp)
+  cli/run_command.cpp cli/sweep_command.cpp cli/picture_commands.cpp
+  cli/plugins_command.cpp cli/plugin_contract.cpp
+  experiment/config.cpp experiment/settings.cpp experiment/experiment.cpp
+  train/trainer.cpp train/exploration.cpp train/checkpoint.cpp
+  outputs/run_files.cpp outputs/file_writes.cpp outputs/console.cpp
+  outputs/trajectories.cpp outputs/episode_video.cpp
+  sweep/sweep.cpp sweep/sweep_runner.cpp sweep/report.cpp sweep/statistics.cpp
+  figures/figure.cpp figures/plot.cpp figures/pictures.cpp)
 target_include_directories(vnhost_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vnhost_core PUBLIC
   VizNav::hosting yaml-cpp spdlog::spdlog fmt::fmt opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)
@@ -12,12 +24,12 @@ target_link_libraries(vnhost_core PRIVATE nlohmann_json::nlohmann_json)
 # Sweeps over the ranks of mpirun when Open MPI is there; without it sweeps run locally.
 find_package(MPI COMPONENTS CXX)
 if(MPI_CXX_FOUND)
-  target_sources(vnhost_core PRIVATE mpi_sweep.cpp)
+  target_sources(vnhost_core PRIVATE sweep/mpi_sweep.cpp)
   target_link_libraries(vnhost_core PUBLIC MPI::MPI_CXX)
 else()
-  target_sources(vnhost_core PRIVATE no_mpi_sweep.cpp)
+  target_sources(vnhost_core PRIVATE sweep/no_mpi_sweep.cpp)
 endif()
 
-add_executable(vnhost main.cpp)
+add_executable(vnhost cli/main.cpp)
 target_link_libraries(vnhost PRIVATE vnhost_core CLI11::CLI11)
 install(TARGETS vnhost RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -10,10 +10,10 @@
 //   build/bin/bench_host --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
-#include "config.hpp"
-#include "console.hpp"
-#include "experiment.hpp"
-#include "trainer.hpp"
+#include "experiment/config.hpp"
+#include "outputs/console.hpp"
+#include "experiment/experiment.hpp"
+#include "train/trainer.hpp"
 
 namespace {
 

@@ -2,7 +2,7 @@
 // trajectories.png and videos, and vnhost trajectories drawing them again — checked for
 // their sizes and for what shows where: the test world's start, destination and building
 // on the map, each path in its outcome's colour along it, one video frame per step.
-#include "pictures.hpp"
+#include "figures/pictures.hpp"
 
 #include <gtest/gtest.h>
 

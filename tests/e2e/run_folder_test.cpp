@@ -11,7 +11,7 @@
 #include <fstream>
 #include <thread>
 
-#include "run_files.hpp"
+#include "outputs/run_files.hpp"
 #include "run_vnhost.hpp"
 
 extern char** environ;

@@ -1,4 +1,4 @@
-#include "config.hpp"
+#include "experiment/config.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "exploration.hpp"
+#include "train/exploration.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Checked writes against a full disk: /dev/full fails every write with ENOSPC, as a full
 // disk does, without root or a small file system.
-#include "file_writes.hpp"
+#include "outputs/file_writes.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Learning-curve plots: the smoothing and tick numbers by hand, then the PNG read back and
 // looked at the way a reader would: where each curve's colour is, whether the band shows.
-#include "plot.hpp"
+#include "figures/plot.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

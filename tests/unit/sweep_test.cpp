@@ -1,6 +1,6 @@
 // Sweep plans (grid expansion, names, reward ablation) and report numbers, against hand
 // computations on small files.
-#include "sweep.hpp"
+#include "sweep/sweep.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,8 +8,8 @@
 #include <fstream>
 
 #include "plugin_test_support.hpp"
-#include "config.hpp"
-#include "report.hpp"
+#include "experiment/config.hpp"
+#include "sweep/report.hpp"
 
 namespace {
 namespace fs = std::filesystem;

@@ -1,6 +1,6 @@
 // The training loop against hand-computed numbers: the counter env's reward at step t is
 // t, so returns, discounted returns and step counts are known in closed form.
-#include "trainer.hpp"
+#include "train/trainer.hpp"
 
 #include <gtest/gtest.h>
 

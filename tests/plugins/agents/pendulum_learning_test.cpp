@@ -7,10 +7,10 @@
 
 #include <numeric>
 
-#include "config.hpp"
-#include "experiment.hpp"
+#include "experiment/config.hpp"
+#include "experiment/experiment.hpp"
 #include "plugin_test_support.hpp"
-#include "trainer.hpp"
+#include "train/trainer.hpp"
 
 namespace {
 

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "plugin_test_support.hpp"
-#include "trainer.hpp"
+#include "train/trainer.hpp"
 
 namespace {
 

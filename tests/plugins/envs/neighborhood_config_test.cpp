@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "plugin_test_support.hpp"
-#include "trainer.hpp"
+#include "train/trainer.hpp"
 
 namespace {
 

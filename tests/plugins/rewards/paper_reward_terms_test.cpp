@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "experiment.hpp"
+#include "experiment/experiment.hpp"
 #include "plugin_test_support.hpp"
 
 namespace {

@@ -1,0 +1,258 @@
+#include "experiment/experiment.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <set>
+
+namespace vn::host {
+namespace fs = std::filesystem;
+namespace {
+
+YAML::Node to_yaml(const ParamValue& value) { return YAML::Load(to_string(value)); }
+
+YAML::Node to_yaml(const Params& params) {
+  YAML::Node node(YAML::NodeType::Map);
+  for (const auto& [name, value] : params.values()) node[name] = to_yaml(value);
+  return node;
+}
+
+// "run" -> {name: ..., seed: ...} with every key of the schema.
+YAML::Node resolved_section(const Params& params, const Schema& schema) {
+  YAML::Node node(YAML::NodeType::Map);
+  for (const auto& spec : schema.specs()) node[spec.name] = to_yaml(params.values().at(spec.name));
+  return node;
+}
+
+// The env's seed stream of a run (see vn::derive_seed).
+constexpr std::uint64_t kEnvSeed = 1;
+
+struct Built {
+  const LoadedPlugin* plugin = nullptr;
+  Params params;
+};
+
+Built load_component(const Config& config, const PluginFinder& finder, Kind kind, const ComponentConfig& component) {
+  const LoadedPlugin& plugin = [&]() -> const LoadedPlugin& {
+    try {
+      return finder.find(kind, component.plugin, config.directory());
+    } catch (const Error& e) {
+      throw Error(config.where(component.key_path + ".plugin") + ": " + component.key_path + ": " + e.what());
+    }
+  }();
+  const std::string name = plugin.descriptor->name;
+  Params params = read_params(config, component.key_path + ".params", plugin.schema,
+                              std::string(to_string(kind)) + " '" + name + "'", "vnhost plugins show " + name);
+  return {&plugin, std::move(params)};
+}
+
+// A plugin's messages, prefixed with which plugin wrote them.
+class PrefixedLogger final : public Logger {
+ public:
+  PrefixedLogger(Logger& target, std::string prefix) : target_(target), prefix_(std::move(prefix)) {}
+  void log(Level level, std::string_view message) override { target_.log(level, prefix_ + std::string(message)); }
+
+ private:
+  Logger& target_;
+  std::string prefix_;
+};
+
+// Plugin loggers live as long as the process: plugins may keep the reference.
+Logger& logger_for(Logger& log, Kind kind, const std::string& name) {
+  static std::vector<std::unique_ptr<PrefixedLogger>> loggers;
+  loggers.push_back(std::make_unique<PrefixedLogger>(log, "[" + std::string(to_string(kind)) + ":" + name + "] "));
+  return *loggers.back();
+}
+
+template <class Interface>
+std::shared_ptr<Interface> make(const Built& built, Logger& log, std::uint64_t seed, const ObservationSpec& obs,
+                                const ActionSpec& action, const std::string& key_path) {
+  const Descriptor& d = *built.plugin->descriptor;
+  Context context{logger_for(log, d.kind, d.name), seed, obs, action};
+  try {
+    return create<Interface>(*built.plugin, built.params, context);
+  } catch (const std::exception& e) {
+    throw Error(key_path + ": " + to_string(d.kind) + " '" + d.name + "' could not be built: " + e.what());
+  }
+}
+
+}  // namespace
+
+std::vector<fs::path> config_plugin_path(const Config& config) {
+  std::vector<fs::path> folders;
+  const YAML::Node list = config.root()["plugin_path"];
+  if (!list) return folders;
+  if (!list.IsSequence()) {
+    throw Error(config.where("plugin_path") + ": plugin_path must be a list of folders, e.g. [../my_plugins]");
+  }
+  for (const auto& folder : list) {
+    const fs::path p = folder.Scalar();
+    folders.push_back(p.is_relative() ? fs::absolute(config.directory() / p).lexically_normal() : p);
+  }
+  return folders;
+}
+
+PluginFinder plugin_finder(const Config& config) { return PluginFinder::standard(config_plugin_path(config)); }
+
+std::shared_ptr<Environment> build_env(const Config& config, Logger& log) {
+  check_top_level(config);
+  const RunSettings run = read_run(config);
+  const Built env = load_component(config, plugin_finder(config), Kind::env, read_component(config, "env"));
+  return make<Environment>(env, log, derive_seed(run.seed, kEnvSeed), {}, {}, "env");
+}
+
+namespace {
+
+// A config read and checked as far as it can be without building a plugin: every section,
+// every plugin found and its params validated, the reward terms' names.
+struct Plan {
+  RunSettings run;
+  ExplorationSettings exploration;
+  ComponentConfig env_config, agent_config, buffer_config, guide_config;
+  std::vector<RewardConfig> reward_configs;
+  bool guided = false;
+  Built env, agent, buffer, guide;
+  std::vector<Built> terms;
+  std::vector<std::string> term_names;  // the r_<name> columns
+};
+
+Plan plan_experiment(const Config& config) {
+  check_top_level(config);
+  Plan p;
+  p.run = read_run(config);
+  p.exploration = read_exploration(config);
+  const PluginFinder finder = plugin_finder(config);
+
+  p.env_config = read_component(config, "env");
+  p.agent_config = read_component(config, "agent");
+  p.buffer_config = read_component(config, "buffer");
+  p.reward_configs = read_rewards(config);
+  const YAML::Node& root = config.root();
+  p.guided = root["exploration"] && root["exploration"]["guide"] && !root["exploration"]["guide"].IsNull();
+  if (p.guided) p.guide_config = read_component(config, "exploration.guide");
+
+  // Load and validate every plugin before building any, so a typo anywhere is found
+  // before the (possibly slow) env is built.
+  p.env = load_component(config, finder, Kind::env, p.env_config);
+  p.agent = load_component(config, finder, Kind::agent, p.agent_config);
+  p.buffer = load_component(config, finder, Kind::buffer, p.buffer_config);
+  if (p.guided) p.guide = load_component(config, finder, Kind::agent, p.guide_config);
+  for (const auto& r : p.reward_configs) p.terms.push_back(load_component(config, finder, Kind::reward, r.component));
+
+  // Eq. (1)'s γ and the TD target's are one number in the paper: run.discount follows the
+  // agent's gamma unless the config sets it, and a config that sets the two apart is refused.
+  const bool discount_set = root["run"] && root["run"]["discount"];
+  if (p.agent.params.contains("gamma") && std::holds_alternative<double>(p.agent.params.values().at("gamma"))) {
+    const double gamma = p.agent.params.number("gamma");
+    if (!discount_set) {
+      p.run.discount = gamma;
+    } else if (gamma != p.run.discount) {
+      throw Error(config.where("run.discount") + ": run.discount " + fmt::format("{}", p.run.discount) +
+                  " and agent.params.gamma " + fmt::format("{}", gamma) +
+                  " disagree, but they are the one γ of Eq. (1) and the TD target; set one of them (run.discount "
+                  "follows the agent's gamma when it is not set)");
+    }
+  }
+
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < p.terms.size(); ++i) {
+    const RewardConfig& r = p.reward_configs[i];
+    const Descriptor& d = *p.terms[i].plugin->descriptor;
+    const std::string name = r.name.empty() ? d.name : r.name;
+    // The name heads a column of episodes.csv: a comma, quote or newline in it would break
+    // every reader of the file.
+    const bool identifier = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+      return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+    });
+    if (!identifier) {
+      const std::string where = config.where(r.component.key_path + (r.name.empty() ? ".plugin" : ".name"));
+      throw Error(where + ": the reward term name '" + shorten(name) +
+                  "' must be lower-case letters, digits and _ (it heads the column r_<name> of episodes.csv); "
+                  "give it one: - {plugin: " +
+                  d.name + ", name: NAME}");
+    }
+    if (!names.insert(name).second) {
+      throw Error(config.where(r.component.key_path) + ": two reward terms are called '" + name +
+                  "'; give one its own column name: - {plugin: " + d.name + ", name: OTHER}");
+    }
+    p.term_names.push_back(name);
+  }
+  return p;
+}
+
+}  // namespace
+
+void check_experiment(const Config& config) { plan_experiment(config); }
+
+Experiment build_experiment(const Config& config, Logger& log) {
+  const Plan p = plan_experiment(config);
+  Experiment ex;
+  ex.run = p.run;
+  ex.exploration = p.exploration;
+
+  const std::uint64_t seed = ex.run.seed;
+  ex.env = make<Environment>(p.env, log, derive_seed(seed, kEnvSeed), {}, {}, "env");
+  const ObservationSpec& obs = ex.env->observation_spec();
+  const ActionSpec& action = ex.env->action_spec();
+  if (action.low.size() != action.size() || action.high.size() != action.size() ||
+      !(action.low.array() < action.high.array()).all()) {
+    throw Error("env '" + std::string(p.env.plugin->descriptor->name) +
+                "' declares invalid action bounds (each low must be below its high)");
+  }
+  ex.agent = make<Agent>(p.agent, log, derive_seed(seed, 2), obs, action, "agent");
+  ex.buffer = make<ReplayBuffer>(p.buffer, log, derive_seed(seed, 3), obs, action, "buffer");
+  if (p.guided) ex.guide = make<Agent>(p.guide, log, derive_seed(seed, 9), obs, action, "exploration.guide");
+
+  const std::vector<std::string>& signals = ex.env->signal_names();
+  for (std::size_t i = 0; i < p.terms.size(); ++i) {
+    const RewardConfig& r = p.reward_configs[i];
+    const std::string& name = p.term_names[i];
+    auto term = make<RewardTerm>(p.terms[i], log, derive_seed(seed, 4, i), obs, action, r.component.key_path);
+    std::vector<std::size_t> positions;
+    for (const auto& needed : term->required_signals()) {
+      auto it = std::find(signals.begin(), signals.end(), needed);
+      if (it == signals.end()) {
+        std::string published;
+        for (const auto& s : signals) published += (published.empty() ? "" : ", ") + s;
+        throw Error(config.where(r.component.key_path) + ": reward term '" + name + "' needs the signal '" + needed +
+                    "', which env '" + p.env.plugin->descriptor->name +
+                    "' does not publish (it publishes: " + published + ")");
+      }
+      positions.push_back(static_cast<std::size_t>(it - signals.begin()));
+    }
+    term->bind(std::move(positions));
+    ex.rewards.push_back({name, r.weight, std::move(term)});
+  }
+
+  // The resolved config: what ran, with every default, readable by vnhost run as is.
+  YAML::Node& out = ex.resolved;
+  for (const auto& folder : config_plugin_path(config)) out["plugin_path"].push_back(folder.string());
+  Params run = read_params(config, "run", run_schema(), "the run", "");
+  run.set("name", ex.run.name);
+  run.set("discount", ex.run.discount);
+  out["run"] = resolved_section(run, run_schema());
+  out["exploration"] = resolved_section(
+      read_params(config, "exploration", exploration_schema(), "exploration", "", {"epsilon", "guide"}),
+      exploration_schema());
+  out["exploration"]["epsilon"] =
+      resolved_section(read_params(config, "exploration.epsilon", epsilon_schema(), "", ""), epsilon_schema());
+  auto component = [](const Built& b, const std::string& named) {
+    YAML::Node node;
+    node["plugin"] = is_plugin_path(named) ? b.plugin->file.string() : std::string(b.plugin->descriptor->name);
+    node["params"] = to_yaml(b.params);
+    return node;
+  };
+  out["env"] = component(p.env, p.env_config.plugin);
+  out["agent"] = component(p.agent, p.agent_config.plugin);
+  out["buffer"] = component(p.buffer, p.buffer_config.plugin);
+  if (p.guided) out["exploration"]["guide"] = component(p.guide, p.guide_config.plugin);
+  for (std::size_t i = 0; i < p.terms.size(); ++i) {
+    YAML::Node node = component(p.terms[i], p.reward_configs[i].component.plugin);
+    node["name"] = ex.rewards[i].name;
+    node["weight"] = to_yaml(ParamValue(ex.rewards[i].weight));
+    out["rewards"].push_back(node);
+  }
+  return ex;
+}
+
+}  // namespace vn::host

@@ -1,0 +1,55 @@
+// An experiment: a config turned into settings and live plugin objects, everything
+// checked before a single file of the run is written.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+#include <vn/plugin.hpp>
+
+#include "experiment/config.hpp"
+#include <vn/loader.hpp>
+#include "experiment/settings.hpp"
+
+namespace vn::host {
+
+struct WeightedTerm {
+  std::string name;  // column r_<name> in episodes.csv
+  double weight;     // w_i of Eq. (12)
+  std::shared_ptr<RewardTerm> term;
+};
+
+struct Experiment {
+  RunSettings run;
+  ExplorationSettings exploration;
+  std::shared_ptr<Environment> env;
+  std::shared_ptr<Agent> agent;
+  std::shared_ptr<Agent> guide;  // exploration.guide: acts on ε-steps instead of uniform actions; may be null
+  std::shared_ptr<ReplayBuffer> buffer;
+  std::vector<WeightedTerm> rewards;
+  YAML::Node resolved;  // the merged config with every default filled in: config.yaml
+};
+
+// Validates `config`, loads its plugins and builds them in the order the data flows:
+// env (whose specs the rest needs), agent, buffer, reward terms (bound to the env's
+// signals). `log` receives the plugins' messages.
+Experiment build_experiment(const Config& config, Logger& log);
+
+// What build_experiment checks before it builds anything: every section, every plugin
+// found with its params validated, the reward terms' names. A sweep checks each of its
+// runs so before the first one starts.
+void check_experiment(const Config& config);
+
+// Only the env of `config`, as build_experiment builds it (the same seed), for pictures of
+// its world: the rest of the config is not looked at beyond its run section.
+std::shared_ptr<Environment> build_env(const Config& config, Logger& log);
+
+// The config's plugin_path as absolute folders (entries are relative to the config file).
+std::vector<std::filesystem::path> config_plugin_path(const Config& config);
+
+// The PluginFinder for a config: its plugin_path first.
+PluginFinder plugin_finder(const Config& config);
+
+}  // namespace vn::host

@@ -1,0 +1,224 @@
+#include "experiment/settings.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vn/error.hpp>
+#include <vn/params_yaml.hpp>
+
+namespace vn::host {
+namespace {
+
+YAML::Node lookup(const Config& config, const std::string& key_path) {
+  YAML::Node node = config.root();  // a handle: reset() rebinds it and never writes the tree
+  std::string rest = key_path;
+  while (!rest.empty()) {
+    const auto dot = rest.find('.');
+    const std::string key = rest.substr(0, dot);
+    rest = dot == std::string::npos ? "" : rest.substr(dot + 1);
+    const YAML::Node& parent = node;
+    const bool index = parent.IsSequence() && !key.empty() && key.find_first_not_of("0123456789") == std::string::npos;
+    if (!parent.IsMap() && !index) return YAML::Node(YAML::NodeType::Undefined);
+    const YAML::Node child = index ? parent[std::stoul(key)] : parent[key];
+    if (!child.IsDefined()) return YAML::Node(YAML::NodeType::Undefined);
+    node.reset(child);
+  }
+  return node;
+}
+
+}  // namespace
+
+void check_keys(const Config& config, const std::string& key_path, const std::vector<std::string>& allowed) {
+  const YAML::Node node = lookup(config, key_path);
+  if (!node || node.IsNull()) return;
+  if (!node.IsMap()) {
+    throw Error(config.where(key_path) + ": " + key_path + " must be a map of keys, not " + describe(node));
+  }
+  for (const auto& entry : node) {
+    const std::string key = entry.first.Scalar();
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+      const std::string path = join_path(key_path, key);
+      throw Error(config.where(path) + ": unknown key '" + shorten(path) + "'" + unknown_key_hint(key, allowed));
+    }
+  }
+}
+
+Params read_params(const Config& config, const std::string& key_path, const Schema& schema, const std::string& owner,
+                   const std::string& help, const std::vector<std::string>& sections) {
+  return params_from_yaml(
+      lookup(config, key_path), key_path, schema, [&](const std::string& path) { return config.where(path); }, owner,
+      help, sections);
+}
+
+const Schema& run_schema() {
+  static const Schema schema =
+      Schema{}
+          .string("name", "", "run folder name under output; empty: the config file's name")
+          .string("output", "runs", "folder that holds the run folders")
+          .integer("seed", 1, "seed of everything random in the run", {.min = 0})
+          .integer("episodes", 100, "training episodes; 0: no limit (then total_steps must be set)", {.min = 0})
+          .integer("total_steps", 0, "training steps; 0: no limit; the run stops on whichever limit comes first",
+                   {.min = 0})
+          .integer("max_steps", 1000, "steps per episode before it is truncated (the paper's tau)", {.min = 1})
+          .integer("learn_start", 256, "transitions in the buffer before agent.learn() is called", {.min = 1})
+          // Stable-Baselines3's names and meaning; 1 and 1 are Algorithm 1's one update per step.
+          .integer("train_freq", 1, "learn every train_freq training steps (once the buffer holds learn_start)",
+                   {.min = 1})
+          .integer("gradient_steps", 1, "agent.learn() calls each time it learns", {.min = 1})
+          .integer("eval_episodes", 0, "deterministic episodes after training, reported in summary.json", {.min = 0})
+          // sfujim/TD3's eval_freq and SB3's EvalCallback, counted in episodes as the rest
+          // of the run's settings are.
+          .integer("eval_every", 0,
+                   "every N training episodes, run.eval_episodes deterministic episodes into "
+                   "eval_during_training.csv (best and last in summary.json); 0: none",
+                   {.min = 0})
+          .number("discount", 0.99, "gamma of the discounted_return column (Eq. 1)", {.min = 0, .max = 1})
+          .integer("checkpoint_every", 100,
+                   "episodes between checkpoints (agent, buffer, counters) in the run folder; 0: only at the end",
+                   {.min = 0})
+          .integer(
+              "trajectories", 20,
+              "the last N training episodes whose flight paths trajectories.png and trajectories.csv show; 0: none",
+              {.min = 0})
+          .integer("video_every", 0,
+                   "film every N-th training episode's camera (RGB and depth side by side) into "
+                   "video_episode_<n>.avi; 0: none",
+                   {.min = 0});
+  return schema;
+}
+
+const Schema& exploration_schema() {
+  static const Schema schema =
+      Schema{}
+          .number("noise_sigma", 0.1,
+                  "std of the Gaussian noise added to every action, as a fraction of half the action range", {.min = 0})
+          .number("random_scale", 1.0,
+                  "an epsilon-random action is uniform within the middle of the bounds ± random_scale × half the "
+                  "range; 1: anywhere within the bounds (Algorithm 1)",
+                  {.min = 0, .max = 1});
+  return schema;
+}
+
+const Schema& epsilon_schema() {
+  static const Schema schema =
+      Schema{}
+          .number("start", 1.0, "probability of a random action in the first episode", {.min = 0, .max = 1})
+          .number("end", 0.05, "probability of a random action once decayed", {.min = 0, .max = 1})
+          .integer("decay_episodes", 1500, "episodes over which epsilon goes from start to end", {.min = 0})
+          .string("schedule", "linear",
+                  "linear, exponential (geometric, reaching end at decay_episodes), step (start until "
+                  "decay_episodes, then end) or constant (always start)",
+                  {"linear", "exponential", "step", "constant"});
+  return schema;
+}
+
+void check_folder_name(const Config& config, const std::string& key_path, const std::string& name) {
+  const bool control = std::any_of(name.begin(), name.end(), [](unsigned char c) { return c < 0x20; });
+  if (name.empty() || name == "." || name == ".." || name.find('/') != std::string::npos || control) {
+    throw Error(config.where(key_path) + ": " + key_path + " '" + shorten(name) +
+                "' must be one plain folder name (no '/', not '.' or '..'): the folder is made under " +
+                key_path.substr(0, key_path.rfind('.') + 1) + "output");
+  }
+}
+
+void check_top_level(const Config& config) {
+  check_keys(config, "", {"plugin_path", "run", "exploration", "env", "agent", "buffer", "rewards"});
+  for (const char* section : {"env", "agent", "buffer", "rewards"}) {
+    if (!config.root()[section]) {
+      throw Error(config.file().string() + ": the config has no '" + section + "' section (" +
+                  (std::string(section) == "rewards" ? "a list of reward terms, e.g. - {plugin: env_reward}"
+                                                     : "e.g. " + std::string(section) + ": {plugin: NAME}") +
+                  ")");
+    }
+  }
+}
+
+RunSettings read_run(const Config& config) {
+  const Params p = read_params(config, "run", run_schema(), "the run", "see docs/config.md");
+  RunSettings run{
+      .name = p.string("name"),
+      .output = p.string("output"),
+      .seed = static_cast<std::uint64_t>(p.integer("seed")),
+      .episodes = p.integer("episodes"),
+      .total_steps = p.integer("total_steps"),
+      .max_steps = p.integer("max_steps"),
+      .learn_start = p.integer("learn_start"),
+      .train_freq = p.integer("train_freq"),
+      .gradient_steps = p.integer("gradient_steps"),
+      .eval_episodes = p.integer("eval_episodes"),
+      .eval_every = p.integer("eval_every"),
+      .discount = p.number("discount"),
+      .checkpoint_every = p.integer("checkpoint_every"),
+  };
+  if (run.name.empty()) run.name = config.file().stem().string();
+  if (run.eval_every > 0 && run.eval_episodes == 0) {
+    throw Error(config.where("run.eval_every") +
+                ": run.eval_every evaluates run.eval_episodes episodes, which is 0: "
+                "set run.eval_episodes too");
+  }
+  check_folder_name(config, "run.name", run.name);
+  if (run.episodes == 0 && run.total_steps == 0) {
+    throw Error(config.where("run") + ": run.episodes and run.total_steps are both 0: set one of them");
+  }
+  return run;
+}
+
+ExplorationSettings read_exploration(const Config& config) {
+  const Params eps =
+      read_params(config, "exploration.epsilon", epsilon_schema(), "the epsilon-greedy schedule", "see docs/config.md");
+  const Params other = read_params(config, "exploration", exploration_schema(), "exploration", "see docs/config.md",
+                                   {"epsilon", "guide"});
+  ExplorationSettings settings{
+      .epsilon_start = eps.number("start"),
+      .epsilon_end = eps.number("end"),
+      .epsilon_decay_episodes = eps.integer("decay_episodes"),
+      .epsilon_schedule = eps.string("schedule"),
+      .noise_sigma = other.number("noise_sigma"),
+      .random_scale = other.number("random_scale"),
+  };
+  if (settings.epsilon_schedule == "exponential" && (settings.epsilon_end <= 0 || settings.epsilon_start <= 0)) {
+    throw Error(config.where("exploration.epsilon") +
+                ": an exponential epsilon schedule needs start and end above 0 (use linear to reach 0)");
+  }
+  return settings;
+}
+
+ComponentConfig read_component(const Config& config, const std::string& section) {
+  check_keys(config, section, {"plugin", "params"});
+  const YAML::Node node = lookup(config, section);
+  if (!node.IsMap() || !node["plugin"] || !node["plugin"].IsScalar() || node["plugin"].Scalar().empty()) {
+    throw Error(config.where(section) + ": " + section + " must name its plugin: " + section +
+                ": {plugin: NAME, params: {...}}");
+  }
+  return {section, node["plugin"].Scalar()};
+}
+
+std::vector<RewardConfig> read_rewards(const Config& config) {
+  const YAML::Node list = config.root()["rewards"];
+  if (!list.IsSequence() || list.size() == 0) {
+    throw Error(config.where("rewards") +
+                ": rewards must be a list of reward terms, e.g. rewards: [{plugin: env_reward, weight: 1}]");
+  }
+  std::vector<RewardConfig> rewards;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string path = "rewards." + std::to_string(i);
+    check_keys(config, path, {"plugin", "params", "weight", "name"});
+    const YAML::Node entry = list[i];
+    if (!entry.IsMap() || !entry["plugin"] || !entry["plugin"].IsScalar()) {
+      throw Error(config.where(path) + ": " + path + " must name its plugin: - {plugin: NAME, weight: 1.0}");
+    }
+    RewardConfig reward{{path, entry["plugin"].Scalar()}, "", 1.0};
+    if (entry["weight"]) {
+      ParamValue weight;
+      if (!value_from_yaml(entry["weight"], ParamType::number, weight) || !std::isfinite(std::get<double>(weight))) {
+        throw Error(config.where(path + ".weight") + ": " + path + ".weight must be a number, not " +
+                    describe(entry["weight"]));
+      }
+      reward.weight = std::get<double>(weight);
+    }
+    if (entry["name"]) reward.name = entry["name"].Scalar();
+    rewards.push_back(std::move(reward));
+  }
+  return rewards;
+}
+
+}  // namespace vn::host

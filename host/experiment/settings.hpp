@@ -1,0 +1,80 @@
+// The host's own sections of a config (run:, exploration:), the shape of the plugin
+// sections (env:, agent:, buffer:, rewards:), and the one validator that checks a map of
+// values against a vn::Schema — used for plugin params and host sections alike.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+#include <vn/params.hpp>
+
+#include "experiment/config.hpp"
+
+namespace vn::host {
+
+// Reads the map at `key_path` into Params: every key must be in `schema` (else an error
+// with a "did you mean"), every value of its declared type and range; missing keys take
+// their defaults. `owner` names what the map configures in messages ("agent 'td3'"),
+// `help` says where to read the schema ("vnhost plugins show td3"). Keys in `sections`
+// are sub-sections read on their own, and skipped here.
+Params read_params(const Config& config, const std::string& key_path, const Schema& schema,
+                   const std::string& owner, const std::string& help,
+                   const std::vector<std::string>& sections = {});
+
+// Throws unless every key of the map at `key_path` is one of `allowed`.
+void check_keys(const Config& config, const std::string& key_path, const std::vector<std::string>& allowed);
+
+struct RunSettings {
+  std::string name;
+  std::string output;
+  std::uint64_t seed;
+  std::int64_t episodes;     // 0: no limit
+  std::int64_t total_steps;  // 0: no limit
+  std::int64_t max_steps;    // per episode (truncation)
+  std::int64_t learn_start;  // buffer size before learn() is called
+  std::int64_t train_freq;      // learn every train_freq training steps
+  std::int64_t gradient_steps;  // learn() calls each time
+  std::int64_t eval_episodes;
+  std::int64_t eval_every;  // training episodes between evaluations during training; 0: none
+  double discount;                // γ of the discounted_return column (Eq. 1)
+  std::int64_t checkpoint_every;  // episodes; 0: only at the end
+};
+
+struct ExplorationSettings {
+  double epsilon_start;
+  double epsilon_end;
+  std::int64_t epsilon_decay_episodes;
+  std::string epsilon_schedule;
+  double noise_sigma;   // fraction of half the action range
+  double random_scale;  // ε-random actions within the middle ± random_scale × half the range
+};
+
+struct ComponentConfig {
+  std::string key_path;  // "agent", "rewards.1"
+  std::string plugin;    // a name, or a path to a .so
+};
+
+struct RewardConfig {
+  ComponentConfig component;
+  std::string name;  // its column is r_<name>; empty: the plugin's name
+  double weight;
+};
+
+const Schema& run_schema();
+const Schema& exploration_schema();
+const Schema& epsilon_schema();
+
+RunSettings read_run(const Config& config);
+ExplorationSettings read_exploration(const Config& config);
+ComponentConfig read_component(const Config& config, const std::string& section);
+std::vector<RewardConfig> read_rewards(const Config& config);
+
+// Throws unless `name`, the value at `key_path`, is one plain folder name. A run or sweep
+// folder is made under its output folder: a name such as "..", "." or "a/b" would put it
+// somewhere else, and --overwrite would then delete files there.
+void check_folder_name(const Config& config, const std::string& key_path, const std::string& name);
+
+// The top level: these sections and no others.
+void check_top_level(const Config& config);
+
+}  // namespace vn::host

@@ -1,0 +1,46 @@
+// What a run tells the person watching it: log lines (console and log.txt, through
+// spdlog) and a progress line — updated in place on a terminal, plain periodic lines
+// otherwise (CI logs, files).
+#pragma once
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <deque>
+#include <filesystem>
+#include <memory>
+#include <vn/logger.hpp>
+
+#include "train/trainer.hpp"
+
+namespace vn::host {
+
+// The host's logger; also the vn::Logger plugins write to.
+class RunLog final : public Logger {
+ public:
+  RunLog();
+  void log(Level level, std::string_view message) override;
+  void add_file(const std::filesystem::path& file);  // log.txt, once the run folder exists
+  spdlog::logger& spd() { return *logger_; }
+
+ private:
+  std::shared_ptr<spdlog::logger> logger_;
+};
+
+class Progress {
+ public:
+  Progress(RunLog& log, std::int64_t total_episodes);
+  void update(const EpisodeResult& episode, std::int64_t total_steps);
+  void finish();
+
+ private:
+  RunLog& log_;
+  std::int64_t total_;
+  bool terminal_;
+  std::deque<double> last_returns_;
+  std::chrono::steady_clock::time_point start_, last_print_;
+  std::int64_t last_line_episode_ = 0;
+  bool line_open_ = false;
+};
+
+}  // namespace vn::host

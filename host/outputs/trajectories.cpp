@@ -1,0 +1,165 @@
+#include "outputs/trajectories.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cstdio>
+#include <fstream>
+#include <vn/error.hpp>
+
+#include "outputs/file_writes.hpp"
+#include "figures/pictures.hpp"
+#include "train/trainer.hpp"
+
+namespace vn::host {
+namespace {
+
+constexpr std::array<std::pair<Outcome, std::string_view>, 5> kNames{{{Outcome::reached, "reached"},
+                                                                      {Outcome::collided, "collided"},
+                                                                      {Outcome::out_of_bounds, "out_of_bounds"},
+                                                                      {Outcome::ended, "ended"},
+                                                                      {Outcome::timed_out, "timed_out"}}};
+constexpr std::string_view kHeader = "episode,step,north,east,outcome";
+
+std::ptrdiff_t position(const std::vector<std::string>& names, const std::string& name) {
+  const auto it = std::find(names.begin(), names.end(), name);
+  return it == names.end() ? -1 : it - names.begin();
+}
+
+template <class Number>
+bool parse(std::string_view text, Number& out) {
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), out);
+  return error == std::errc() && end == text.data() + text.size();
+}
+
+}  // namespace
+
+std::string_view to_string(Outcome outcome) {
+  for (const auto& [o, name] : kNames)
+    if (o == outcome) return name;
+  return "ended";
+}
+
+std::optional<Outcome> outcome_named(std::string_view name) {
+  for (const auto& [o, n] : kNames)
+    if (n == name) return o;
+  return std::nullopt;
+}
+
+std::string_view outcome_label(Outcome outcome) {
+  switch (outcome) {
+    case Outcome::out_of_bounds:
+      return "out of bounds";
+    case Outcome::ended:
+      return "ended otherwise";
+    case Outcome::timed_out:
+      return "timed out";
+    default:
+      return to_string(outcome);
+  }
+}
+
+TrajectoryRecorder::TrajectoryRecorder(const Environment& env, std::size_t keep)
+    : keep_(keep),
+      north_(position(env.observation_spec().feature_names, "position_n")),
+      east_(position(env.observation_spec().feature_names, "position_e")),
+      reached_(position(env.signal_names(), "reached")),
+      collided_(position(env.signal_names(), "collided")),
+      out_of_bounds_(position(env.signal_names(), "out_of_bounds")) {}
+
+void TrajectoryRecorder::on_step(std::int64_t episode, std::int64_t step, const EnvStep& out, bool last) {
+  if (!records()) return;
+  if (step == 0) current_ = {episode, Outcome::timed_out, {}};
+  current_.points.emplace_back(out.obs.features[north_], out.obs.features[east_]);
+  if (!last) return;
+  const auto flag = [&](std::ptrdiff_t signal) {
+    return signal >= 0 && out.signals[static_cast<std::size_t>(signal)] != 0;
+  };
+  if (out.terminated) {
+    current_.outcome = flag(reached_)         ? Outcome::reached
+                       : flag(collided_)      ? Outcome::collided
+                       : flag(out_of_bounds_) ? Outcome::out_of_bounds
+                                              : Outcome::ended;
+  }
+  kept_.push_back(std::move(current_));
+  if (kept_.size() > keep_) kept_.pop_front();
+}
+
+void TrajectoryRecorder::restore(const std::vector<Trajectory>& earlier) {
+  if (!records()) return;
+  kept_.assign(earlier.begin(), earlier.end());
+  while (kept_.size() > keep_) kept_.pop_front();
+}
+
+void write_trajectories(const std::filesystem::path& csv, const std::vector<Trajectory>& trajectories) {
+  std::string text = std::string(kHeader) + "\n";
+  for (const Trajectory& t : trajectories) {
+    for (std::size_t step = 0; step < t.points.size(); ++step) {
+      // {:.9g}: centimetres within a few kilometres, and short.
+      text += fmt::format("{},{},{:.9g},{:.9g},{}\n", t.episode, step, t.points[step].first, t.points[step].second,
+                          to_string(t.outcome));
+    }
+  }
+  write_atomically(csv, text);
+}
+
+std::vector<Trajectory> read_trajectories(const std::filesystem::path& csv) {
+  std::ifstream in(csv);
+  if (!in) throw Error("cannot read " + csv.string() + "; check the path");
+  std::string line;
+  if (!std::getline(in, line) || line != kHeader) {
+    throw Error(csv.string() + " is not a trajectories.csv: its first line must be '" + std::string(kHeader) + "'");
+  }
+  std::vector<Trajectory> out;
+  for (int number = 2; std::getline(in, line); ++number) {
+    std::vector<std::string_view> fields;
+    std::string_view rest = line;
+    for (std::size_t comma; (comma = rest.find(',')) != std::string_view::npos; rest.remove_prefix(comma + 1))
+      fields.push_back(rest.substr(0, comma));
+    fields.push_back(rest);
+    std::int64_t episode = 0, step = 0;
+    double north = 0, east = 0;
+    const std::optional<Outcome> outcome = fields.size() == 5 ? outcome_named(fields[4]) : std::nullopt;
+    if (fields.size() != 5 || !parse(fields[0], episode) || !parse(fields[1], step) || !parse(fields[2], north) ||
+        !parse(fields[3], east) || !outcome) {
+      throw Error(csv.string() + ", line " + std::to_string(number) +
+                  ": expected episode,step,north,east,outcome (outcome one of reached, collided, out_of_bounds, "
+                  "ended, timed_out), not '" +
+                  line + "'");
+    }
+    if (out.empty() || out.back().episode != episode) out.push_back({episode, *outcome, {}});
+    if (step != static_cast<std::int64_t>(out.back().points.size())) {
+      throw Error(csv.string() + ", line " + std::to_string(number) + ": step " + std::to_string(step) +
+                  " of episode " + std::to_string(episode) + " is out of order (expected step " +
+                  std::to_string(out.back().points.size()) + "); the file is damaged");
+    }
+    out.back().points.emplace_back(north, east);
+  }
+  return out;
+}
+
+std::string trajectories_title(const std::string& run_name, const std::vector<Trajectory>& trajectories) {
+  if (trajectories.empty()) return "run " + run_name + ": no flight paths";
+  const std::int64_t first = trajectories.front().episode, last = trajectories.back().episode;
+  return first == last ? fmt::format("run {}: flight path of training episode {}", run_name, first)
+                       : fmt::format("run {}: flight paths of training episodes {} to {}", run_name, first, last);
+}
+
+bool draw_trajectories(Environment& env, std::uint64_t run_seed, const std::vector<Trajectory>& trajectories,
+                       const std::string& title, int width, int height, const std::filesystem::path& png, Logger& log) {
+  if (trajectories.empty()) {
+    log.info("no flight paths were recorded: no " + png.filename().string());
+    return false;
+  }
+  TopDownMap map;
+  if (!env_map(env, train_episode_seed(run_seed, 0), width, height, map)) {
+    log.info("the env draws no top-down map: no " + png.filename().string() + " (the paths are in trajectories.csv)");
+    return false;
+  }
+  write_trajectories_picture(map, trajectories, title, width, height, png);
+  return true;
+}
+
+}  // namespace vn::host

@@ -1,0 +1,49 @@
+// The report of a sweep: per variant, the final performance across seeds with 95%
+// confidence intervals (summary.csv, summary.md), the pairs the sweep file names under
+// `compare:` with Welch's test (comparisons.csv), and learning curves
+// (learning_curves.png), as the paper's Figures 8-12.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sweep/statistics.hpp"
+#include "sweep/sweep.hpp"
+
+namespace vn::host {
+
+// One run's final figures.
+struct RunFigures {
+  double final_return = 0;  // mean discounted return (Eq. 1) over the run's last K episodes
+  double success = 0, collision = 0;  // rates over the same episodes
+  double eval_success = 0;  // summary.json's eval_success_rate: the deterministic policy; NaN without
+  // The first episode at which the success rate over the last `smooth` episodes reaches
+  // 50%, counting from the episode where ε reached its final value; NaN if it never does.
+  double episodes_to_half = 0;
+  double wall_time_s = 0;
+};
+
+struct VariantSummary {
+  std::string variant;
+  int seeds = 0;  // runs with at least one episode
+  std::vector<RunFigures> runs;
+  Estimate final_return, success, collision, eval_success, episodes_to_half, wall_time_s;
+};
+
+std::vector<VariantSummary> summarize_sweep(const Sweep& sweep);
+
+// One pair of `compare:`: the variant with key=a against the one with key=b, the rest
+// (`with`) the same; each figure's difference a − b over seeds.
+struct PairComparison {
+  std::string key, a, b, with;
+  std::string variant_a, variant_b;  // the two variants' names
+  Difference final_return, success, eval_success, episodes_to_half;
+};
+
+std::vector<PairComparison> compare_variants(const Sweep& sweep, const std::vector<VariantSummary>& summaries);
+
+// Writes summary.csv, summary.md, comparisons.csv (with `compare:`) and learning_curves.png
+// into the sweep folder.
+void write_report(const Sweep& sweep);
+
+}  // namespace vn::host

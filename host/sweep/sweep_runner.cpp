@@ -1,0 +1,84 @@
+#include "sweep/sweep_runner.hpp"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <boost/dll/runtime_symbol_info.hpp>
+#include <cstdlib>
+#include <map>
+#include <vn/error.hpp>
+
+extern char** environ;
+
+namespace vn::host {
+namespace fs = std::filesystem;
+namespace {
+
+pid_t spawn(const SweepRun& run, int threads) {
+  std::vector<std::string> args{boost::dll::program_location().string(), "run", run.config.string()};
+  for (const auto& s : run.sets) {
+    args.push_back("--set");
+    args.push_back(s);
+  }
+  args.insert(args.end(), {"--out", run.folder.string(), "--resume"});
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+
+  // The child's environment: ours, with its share of the cores as OMP_NUM_THREADS, which the
+  // agents' network threads take when agent.params.threads is 0 (Eigen's own threading is off).
+  std::vector<std::string> env_strings;
+  for (char** e = environ; *e; ++e) {
+    if (!std::string_view(*e).starts_with("OMP_NUM_THREADS=")) env_strings.emplace_back(*e);
+  }
+  env_strings.push_back("OMP_NUM_THREADS=" + std::to_string(threads));
+  std::vector<char*> envp;
+  for (auto& e : env_strings) envp.push_back(e.data());
+  envp.push_back(nullptr);
+
+  fs::create_directories(run.folder.parent_path());
+  const std::string log = run.folder.string() + ".log";
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  pid_t pid = 0;
+  const int error = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), envp.data());
+  posix_spawn_file_actions_destroy(&actions);
+  if (error != 0) throw Error("cannot start " + args[0] + " for run " + run.folder.string());
+  return pid;
+}
+
+int exit_code(int status) { return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status); }
+
+}  // namespace
+
+int run_child(const SweepRun& run, int threads) {
+  const pid_t pid = spawn(run, threads);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return exit_code(status);
+}
+
+std::vector<const SweepRun*> run_locally(const std::vector<const SweepRun*>& todo, int jobs, int threads) {
+  std::vector<const SweepRun*> failed;
+  std::map<pid_t, const SweepRun*> running;
+  std::size_t next = 0;
+  while (next < todo.size() || !running.empty()) {
+    while (next < todo.size() && static_cast<int>(running.size()) < jobs) {
+      running[spawn(*todo[next], threads)] = todo[next];
+      ++next;
+    }
+    int status = 0;
+    const pid_t done = ::waitpid(-1, &status, 0);
+    auto it = running.find(done);
+    if (it == running.end()) continue;
+    if (exit_code(status) != 0) failed.push_back(it->second);
+    running.erase(it);
+  }
+  return failed;
+}
+
+}  // namespace vn::host

@@ -1,0 +1,26 @@
+// Running a sweep's runs: each as a child `vnhost run ... --resume` process, at most `jobs`
+// at once here, or dealt out to the ranks of an MPI job (mpi_sweep.cpp).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sweep/sweep.hpp"
+
+namespace vn::host {
+
+// Runs one run to its end as a child process, its console output in <run folder>.log.
+// Returns the child's exit code.
+int run_child(const SweepRun& run, int threads);
+
+// Runs `todo` with at most `jobs` children at once; returns the runs that failed.
+std::vector<const SweepRun*> run_locally(const std::vector<const SweepRun*>& todo, int jobs, int threads);
+
+// True when this process was started by mpirun (and vnhost was built with MPI).
+bool launched_by_mpi();
+
+// Rank 0 deals the runs one at a time to whichever rank is free and returns the failed
+// ones; other ranks run what they are dealt and return empty. `is_dealer` says which.
+std::vector<const SweepRun*> run_with_mpi(const std::vector<const SweepRun*>& todo, int threads, bool& is_dealer);
+
+}  // namespace vn::host

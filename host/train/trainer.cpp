@@ -1,0 +1,170 @@
+#include "train/trainer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace vn::host {
+namespace {
+
+// Seed streams of a run (see vn::derive_seed); 1-4 are the plugins' (experiment.cpp).
+constexpr std::uint64_t kTrainEpisodes = 5, kEvalEpisodes = 6, kExplore = 7, kLearn = 8;
+
+std::ptrdiff_t position(const std::vector<std::string>& names, const std::string& name) {
+  auto it = std::find(names.begin(), names.end(), name);
+  return it == names.end() ? -1 : it - names.begin();
+}
+
+}  // namespace
+
+std::uint64_t train_episode_seed(std::uint64_t run_seed, std::int64_t index) {
+  return derive_seed(run_seed, kTrainEpisodes, static_cast<std::uint64_t>(index));
+}
+
+Trainer::Trainer(Experiment& experiment)
+    : ex_(experiment),
+      exploration_(experiment.exploration, experiment.env->action_spec()),
+      explore_rng_(derive_seed(experiment.run.seed, kExplore)),
+      learn_rng_(derive_seed(experiment.run.seed, kLearn)),
+      action_(experiment.env->action_spec().size()),
+      stats_(experiment.agent->stat_names().size()),
+      reached_signal_(position(experiment.env->signal_names(), "reached")),
+      collided_signal_(position(experiment.env->signal_names(), "collided")),
+      out_of_bounds_signal_(position(experiment.env->signal_names(), "out_of_bounds")) {
+  for (EnvStep& step : steps_) experiment.env->prepare_step(step);
+}
+
+double Trainer::elapsed() const {
+  return elapsed_before_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+TrainerState Trainer::state() const {
+  TrainerState s{totals_, explore_rng_.state(), learn_rng_.state()};
+  s.totals.wall_time_s = elapsed();
+  return s;
+}
+
+void Trainer::restore(const TrainerState& state) {
+  totals_ = state.totals;
+  elapsed_before_ = state.totals.wall_time_s;
+  explore_rng_.set_state(state.explore_rng);
+  learn_rng_.set_state(state.learn_rng);
+}
+
+double Trainer::reward(const Signals& now, const Signals& before, std::vector<double>& term_sums) {
+  double r = 0;
+  for (std::size_t i = 0; i < ex_.rewards.size(); ++i) {
+    const WeightedTerm& w = ex_.rewards[i];
+    const double term = w.term->compute(now, before);
+    term_sums[i] += term;
+    r += w.weight * term;  // Eq. (12)
+  }
+  return r;
+}
+
+EpisodeResult Trainer::run_episode(std::uint64_t seed, double epsilon, Mode mode, std::int64_t step_budget) {
+  Environment& env = *ex_.env;
+  Agent& agent = *ex_.agent;
+  const bool training = mode == Mode::train;
+  EpisodeResult result;
+  result.epsilon = epsilon;
+  result.terms.assign(ex_.rewards.size(), 0.0);
+  result.learn_stats.assign(stats_.size(), 0.0);
+  std::int64_t learn_calls = 0;
+
+  EnvStep* now = &steps_[0];
+  EnvStep* next = &steps_[1];
+  env.reset(seed, *now);  // lines 10-12
+  for (auto& w : ex_.rewards) w.term->reset();
+  const std::int64_t episode = totals_.episodes + 1;
+  const bool hooked = training && step_hook_;
+  if (hooked) step_hook_(episode, 0, *now, false);
+
+  const std::int64_t limit = std::min(ex_.run.max_steps, step_budget);
+  double discount = 1;
+  for (std::int64_t t = 1;; ++t) {
+    // Lines 14-16: ε-greedy choice, noise, clipping.
+    if (!training || !exploration_.explores(epsilon, explore_rng_))
+      agent.policy(now->obs, action_);
+    else if (ex_.guide)
+      ex_.guide->policy(now->obs, action_);
+    else
+      exploration_.random_action(action_, explore_rng_);
+    if (training) exploration_.add_noise_and_clip(action_, explore_rng_);
+
+    env.step(action_, *next);                                            // lines 17-18
+    const double r = reward(next->signals, now->signals, result.terms);  // line 19
+    result.total_return += r;
+    result.discounted_return += discount * r;
+    discount *= ex_.run.discount;
+
+    const bool terminated = next->terminated;
+    const bool truncated = !terminated && t >= limit;
+    if (hooked) step_hook_(episode, t, *next, terminated || truncated);
+    if (training) {
+      ex_.buffer->add({now->obs, action_, static_cast<float>(r), next->obs, terminated, truncated});  // line 20
+      ++totals_.steps;
+      // Line 22, every train_freq-th step, gradient_steps times.
+      if (ex_.buffer->size() >= static_cast<std::size_t>(ex_.run.learn_start) &&
+          totals_.steps % ex_.run.train_freq == 0) {
+        for (std::int64_t g = 0; g < ex_.run.gradient_steps; ++g) {
+          agent.learn(*ex_.buffer, learn_rng_, stats_);
+          for (std::size_t i = 0; i < stats_.size(); ++i) result.learn_stats[i] += stats_[i];
+          ++learn_calls;
+          ++totals_.learn_calls;
+        }
+      }
+    }
+    std::swap(now, next);  // line 21
+    if (terminated || truncated) {
+      result.steps = t;
+      break;
+    }
+  }
+  if (reached_signal_ >= 0) result.success = now->signals[static_cast<std::size_t>(reached_signal_)] != 0;
+  if (collided_signal_ >= 0) result.collided = now->signals[static_cast<std::size_t>(collided_signal_)] != 0;
+  if (out_of_bounds_signal_ >= 0) {
+    result.out_of_bounds = now->signals[static_cast<std::size_t>(out_of_bounds_signal_)] != 0;
+  }
+  for (double& stat : result.learn_stats) stat = learn_calls > 0 ? stat / static_cast<double>(learn_calls) : NAN;
+  result.wall_time_s = elapsed();
+  return result;
+}
+
+TrainingTotals Trainer::train(const EpisodeCallback& on_episode) {
+  start_ = std::chrono::steady_clock::now();
+  const RunSettings& run = ex_.run;
+  auto more_episodes = [&] { return run.episodes == 0 || totals_.episodes < run.episodes; };
+  auto more_steps = [&] { return run.total_steps == 0 || totals_.steps < run.total_steps; };
+  while (more_episodes() && more_steps()) {  // line 9
+    const std::int64_t budget = run.total_steps == 0 ? run.max_steps : run.total_steps - totals_.steps;
+    EpisodeResult result = run_episode(train_episode_seed(run.seed, totals_.episodes),
+                                       exploration_.epsilon(totals_.episodes), Mode::train, budget);
+    result.episode = ++totals_.episodes;
+    if (on_episode) on_episode(result);
+  }
+  totals_.wall_time_s = elapsed();
+  return totals_;
+}
+
+std::vector<EpisodeResult> Trainer::evaluate(std::int64_t episodes, const EpisodeCallback& on_episode) {
+  // Evaluation episodes time themselves from their start; training's clock, which an
+  // evaluation during training interrupts, carries on afterwards (counting the evaluation).
+  const auto training_start = start_;
+  const double training_before = elapsed_before_;
+  start_ = std::chrono::steady_clock::now();
+  elapsed_before_ = 0;
+  std::vector<EpisodeResult> results;
+  for (std::int64_t i = 0; i < episodes; ++i) {
+    EpisodeResult result = run_episode(derive_seed(ex_.run.seed, kEvalEpisodes, static_cast<std::uint64_t>(i)), 0,
+                                       Mode::evaluate, ex_.run.max_steps);
+    result.episode = i + 1;
+    if (on_episode) on_episode(result);
+    results.push_back(std::move(result));
+  }
+  start_ = training_start;
+  elapsed_before_ = training_before;
+  return results;
+}
+
+}  // namespace vn::host
