@@ -11,8 +11,8 @@
 #include <benchmark/benchmark.h>
 
 #include "experiment/config.hpp"
-#include "outputs/console.hpp"
 #include "experiment/experiment.hpp"
+#include "outputs/console.hpp"
 #include "train/trainer.hpp"
 
 namespace {

@@ -7,12 +7,12 @@
 
 #include "cli/commands.hpp"
 #include "experiment/config.hpp"
-#include "outputs/console.hpp"
 #include "experiment/experiment.hpp"
-#include "figures/pictures.hpp"
 #include "experiment/settings.hpp"
-#include "train/trainer.hpp"
+#include "figures/pictures.hpp"
+#include "outputs/console.hpp"
 #include "outputs/trajectories.hpp"
+#include "train/trainer.hpp"
 
 namespace vn::host {
 namespace fs = std::filesystem;

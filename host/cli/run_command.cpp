@@ -7,16 +7,16 @@
 #include <optional>
 #include <sstream>
 
-#include "train/checkpoint.hpp"
 #include "cli/commands.hpp"
 #include "experiment/config.hpp"
+#include "experiment/experiment.hpp"
+#include "experiment/settings.hpp"
 #include "outputs/console.hpp"
 #include "outputs/episode_video.hpp"
-#include "experiment/experiment.hpp"
 #include "outputs/run_files.hpp"
-#include "experiment/settings.hpp"
-#include "train/trainer.hpp"
 #include "outputs/trajectories.hpp"
+#include "train/checkpoint.hpp"
+#include "train/trainer.hpp"
 
 namespace vn::host {
 namespace fs = std::filesystem;

@@ -6,8 +6,8 @@
 
 #include "cli/commands.hpp"
 #include "figures/plot.hpp"
-#include "sweep/report.hpp"
 #include "outputs/run_files.hpp"
+#include "sweep/report.hpp"
 #include "sweep/sweep.hpp"
 #include "sweep/sweep_runner.hpp"
 

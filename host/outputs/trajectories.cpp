@@ -9,8 +9,8 @@
 #include <fstream>
 #include <vn/error.hpp>
 
-#include "outputs/file_writes.hpp"
 #include "figures/pictures.hpp"
+#include "outputs/file_writes.hpp"
 #include "train/trainer.hpp"
 
 namespace vn::host {

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "outputs/file_writes.hpp"
 #include "figures/plot.hpp"
+#include "outputs/file_writes.hpp"
 #include "outputs/run_files.hpp"
 
 namespace vn::host {

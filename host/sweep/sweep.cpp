@@ -8,8 +8,8 @@
 
 #include "experiment/config.hpp"
 #include "experiment/experiment.hpp"
-#include "outputs/file_writes.hpp"
 #include "experiment/settings.hpp"
+#include "outputs/file_writes.hpp"
 
 namespace vn::host {
 namespace fs = std::filesystem;

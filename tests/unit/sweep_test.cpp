@@ -7,8 +7,8 @@
 #include <cmath>
 #include <fstream>
 
-#include "plugin_test_support.hpp"
 #include "experiment/config.hpp"
+#include "plugin_test_support.hpp"
 #include "sweep/report.hpp"
 
 namespace {
