@@ -1,18 +1,21 @@
 # vnhost: the library the tests and benchmarks use, and the executable. One folder per
 # part of the host, so the folder says where a change goes:
-#   cli/         main and one file per subcommand
+#   cli/         main and one file per subcommand (plugins: plugins and plugins show)
 #   experiment/  the config file, the run's settings, the plugins an experiment builds
-#   train/       the training loop (Algorithm 1), exploration noise, checkpoints
-#   outputs/     what a run writes: its CSV files, console lines, trajectories, videos
+#   train/       the training loop (Algorithm 1) and its observers: evaluation during
+#                training, checkpoints; exploration noise
+#   outputs/     what a run writes: its CSV files, summary, console lines, trajectories, videos
 #   sweep/       sweep files, running their runs (locally or over MPI), the report
 #   figures/     the pictures: learning curves, camera frames, maps
 # Headers are included by their room: #include "train/trainer.hpp".
 add_library(vnhost_core STATIC
-  cli/run_command.cpp cli/sweep_command.cpp cli/picture_commands.cpp
+  cli/run_command.cpp cli/eval_command.cpp cli/sweep_command.cpp cli/report_command.cpp
+  cli/plot_command.cpp cli/snapshot_command.cpp cli/trajectories_command.cpp
   cli/plugins_command.cpp cli/plugin_contract.cpp
   experiment/config.cpp experiment/settings.cpp experiment/experiment.cpp
-  train/trainer.cpp train/exploration.cpp train/checkpoint.cpp
-  outputs/run_files.cpp outputs/file_writes.cpp outputs/console.cpp
+  train/trainer.cpp train/exploration.cpp train/checkpoint.cpp train/periodic_checkpoint.cpp
+  train/evaluation_during_training.cpp
+  outputs/run_files.cpp outputs/run_summary.cpp outputs/file_writes.cpp outputs/console.cpp
   outputs/trajectories.cpp outputs/episode_video.cpp
   sweep/sweep.cpp sweep/sweep_runner.cpp sweep/report.cpp sweep/statistics.cpp
   figures/figure.cpp figures/plot.cpp figures/pictures.cpp)

@@ -28,7 +28,7 @@ void BM_HostStepsPendulumRandomEr(benchmark::State& state) {
   std::int64_t steps = 0;
   for (auto _ : state) {
     vn::host::Trainer trainer(ex);
-    const auto totals = trainer.train([](const vn::host::EpisodeResult& e) { benchmark::DoNotOptimize(e.total_return); });
+    const auto totals = trainer.train();
     steps += totals.steps;
   }
   state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
@@ -50,18 +50,13 @@ void BM_PaperRunNeighborhoodTd3PerDrgb(benchmark::State& state, const char* enco
   std::int64_t steps = 0;
   double seconds = 0;
   for (auto _ : state) {
-    std::int64_t so_far = 0, from_step = -1;
-    double from_s = 0;
     vn::host::Trainer trainer(ex);
-    const auto totals = trainer.train([&](const vn::host::EpisodeResult& e) {
-      so_far += e.steps;
-      if (from_step < 0 && so_far >= 64) {
-        from_step = so_far;
-        from_s = e.wall_time_s;
-      }
-    });
-    steps += totals.steps - from_step;
-    seconds += totals.wall_time_s - from_s;
+    vn::host::EpisodeLog episodes;
+    const auto totals = trainer.train({&episodes});
+    const auto first_learning = std::find_if(episodes.episodes().begin(), episodes.episodes().end(),
+                                             [](const vn::host::EpisodeResult& e) { return e.total_steps >= 64; });
+    steps += totals.steps - first_learning->total_steps;
+    seconds += totals.wall_time_s - first_learning->wall_time_s;
   }
   const double per_step_s = seconds / static_cast<double>(steps);
   state.counters["s_per_1000_steps"] = 1000 * per_step_s;

@@ -71,7 +71,8 @@ int main(int argc, char** argv) {
   snapshot_cmd->add_option("config", snapshot.config, "experiment config (or run folder)")->required();
   snapshot_cmd->add_option("--set", snapshot.sets, "override a config value (repeatable)");
   snapshot_cmd->add_option("--out", snapshot.out, "folder for rgb.png, depth.png and map.png")->required();
-  snapshot_cmd->add_option("--scale", snapshot.scale, "picture pixels per camera pixel (default: 512 px or more)");
+  snapshot_cmd->add_option("--scale", snapshot.scale, "picture pixels per camera pixel (default: 512 px or more)")
+      ->check(CLI::Range(1, 8192));
   snapshot_cmd->add_option("--map-size", snapshot.map_size, "map.png size, WIDTHxHEIGHT (default 900x700)");
 
   vn::host::TrajectoriesOptions trajectories;

@@ -205,4 +205,11 @@ std::string Config::where(std::string_view key_path) const {
   }
 }
 
+Config load_config(const std::filesystem::path& path, const std::vector<std::string>& sets) {
+  std::error_code ec;  // a path too long to look at is, like a missing one, for Config::load to name
+  Config config = Config::load(std::filesystem::is_directory(path, ec) ? path / "config.yaml" : path);
+  for (const auto& assignment : sets) config.set(assignment);
+  return config;
+}
+
 }  // namespace vn::host

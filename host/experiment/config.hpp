@@ -46,6 +46,10 @@ class Config {
   std::map<std::string, std::string, std::less<>> origins_;
 };
 
+// The config a command starts from: a config file with its --set values applied in order,
+// or, given a run folder, the config.yaml that run wrote.
+Config load_config(const std::filesystem::path& config_or_run_folder, const std::vector<std::string>& sets);
+
 // "a.b" + "c" -> "a.b.c"; "" + "c" -> "c".
 std::string join_path(std::string_view parent, std::string_view key);
 

@@ -255,4 +255,10 @@ Experiment build_experiment(const Config& config, Logger& log) {
   return ex;
 }
 
+std::vector<std::string> reward_names(const Experiment& ex) {
+  std::vector<std::string> names;
+  for (const auto& r : ex.rewards) names.push_back(r.name);
+  return names;
+}
+
 }  // namespace vn::host

@@ -32,6 +32,9 @@ struct Experiment {
   YAML::Node resolved;  // the merged config with every default filled in: config.yaml
 };
 
+// The reward terms' names in the config's order: episodes.csv's r_<name> columns.
+std::vector<std::string> reward_names(const Experiment& ex);
+
 // Validates `config`, loads its plugins and builds them in the order the data flows:
 // env (whose specs the rest needs), agent, buffer, reward terms (bound to the env's
 // signals). `log` receives the plugins' messages.

@@ -148,6 +148,8 @@ RunSettings read_run(const Config& config) {
       .eval_every = p.integer("eval_every"),
       .discount = p.number("discount"),
       .checkpoint_every = p.integer("checkpoint_every"),
+      .trajectories = p.integer("trajectories"),
+      .video_every = p.integer("video_every"),
   };
   if (run.name.empty()) run.name = config.file().stem().string();
   if (run.eval_every > 0 && run.eval_episodes == 0) {

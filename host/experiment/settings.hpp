@@ -38,6 +38,8 @@ struct RunSettings {
   std::int64_t eval_every;  // training episodes between evaluations during training; 0: none
   double discount;                // γ of the discounted_return column (Eq. 1)
   std::int64_t checkpoint_every;  // episodes; 0: only at the end
+  std::int64_t trajectories;      // the last N training episodes' flight paths kept; 0: none
+  std::int64_t video_every;       // film every N-th training episode; 0: none
 };
 
 struct ExplorationSettings {

@@ -1,6 +1,9 @@
 #include "figures/pictures.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <vn/error.hpp>
@@ -258,6 +261,44 @@ void write_trajectories_picture(const TopDownMap& map, const std::vector<Traject
   }
   for (Entry& e : map_entries(map)) legend.push_back(std::move(e));
   write_png(framed(img, map, title, legend, width, height), png, png.string());
+}
+
+std::string trajectories_title(const std::string& run_name, const std::vector<Trajectory>& trajectories) {
+  if (trajectories.empty()) return "run " + run_name + ": no flight paths";
+  const std::int64_t first = trajectories.front().episode, last = trajectories.back().episode;
+  return first == last ? fmt::format("run {}: flight path of training episode {}", run_name, first)
+                       : fmt::format("run {}: flight paths of training episodes {} to {}", run_name, first, last);
+}
+
+bool draw_trajectories(Environment& env, std::uint64_t map_seed, const std::vector<Trajectory>& trajectories,
+                       const std::string& title, int width, int height, const std::filesystem::path& png, Logger& log) {
+  if (trajectories.empty()) {
+    log.info("no flight paths were recorded: no " + png.filename().string());
+    return false;
+  }
+  TopDownMap map;
+  if (!env_map(env, map_seed, width, height, map)) {
+    log.info("the env draws no top-down map: no " + png.filename().string() + " (the paths are in trajectories.csv)");
+    return false;
+  }
+  write_trajectories_picture(map, trajectories, title, width, height, png);
+  return true;
+}
+
+FigureSize figure_size(const std::string& text, const std::string& option) {
+  const auto x = text.find('x');
+  FigureSize size{0, 0};
+  const auto whole = [](std::string_view s, int& out) {
+    const auto [end, error] = std::from_chars(s.data(), s.data() + s.size(), out);
+    return error == std::errc() && end == s.data() + s.size();
+  };
+  if (x == std::string::npos || !whole(std::string_view(text).substr(0, x), size.width) ||
+      !whole(std::string_view(text).substr(x + 1), size.height) || size.width < min_figure_width ||
+      size.height < min_figure_height || size.width > max_figure_side || size.height > max_figure_side) {
+    throw Error(fmt::format("{} must be WIDTHxHEIGHT in pixels, from {}x{} to {}x{}, e.g. 900x700; not '{}'", option,
+                            min_figure_width, min_figure_height, max_figure_side, max_figure_side, text));
+  }
+  return size;
 }
 
 }  // namespace vn::host

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 #include <vn/environment.hpp>
+#include <vn/logger.hpp>
 
 #include "figures/plot.hpp"
 #include "outputs/trajectories.hpp"
@@ -43,8 +44,14 @@ struct MapArea {
 };
 MapArea map_area(int width, int height);
 
-// At least this many pixels, for the map to be more than a stamp.
-inline constexpr int min_figure_width = 400, min_figure_height = 300;
+// At least this many pixels, for the map to be more than a stamp; at most 8192 a side.
+inline constexpr int min_figure_width = 400, min_figure_height = 300, max_figure_side = 8192;
+
+// A figure's size from the command line: "900x700" -> {900, 700}, or vn::Error naming `option`.
+struct FigureSize {
+  int width, height;
+};
+FigureSize figure_size(const std::string& text, const std::string& option);
 
 // map.png: `map` (as big as map_area(width, height)) under `title`, with its legend.
 void write_map_picture(const TopDownMap& map, const std::string& title, int width, int height,
@@ -55,6 +62,16 @@ void write_map_picture(const TopDownMap& map, const std::string& title, int widt
 // counts the episodes of each outcome, then explains the map.
 void write_trajectories_picture(const TopDownMap& map, const std::vector<Trajectory>& trajectories,
                                 const std::string& title, int width, int height, const std::filesystem::path& png);
+
+// "run NAME: flight paths of training episodes A to B", the title of trajectories.png.
+std::string trajectories_title(const std::string& run_name, const std::vector<Trajectory>& trajectories);
+
+// trajectories.png: `trajectories` over the map of `env` after reset(map_seed) (a run's
+// first training episode: train_episode_seed(run_seed, 0)), a figure of width × height
+// pixels. When there is no path to draw or the env has no map, says so in `log` instead
+// and returns false.
+bool draw_trajectories(Environment& env, std::uint64_t map_seed, const std::vector<Trajectory>& trajectories,
+                       const std::string& title, int width, int height, const std::filesystem::path& png, Logger& log);
 
 // The colour of an outcome's paths: green reached, red collided, purple out of bounds,
 // grey ended otherwise, blue timed out.

@@ -46,7 +46,8 @@ Progress::Progress(RunLog& log, std::int64_t total_episodes)
       start_(std::chrono::steady_clock::now()),
       last_print_(start_) {}
 
-void Progress::update(const EpisodeResult& e, std::int64_t total_steps) {
+void Progress::on_episode(const EpisodeResult& e) {
+  steps_ += e.steps;
   last_returns_.push_back(e.total_return);
   if (last_returns_.size() > 10) last_returns_.pop_front();
   const auto now = std::chrono::steady_clock::now();
@@ -61,7 +62,7 @@ void Progress::update(const EpisodeResult& e, std::int64_t total_steps) {
 
   const double seconds = std::chrono::duration<double>(now - start_).count();
   const double mean = std::accumulate(last_returns_.begin(), last_returns_.end(), 0.0) / last_returns_.size();
-  const double steps_per_s = seconds > 0 ? total_steps / seconds : 0;
+  const double steps_per_s = seconds > 0 ? steps_ / seconds : 0;
   std::string eta = "";
   if (total_ > 0 && e.episode > 0) {
     eta = fmt::format("  ETA {:.0f}s", seconds / e.episode * (total_ - e.episode));
@@ -78,7 +79,7 @@ void Progress::update(const EpisodeResult& e, std::int64_t total_steps) {
   }
 }
 
-void Progress::finish() {
+void Progress::on_training_end() {
   if (line_open_) std::fputs("\n", stdout);
   line_open_ = false;
 }

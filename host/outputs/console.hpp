@@ -11,6 +11,7 @@
 #include <memory>
 #include <vn/logger.hpp>
 
+#include "train/run_observer.hpp"
 #include "train/trainer.hpp"
 
 namespace vn::host {
@@ -27,11 +28,11 @@ class RunLog final : public Logger {
   std::shared_ptr<spdlog::logger> logger_;
 };
 
-class Progress {
+class Progress final : public RunObserver {
  public:
   Progress(RunLog& log, std::int64_t total_episodes);
-  void update(const EpisodeResult& episode, std::int64_t total_steps);
-  void finish();
+  void on_episode(const EpisodeResult& episode) override;
+  void on_training_end() override;
 
  private:
   RunLog& log_;
@@ -39,6 +40,7 @@ class Progress {
   bool terminal_;
   std::deque<double> last_returns_;
   std::chrono::steady_clock::time_point start_, last_print_;
+  std::int64_t steps_ = 0;  // taken since it started: a resumed run's speed is this process's
   std::int64_t last_line_episode_ = 0;
   bool line_open_ = false;
 };

@@ -10,13 +10,15 @@
 #include <vn/environment.hpp>
 #include <vn/logger.hpp>
 
+#include "train/run_observer.hpp"
+
 namespace cv {
 class VideoWriter;
 }
 
 namespace vn::host {
 
-class EpisodeVideo {
+class EpisodeVideo final : public RunObserver {
  public:
   // Films nothing when `every` is 0; says in `log`, once, when the env has no camera.
   EpisodeVideo(const std::filesystem::path& folder, const ObservationSpec& spec, std::int64_t every, Logger& log);
@@ -24,8 +26,7 @@ class EpisodeVideo {
   EpisodeVideo(const EpisodeVideo&) = delete;
   EpisodeVideo& operator=(const EpisodeVideo&) = delete;
 
-  // Trainer::StepHook's arguments.
-  void on_step(std::int64_t episode, std::int64_t step, const EnvStep& out, bool last);
+  void on_step(std::int64_t episode, std::int64_t step, const EnvStep& out, bool last) override;
 
   // Episodes filmed so far.
   std::int64_t filmed() const { return filmed_; }

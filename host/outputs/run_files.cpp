@@ -163,7 +163,7 @@ void keep_first_rows(const fs::path& file, std::size_t rows) {
   write_atomically(file, kept);
 }
 
-void EpisodeCsv::write(const EpisodeResult& e) {
+void EpisodeCsv::on_episode(const EpisodeResult& e) {
   // {:.9g}: enough digits to tell rewards apart, short enough to read.
   std::string row = fmt::format("{},{},{:.9g},{:.9g},{},{},{:.6g},{:.6g}", e.episode, e.steps, e.total_return,
                                 e.discounted_return, int(e.success), int(e.collided), e.epsilon, e.wall_time_s);
@@ -180,9 +180,9 @@ LearnCsv::LearnCsv(const fs::path& file, const std::vector<std::string>& stat_na
   }
 }
 
-void LearnCsv::write(const EpisodeResult& e, std::int64_t step) {
-  std::string row = std::to_string(e.episode) + "," + std::to_string(step);
-  for (double stat : e.learn_stats) row += std::isfinite(stat) ? fmt::format(",{:.9g}", stat) : ",";
+void LearnCsv::on_episode(const EpisodeResult& e) {
+  std::string row = std::to_string(e.episode) + "," + std::to_string(e.total_steps);
+  for (double stat : e.learn_stats) row += e.learn_calls > 0 ? fmt::format(",{:.9g}", stat) : ",";
   file_.write(row + "\n");
 }
 

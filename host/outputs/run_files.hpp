@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "outputs/file_writes.hpp"
+#include "train/run_observer.hpp"
 #include "train/trainer.hpp"
 
 namespace vn::host {
@@ -51,15 +52,15 @@ bool run_finished(const std::filesystem::path& folder);
 
 void write_config(const std::filesystem::path& file, const YAML::Node& resolved);
 
-// One row per episode, flushed as it is written, so a killed run keeps its rows. The
-// header is a contract:
+// episodes.csv (and eval.csv): a row per episode, flushed as it is written, so a killed
+// run keeps its rows. The header is a contract:
 //   episode,steps,return,discounted_return,success,collided,epsilon,wall_time_s,r_<term>...
-class EpisodeCsv {
+class EpisodeCsv final : public RunObserver {
  public:
   // append: continue a file that holds a header already (a resumed run).
   EpisodeCsv(const std::filesystem::path& file, const std::vector<std::string>& term_names, bool append = false);
-  void write(const EpisodeResult& episode);
-  void sync() { file_.sync(); }
+  void on_episode(const EpisodeResult& episode) override;
+  void sync() override { file_.sync(); }
 
  private:
   LineFile file_;
@@ -69,13 +70,14 @@ class EpisodeCsv {
 void keep_first_rows(const std::filesystem::path& file, std::size_t rows);
 
 // learn.csv: per training episode, the mean of each statistic the agent's learn() reports
-// (critic_loss, ...), empty where it did not learn yet. Header: episode,step,<stat names>.
-class LearnCsv {
+// (critic_loss, ...): empty where it did not learn in that episode, `nan` or `inf` where it
+// did and a statistic was not finite. Header: episode,step,<stat names>, where step is the
+// training steps taken by the end of the episode, for plots against steps.
+class LearnCsv final : public RunObserver {
  public:
   LearnCsv(const std::filesystem::path& file, const std::vector<std::string>& stat_names, bool append);
-  // `step`: the training steps taken by the end of the episode, for plots against steps.
-  void write(const EpisodeResult& episode, std::int64_t step);
-  void sync() { file_.sync(); }
+  void on_episode(const EpisodeResult& episode) override;
+  void sync() override { file_.sync(); }
 
  private:
   LineFile file_;

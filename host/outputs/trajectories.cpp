@@ -9,9 +9,7 @@
 #include <fstream>
 #include <vn/error.hpp>
 
-#include "figures/pictures.hpp"
 #include "outputs/file_writes.hpp"
-#include "train/trainer.hpp"
 
 namespace vn::host {
 namespace {
@@ -61,8 +59,9 @@ std::string_view outcome_label(Outcome outcome) {
   }
 }
 
-TrajectoryRecorder::TrajectoryRecorder(const Environment& env, std::size_t keep)
+TrajectoryRecorder::TrajectoryRecorder(const Environment& env, std::size_t keep, std::filesystem::path csv)
     : keep_(keep),
+      csv_(std::move(csv)),
       north_(position(env.observation_spec().feature_names, "position_n")),
       east_(position(env.observation_spec().feature_names, "position_e")),
       reached_(position(env.signal_names(), "reached")),
@@ -85,6 +84,10 @@ void TrajectoryRecorder::on_step(std::int64_t episode, std::int64_t step, const 
   }
   kept_.push_back(std::move(current_));
   if (kept_.size() > keep_) kept_.pop_front();
+}
+
+void TrajectoryRecorder::sync() {
+  if (records()) write_trajectories(csv_, trajectories());
 }
 
 void TrajectoryRecorder::restore(const std::vector<Trajectory>& earlier) {
@@ -138,28 +141,6 @@ std::vector<Trajectory> read_trajectories(const std::filesystem::path& csv) {
     out.back().points.emplace_back(north, east);
   }
   return out;
-}
-
-std::string trajectories_title(const std::string& run_name, const std::vector<Trajectory>& trajectories) {
-  if (trajectories.empty()) return "run " + run_name + ": no flight paths";
-  const std::int64_t first = trajectories.front().episode, last = trajectories.back().episode;
-  return first == last ? fmt::format("run {}: flight path of training episode {}", run_name, first)
-                       : fmt::format("run {}: flight paths of training episodes {} to {}", run_name, first, last);
-}
-
-bool draw_trajectories(Environment& env, std::uint64_t run_seed, const std::vector<Trajectory>& trajectories,
-                       const std::string& title, int width, int height, const std::filesystem::path& png, Logger& log) {
-  if (trajectories.empty()) {
-    log.info("no flight paths were recorded: no " + png.filename().string());
-    return false;
-  }
-  TopDownMap map;
-  if (!env_map(env, train_episode_seed(run_seed, 0), width, height, map)) {
-    log.info("the env draws no top-down map: no " + png.filename().string() + " (the paths are in trajectories.csv)");
-    return false;
-  }
-  write_trajectories_picture(map, trajectories, title, width, height, png);
-  return true;
 }
 
 }  // namespace vn::host

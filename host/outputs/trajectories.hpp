@@ -13,7 +13,8 @@
 #include <string_view>
 #include <vector>
 #include <vn/environment.hpp>
-#include <vn/logger.hpp>
+
+#include "train/run_observer.hpp"
 
 namespace vn::host {
 
@@ -31,17 +32,19 @@ struct Trajectory {
   std::vector<std::pair<double, double>> points;  // north, east (m) after each step, the reset first
 };
 
-class TrajectoryRecorder {
+// Keeps the flight paths of the last `keep` training episodes, and writes them to `csv`
+// whenever the run syncs its files (checkpoints, the end).
+class TrajectoryRecorder final : public RunObserver {
  public:
-  // Keeps the last `keep` episodes of `env`, which must outlive the recorder.
-  TrajectoryRecorder(const Environment& env, std::size_t keep);
+  // `env` must outlive the recorder.
+  TrajectoryRecorder(const Environment& env, std::size_t keep, std::filesystem::path csv);
 
   // Whether the env publishes position_n and position_e (and keep > 0): otherwise nothing
   // is recorded.
   bool records() const { return north_ >= 0 && east_ >= 0 && keep_ > 0; }
 
-  // Trainer::StepHook's arguments.
-  void on_step(std::int64_t episode, std::int64_t step, const EnvStep& out, bool last);
+  void on_step(std::int64_t episode, std::int64_t step, const EnvStep& out, bool last) override;
+  void sync() override;
 
   // Episodes recorded before (a resumed run's), oldest first; only the last `keep` stay.
   void restore(const std::vector<Trajectory>& earlier);
@@ -51,6 +54,7 @@ class TrajectoryRecorder {
 
  private:
   std::size_t keep_;
+  std::filesystem::path csv_;
   std::ptrdiff_t north_ = -1, east_ = -1;
   std::ptrdiff_t reached_ = -1, collided_ = -1, out_of_bounds_ = -1;
   std::deque<Trajectory> kept_;
@@ -58,15 +62,6 @@ class TrajectoryRecorder {
 };
 
 void write_trajectories(const std::filesystem::path& csv, const std::vector<Trajectory>& trajectories);
-
-// "run NAME: flight paths of training episodes A to B", the title of trajectories.png.
-std::string trajectories_title(const std::string& run_name, const std::vector<Trajectory>& trajectories);
-
-// trajectories.png: `trajectories` over the map of `env` as it is at the first training
-// episode of a run seeded `run_seed`, a figure of width × height pixels. When there is no
-// path to draw or the env has no map, says so in `log` instead and returns false.
-bool draw_trajectories(Environment& env, std::uint64_t run_seed, const std::vector<Trajectory>& trajectories,
-                       const std::string& title, int width, int height, const std::filesystem::path& png, Logger& log);
 
 // Throws vn::Error naming the file and line when it is not a trajectories.csv.
 std::vector<Trajectory> read_trajectories(const std::filesystem::path& csv);

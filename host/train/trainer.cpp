@@ -62,23 +62,22 @@ double Trainer::reward(const Signals& now, const Signals& before, std::vector<do
   return r;
 }
 
-EpisodeResult Trainer::run_episode(std::uint64_t seed, double epsilon, Mode mode, std::int64_t step_budget) {
+EpisodeResult Trainer::run_episode(std::int64_t episode, std::uint64_t seed, double epsilon, Mode mode,
+                                   std::int64_t step_budget, const RunObservers& observers) {
   Environment& env = *ex_.env;
   Agent& agent = *ex_.agent;
   const bool training = mode == Mode::train;
   EpisodeResult result;
+  result.episode = episode;
   result.epsilon = epsilon;
   result.terms.assign(ex_.rewards.size(), 0.0);
   result.learn_stats.assign(stats_.size(), 0.0);
-  std::int64_t learn_calls = 0;
 
   EnvStep* now = &steps_[0];
   EnvStep* next = &steps_[1];
   env.reset(seed, *now);  // lines 10-12
   for (auto& w : ex_.rewards) w.term->reset();
-  const std::int64_t episode = totals_.episodes + 1;
-  const bool hooked = training && step_hook_;
-  if (hooked) step_hook_(episode, 0, *now, false);
+  for (RunObserver* o : observers) o->on_step(episode, 0, *now, false);
 
   const std::int64_t limit = std::min(ex_.run.max_steps, step_budget);
   double discount = 1;
@@ -100,7 +99,7 @@ EpisodeResult Trainer::run_episode(std::uint64_t seed, double epsilon, Mode mode
 
     const bool terminated = next->terminated;
     const bool truncated = !terminated && t >= limit;
-    if (hooked) step_hook_(episode, t, *next, terminated || truncated);
+    for (RunObserver* o : observers) o->on_step(episode, t, *next, terminated || truncated);
     if (training) {
       ex_.buffer->add({now->obs, action_, static_cast<float>(r), next->obs, terminated, truncated});  // line 20
       ++totals_.steps;
@@ -110,7 +109,7 @@ EpisodeResult Trainer::run_episode(std::uint64_t seed, double epsilon, Mode mode
         for (std::int64_t g = 0; g < ex_.run.gradient_steps; ++g) {
           agent.learn(*ex_.buffer, learn_rng_, stats_);
           for (std::size_t i = 0; i < stats_.size(); ++i) result.learn_stats[i] += stats_[i];
-          ++learn_calls;
+          ++result.learn_calls;
           ++totals_.learn_calls;
         }
       }
@@ -126,28 +125,32 @@ EpisodeResult Trainer::run_episode(std::uint64_t seed, double epsilon, Mode mode
   if (out_of_bounds_signal_ >= 0) {
     result.out_of_bounds = now->signals[static_cast<std::size_t>(out_of_bounds_signal_)] != 0;
   }
-  for (double& stat : result.learn_stats) stat = learn_calls > 0 ? stat / static_cast<double>(learn_calls) : NAN;
+  for (double& stat : result.learn_stats) {
+    stat = result.learn_calls > 0 ? stat / static_cast<double>(result.learn_calls) : NAN;
+  }
+  result.total_steps = training ? totals_.steps : 0;
   result.wall_time_s = elapsed();
+  for (RunObserver* o : observers) o->on_episode(result);
   return result;
 }
 
-TrainingTotals Trainer::train(const EpisodeCallback& on_episode) {
+TrainingTotals Trainer::train(const RunObservers& observers) {
   start_ = std::chrono::steady_clock::now();
   const RunSettings& run = ex_.run;
   auto more_episodes = [&] { return run.episodes == 0 || totals_.episodes < run.episodes; };
   auto more_steps = [&] { return run.total_steps == 0 || totals_.steps < run.total_steps; };
   while (more_episodes() && more_steps()) {  // line 9
     const std::int64_t budget = run.total_steps == 0 ? run.max_steps : run.total_steps - totals_.steps;
-    EpisodeResult result = run_episode(train_episode_seed(run.seed, totals_.episodes),
-                                       exploration_.epsilon(totals_.episodes), Mode::train, budget);
-    result.episode = ++totals_.episodes;
-    if (on_episode) on_episode(result);
+    const std::int64_t index = totals_.episodes++;
+    run_episode(index + 1, train_episode_seed(run.seed, index), exploration_.epsilon(index), Mode::train, budget,
+                observers);
   }
   totals_.wall_time_s = elapsed();
+  for (RunObserver* o : observers) o->on_training_end();
   return totals_;
 }
 
-std::vector<EpisodeResult> Trainer::evaluate(std::int64_t episodes, const EpisodeCallback& on_episode) {
+std::vector<EpisodeResult> Trainer::evaluate(std::int64_t episodes, const RunObservers& observers) {
   // Evaluation episodes time themselves from their start; training's clock, which an
   // evaluation during training interrupts, carries on afterwards (counting the evaluation).
   const auto training_start = start_;
@@ -156,15 +159,22 @@ std::vector<EpisodeResult> Trainer::evaluate(std::int64_t episodes, const Episod
   elapsed_before_ = 0;
   std::vector<EpisodeResult> results;
   for (std::int64_t i = 0; i < episodes; ++i) {
-    EpisodeResult result = run_episode(derive_seed(ex_.run.seed, kEvalEpisodes, static_cast<std::uint64_t>(i)), 0,
-                                       Mode::evaluate, ex_.run.max_steps);
-    result.episode = i + 1;
-    if (on_episode) on_episode(result);
-    results.push_back(std::move(result));
+    results.push_back(run_episode(i + 1, derive_seed(ex_.run.seed, kEvalEpisodes, static_cast<std::uint64_t>(i)), 0,
+                                  Mode::evaluate, ex_.run.max_steps, observers));
   }
   start_ = training_start;
   elapsed_before_ = training_before;
   return results;
+}
+
+EpisodeLog::EpisodeLog(std::size_t keep, std::vector<EpisodeResult> earlier)
+    : keep_(keep), episodes_(std::move(earlier)) {
+  if (keep_ > 0 && episodes_.size() > keep_) episodes_.erase(episodes_.begin(), episodes_.end() - keep_);
+}
+
+void EpisodeLog::on_episode(const EpisodeResult& episode) {
+  if (keep_ > 0 && episodes_.size() == keep_) episodes_.erase(episodes_.begin());
+  episodes_.push_back(episode);
 }
 
 }  // namespace vn::host

@@ -4,18 +4,19 @@
 #include <Eigen/Core>
 #include <chrono>
 #include <cstdint>
-#include <functional>
 #include <vector>
 #include <vn/plugin.hpp>
 
 #include "experiment/experiment.hpp"
 #include "train/exploration.hpp"
+#include "train/run_observer.hpp"
 
 namespace vn::host {
 
 struct EpisodeResult {
   std::int64_t episode = 0;  // 1-based
   std::int64_t steps = 0;
+  std::int64_t total_steps = 0;  // training: the run's steps by the end of this episode; evaluation: 0
   double total_return = 0;       // Σ r_t, with r_t = Σ_i w_i · term_i (Eq. 12)
   double discounted_return = 0;  // Σ γ^t r_t (Eq. 1), γ = run.discount
   bool success = false;          // the env's `reached` signal at the last step, if it has one
@@ -24,6 +25,7 @@ struct EpisodeResult {
   double epsilon = 0;
   double wall_time_s = 0;        // since training started
   std::vector<double> terms;     // Σ_t term_i, unweighted, in the config's order
+  std::int64_t learn_calls = 0;     // learn() calls in this episode
   std::vector<double> learn_stats;  // agent.stat_names(): mean over the episode's learn() calls, NaN if none
 };
 
@@ -48,33 +50,27 @@ std::uint64_t train_episode_seed(std::uint64_t run_seed, std::int64_t index);
 
 class Trainer {
  public:
-  using EpisodeCallback = std::function<void(const EpisodeResult&)>;
-  // What the env wrote at `step` of training episode `episode` (1-based): step 0 is the
-  // reset; `last` marks the step that ends the episode (terminated or truncated).
-  using StepHook = std::function<void(std::int64_t episode, std::int64_t step, const EnvStep& out, bool last)>;
-
   explicit Trainer(Experiment& experiment);
-
-  // Called at every training step, for recording what the drone saw and where it flew.
-  void set_step_hook(StepHook hook) { step_hook_ = std::move(hook); }
 
   // Algorithm 1: episodes of ε-greedy, noisy actions, every transition stored, and
   // agent.learn() after every step once the buffer holds run.learn_start transitions.
-  TrainingTotals train(const EpisodeCallback& on_episode);
+  // Each observer sees every step and episode, then the end of training.
+  TrainingTotals train(const RunObservers& observers = {});
 
   // Deterministic episodes: the policy's own actions, no noise, no storing, no learning,
   // on episode seeds apart from training's. Between training episodes (run.eval_every) it
   // leaves training as it was: the same episodes follow as without it.
-  std::vector<EpisodeResult> evaluate(std::int64_t episodes, const EpisodeCallback& on_episode);
+  std::vector<EpisodeResult> evaluate(std::int64_t episodes, const RunObservers& observers = {});
 
-  // Between episodes (in an on_episode callback, or before train()): the state to save, and
-  // a saved state to continue from.
+  // Between episodes (in an observer's on_episode, or before train()): the state to save,
+  // and a saved state to continue from.
   TrainerState state() const;
   void restore(const TrainerState& state);
 
  private:
   enum class Mode { train, evaluate };
-  EpisodeResult run_episode(std::uint64_t seed, double epsilon, Mode mode, std::int64_t step_budget);
+  EpisodeResult run_episode(std::int64_t episode, std::uint64_t seed, double epsilon, Mode mode,
+                            std::int64_t step_budget, const RunObservers& observers);
   double reward(const Signals& now, const Signals& before, std::vector<double>& term_sums);
   double elapsed() const;
 
@@ -85,13 +81,25 @@ class Trainer {
   EnvStep steps_[2];
   Eigen::VectorXf action_;
   std::vector<double> stats_;
-  StepHook step_hook_;
   std::ptrdiff_t reached_signal_ = -1;
   std::ptrdiff_t collided_signal_ = -1;
   std::ptrdiff_t out_of_bounds_signal_ = -1;
   TrainingTotals totals_;
   std::chrono::steady_clock::time_point start_;
   double elapsed_before_ = 0;  // wall time of the run before it was resumed
+};
+
+// Keeps the results of the last `keep` episodes it sees (every one when `keep` is 0), after
+// those of `earlier`: the summary's last training episodes, and tests.
+class EpisodeLog final : public RunObserver {
+ public:
+  explicit EpisodeLog(std::size_t keep = 0, std::vector<EpisodeResult> earlier = {});
+  void on_episode(const EpisodeResult& episode) override;
+  const std::vector<EpisodeResult>& episodes() const { return episodes_; }
+
+ private:
+  std::size_t keep_;
+  std::vector<EpisodeResult> episodes_;
 };
 
 }  // namespace vn::host

@@ -26,10 +26,10 @@ std::string counter_config() {
 
 std::vector<EpisodeResult> train(vn::host::Experiment& ex, vn::host::TrainingTotals* totals = nullptr) {
   vn::host::Trainer trainer(ex);
-  std::vector<EpisodeResult> episodes;
-  const auto t = trainer.train([&](const EpisodeResult& e) { episodes.push_back(e); });
+  vn::host::EpisodeLog episodes;
+  const auto t = trainer.train({&episodes});
   if (totals) *totals = t;
-  return episodes;
+  return episodes.episodes();
 }
 
 vn::host::Experiment build(Config config) { return vn::host::build_experiment(config, vn::test::null_logger()); }

@@ -73,9 +73,9 @@ TEST(Pilot, AsTheExplorationGuideItFliesTheEpsilonSteps) {
   const auto train = [](Config c) {
     auto ex = vn::host::build_experiment(c, vn::test::null_logger());
     vn::host::Trainer trainer(ex);
-    std::vector<EpisodeResult> episodes;
-    trainer.train([&](const EpisodeResult& e) { episodes.push_back(e); });
-    return episodes;
+    vn::host::EpisodeLog episodes;
+    trainer.train({&episodes});
+    return episodes.episodes();
   };
   EXPECT_EQ(success_rate(train(config)), 0.0);
   config.set("exploration.guide={plugin: pilot}");

@@ -23,9 +23,9 @@ Config shipped(const std::vector<std::string>& sets = {}) {
 
 std::vector<EpisodeResult> train(vn::host::Experiment& ex) {
   vn::host::Trainer trainer(ex);
-  std::vector<EpisodeResult> episodes;
-  trainer.train([&](const EpisodeResult& e) { episodes.push_back(e); });
-  return episodes;
+  vn::host::EpisodeLog episodes;
+  trainer.train({&episodes});
+  return episodes.episodes();
 }
 
 TEST(NeighborhoodConfig, TrainsWithThePapersStepLimitAndRewardTerms) {

@@ -1,0 +1,53 @@
+// vnhost eval: a trained run's deterministic policy on fresh episodes, without learning.
+#include <fmt/format.h>
+
+#include "cli/commands.hpp"
+#include "experiment/config.hpp"
+#include "experiment/experiment.hpp"
+#include "outputs/console.hpp"
+#include "outputs/run_files.hpp"
+#include "outputs/run_summary.hpp"
+#include "train/checkpoint.hpp"
+#include "train/trainer.hpp"
+
+namespace vn::host {
+namespace fs = std::filesystem;
+
+void eval_command(const EvalOptions& options) {
+  const Config config = load_config(options.config, options.sets);
+  RunLog log;
+  Experiment ex = build_experiment(config, log);
+  if (options.episodes) ex.run.eval_episodes = *options.episodes;
+  if (ex.run.eval_episodes < 1) throw Error("say how many episodes to evaluate: --episodes N");
+  TrainerState state;
+  if (!read_checkpoint(options.checkpoint, state, *ex.agent, nullptr)) {
+    throw Error(options.checkpoint.string() + " holds no checkpoint.bin: name the folder of a run");
+  }
+  const fs::path folder = options.out ? *options.out : options.checkpoint / "evaluation";
+  fs::create_directories(folder);
+  log.add_file(folder / "log.txt");
+
+  Trainer trainer(ex);
+  EpisodeCsv csv(folder / "eval.csv", reward_names(ex));
+  const std::vector<EpisodeResult> eval = trainer.evaluate(ex.run.eval_episodes, {&csv});
+  csv.sync();
+  const EpisodeStats s = episode_stats(eval);
+  JsonObject()
+      .string("checkpoint", fs::absolute(options.checkpoint).lexically_normal().string())
+      .integer("trained_episodes", state.totals.episodes)
+      .integer("episodes", static_cast<std::int64_t>(eval.size()))
+      .number("return_mean", s.return_mean)
+      .number("return_std", s.return_std)
+      .number("success_rate", s.success_rate)
+      .number("collision_rate", s.collision_rate)
+      .number("out_of_bounds_rate", s.out_of_bounds_rate)
+      .write(folder / "eval.json");
+  log.info(
+      fmt::format("evaluated {} episodes after {} trained: return {:.2f} ± {:.2f}, success {:.0f}%, "
+                  "collisions {:.0f}%, out of bounds {:.0f}%",
+                  eval.size(), state.totals.episodes, s.return_mean, s.return_std, 100 * s.success_rate,
+                  100 * s.collision_rate, 100 * s.out_of_bounds_rate));
+  log.info("outputs in " + folder.string() + "/: eval.csv eval.json log.txt");
+}
+
+}  // namespace vn::host

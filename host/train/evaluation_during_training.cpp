@@ -1,0 +1,29 @@
+#include "train/evaluation_during_training.hpp"
+
+#include <fmt/format.h>
+
+#include "outputs/run_summary.hpp"
+
+namespace vn::host {
+
+EvaluationDuringTraining::EvaluationDuringTraining(Trainer& trainer, const RunSettings& run,
+                                                   const std::filesystem::path& csv, std::vector<EvalPoint> earlier,
+                                                   Logger& log)
+    : trainer_(trainer),
+      every_(run.eval_every),
+      episodes_(run.eval_episodes),
+      csv_(csv, !earlier.empty()),
+      points_(std::move(earlier)),
+      log_(log) {}
+
+void EvaluationDuringTraining::on_episode(const EpisodeResult& e) {
+  if (e.episode % every_ != 0) return;
+  const EpisodeStats s = episode_stats(trainer_.evaluate(episodes_));
+  points_.push_back(
+      {e.total_steps, e.episode, s.return_mean, s.return_std, s.success_rate, s.collision_rate, s.out_of_bounds_rate});
+  csv_.write(points_.back());
+  log_.info(fmt::format("episode {}: evaluated {} episodes: return {:.2f} ± {:.2f}, success {:.0f}%", e.episode,
+                        episodes_, s.return_mean, s.return_std, 100 * s.success_rate));
+}
+
+}  // namespace vn::host
