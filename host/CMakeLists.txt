@@ -14,7 +14,7 @@ add_library(vnhost_core STATIC
   cli/plugins_command.cpp cli/plugin_contract.cpp
   experiment/config.cpp experiment/settings.cpp experiment/experiment.cpp
   train/trainer.cpp train/exploration.cpp train/checkpoint.cpp train/periodic_checkpoint.cpp
-  train/evaluation_during_training.cpp
+  train/evaluation_during_training.cpp train/finite_checks.cpp
   outputs/run_files.cpp outputs/run_summary.cpp outputs/file_writes.cpp outputs/console.cpp
   outputs/trajectories.cpp outputs/episode_video.cpp
   sweep/sweep.cpp sweep/sweep_runner.cpp sweep/report.cpp sweep/statistics.cpp

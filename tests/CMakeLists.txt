@@ -27,7 +27,7 @@ vn_add_test(plot_tests unit/plot_test.cpp)
 # End to end: the vnhost executable as a user runs it, good input and bad.
 vn_add_test(e2e_tests e2e/run_test.cpp e2e/bad_input_test.cpp e2e/cli_test.cpp e2e/resume_test.cpp
   e2e/sweep_test.cpp e2e/pictures_test.cpp e2e/paper_configs_test.cpp e2e/plugins_show_test.cpp
-  e2e/run_folder_test.cpp e2e/run_vnhost.cpp)
+  e2e/run_folder_test.cpp e2e/non_finite_test.cpp e2e/run_vnhost.cpp)
 target_include_directories(e2e_tests PRIVATE e2e)
 target_link_libraries(e2e_tests PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(e2e_tests PRIVATE VNHOST="$<TARGET_FILE:vnhost>" VN_CONFORM="$<TARGET_FILE:vn-conform>")

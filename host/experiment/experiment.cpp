@@ -187,6 +187,7 @@ void check_experiment(const Config& config) { plan_experiment(config); }
 Experiment build_experiment(const Config& config, Logger& log) {
   const Plan p = plan_experiment(config);
   Experiment ex;
+  ex.log = &log;
   ex.run = p.run;
   ex.exploration = p.exploration;
 

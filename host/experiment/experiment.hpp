@@ -30,6 +30,7 @@ struct Experiment {
   std::shared_ptr<ReplayBuffer> buffer;
   std::vector<WeightedTerm> rewards;
   YAML::Node resolved;  // the merged config with every default filled in: config.yaml
+  Logger* log = nullptr;  // where the plugins write, and the training loop's warnings
 };
 
 // The reward terms' names in the config's order: episodes.csv's r_<name> columns.

@@ -82,7 +82,12 @@ const Schema& run_schema() {
           .integer("video_every", 0,
                    "film every N-th training episode's camera (RGB and depth side by side) into "
                    "video_episode_<n>.avi; 0: none",
-                   {.min = 0});
+                   {.min = 0})
+          .string("on_non_finite", "error",
+                  "a NaN or infinite feature, depth, signal, action, reward term or learn statistic: error stops "
+                  "the run with a line naming it (finished episodes and the last checkpoint are kept); warn says "
+                  "so and goes on",
+                  {"error", "warn"});
   return schema;
 }
 
@@ -150,6 +155,7 @@ RunSettings read_run(const Config& config) {
       .checkpoint_every = p.integer("checkpoint_every"),
       .trajectories = p.integer("trajectories"),
       .video_every = p.integer("video_every"),
+      .stop_on_non_finite = p.string("on_non_finite") == "error",
   };
   if (run.name.empty()) run.name = config.file().stem().string();
   if (run.eval_every > 0 && run.eval_episodes == 0) {

@@ -40,6 +40,7 @@ struct RunSettings {
   std::int64_t checkpoint_every;  // episodes; 0: only at the end
   std::int64_t trajectories;      // the last N training episodes' flight paths kept; 0: none
   std::int64_t video_every;       // film every N-th training episode; 0: none
+  bool stop_on_non_finite;        // run.on_non_finite: error (true) or warn
 };
 
 struct ExplorationSettings {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 namespace vn::host {
@@ -15,6 +16,21 @@ std::ptrdiff_t position(const std::vector<std::string>& names, const std::string
   return it == names.end() ? -1 : it - names.begin();
 }
 
+// The env writes every field of the EnvStep it is handed (vn/environment.hpp), which the
+// loop reuses from step to step. A debug build hands it one with every field spoiled, so
+// that a field an env forgets shows at once (a NaN the finite checks name, or an episode
+// that ends at every step) instead of as a stale value from an earlier step.
+void poison([[maybe_unused]] EnvStep& out) {
+#ifndef NDEBUG
+  constexpr float nan = std::numeric_limits<float>::quiet_NaN();
+  out.obs.features.setConstant(nan);
+  std::fill(out.obs.depth.data.begin(), out.obs.depth.data.end(), nan);
+  std::fill(out.obs.rgb.data.begin(), out.obs.rgb.data.end(), std::uint8_t{0xA5});
+  std::fill(out.signals.begin(), out.signals.end(), std::numeric_limits<double>::quiet_NaN());
+  out.terminated = true;
+#endif
+}
+
 }  // namespace
 
 std::uint64_t train_episode_seed(std::uint64_t run_seed, std::int64_t index) {
@@ -24,6 +40,7 @@ std::uint64_t train_episode_seed(std::uint64_t run_seed, std::int64_t index) {
 Trainer::Trainer(Experiment& experiment)
     : ex_(experiment),
       exploration_(experiment.exploration, experiment.env->action_spec()),
+      checks_(experiment),
       explore_rng_(derive_seed(experiment.run.seed, kExplore)),
       learn_rng_(derive_seed(experiment.run.seed, kLearn)),
       action_(experiment.env->action_spec().size()),
@@ -56,9 +73,11 @@ double Trainer::reward(const Signals& now, const Signals& before, std::vector<do
   for (std::size_t i = 0; i < ex_.rewards.size(); ++i) {
     const WeightedTerm& w = ex_.rewards[i];
     const double term = w.term->compute(now, before);
+    checks_.reward_term(i, term);
     term_sums[i] += term;
     r += w.weight * term;  // Eq. (12)
   }
+  checks_.reward(r);
   return r;
 }
 
@@ -75,23 +94,32 @@ EpisodeResult Trainer::run_episode(std::int64_t episode, std::uint64_t seed, dou
 
   EnvStep* now = &steps_[0];
   EnvStep* next = &steps_[1];
+  checks_.at(episode, 0, !training);
+  poison(*now);
   env.reset(seed, *now);  // lines 10-12
+  checks_.env_wrote(*now, "reset");
   for (auto& w : ex_.rewards) w.term->reset();
   for (RunObserver* o : observers) o->on_step(episode, 0, *now, false);
 
   const std::int64_t limit = std::min(ex_.run.max_steps, step_budget);
   double discount = 1;
   for (std::int64_t t = 1;; ++t) {
+    checks_.at(episode, t, !training);
     // Lines 14-16: ε-greedy choice, noise, clipping.
-    if (!training || !exploration_.explores(epsilon, explore_rng_))
+    if (!training || !exploration_.explores(epsilon, explore_rng_)) {
       agent.policy(now->obs, action_);
-    else if (ex_.guide)
+      checks_.action(action_, checks_.agent());
+    } else if (ex_.guide) {
       ex_.guide->policy(now->obs, action_);
-    else
+      checks_.action(action_, checks_.guide());
+    } else {
       exploration_.random_action(action_, explore_rng_);
+    }
     if (training) exploration_.add_noise_and_clip(action_, explore_rng_);
 
-    env.step(action_, *next);                                            // lines 17-18
+    poison(*next);
+    env.step(action_, *next);  // lines 17-18
+    checks_.env_wrote(*next, "step");
     const double r = reward(next->signals, now->signals, result.terms);  // line 19
     result.total_return += r;
     result.discounted_return += discount * r;
@@ -108,6 +136,7 @@ EpisodeResult Trainer::run_episode(std::int64_t episode, std::uint64_t seed, dou
           totals_.steps % ex_.run.train_freq == 0) {
         for (std::int64_t g = 0; g < ex_.run.gradient_steps; ++g) {
           agent.learn(*ex_.buffer, learn_rng_, stats_);
+          checks_.learn_stats(stats_);
           for (std::size_t i = 0; i < stats_.size(); ++i) result.learn_stats[i] += stats_[i];
           ++result.learn_calls;
           ++totals_.learn_calls;

@@ -9,6 +9,7 @@
 
 #include "experiment/experiment.hpp"
 #include "train/exploration.hpp"
+#include "train/finite_checks.hpp"
 #include "train/run_observer.hpp"
 
 namespace vn::host {
@@ -76,6 +77,7 @@ class Trainer {
 
   Experiment& ex_;
   Exploration exploration_;
+  FiniteChecks checks_;
   Rng explore_rng_;
   Rng learn_rng_;
   EnvStep steps_[2];

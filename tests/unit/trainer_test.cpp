@@ -139,4 +139,46 @@ TEST(Trainer, EvaluationIsDeterministicAndLeavesTheBufferAlone) {
   EXPECT_EQ(eval[0].epsilon, 0.0);
 }
 
+// run.on_non_finite: a NaN feature stops training at once, with a line naming the env,
+// the feature, the episode and the step; the episodes before it are the observers'.
+TEST(Trainer, ANonFiniteFeatureStopsTrainingNamingWhereItCameFrom) {
+  Config config = Config::parse(counter_config(), "counter.yaml");
+  config.set("env.params.nan_episode=3");
+  auto ex = build(config);
+  vn::host::Trainer trainer(ex);
+  vn::host::EpisodeLog episodes;
+  try {
+    trainer.train({&episodes});
+    FAIL() << "training went on past a NaN feature";
+  } catch (const vn::Error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "training episode 3, step 2: env 'counter' wrote feature t in step() = nan: the run stops here "
+              "(run.on_non_finite: error); the episodes before it and the last checkpoint are kept");
+  }
+  EXPECT_EQ(episodes.episodes().size(), 2u);
+}
+
+TEST(Trainer, AWeightedRewardThatOverflowsIsNamedAsSuch) {
+  Config config = Config::parse(counter_config(), "counter.yaml");
+  config.set("rewards.0.weight=1e308");  // r_1 = 1e308 - 0.5 is finite, r_2 = 2e308 is not
+  auto ex = build(config);
+  vn::host::Trainer trainer(ex);
+  try {
+    trainer.train();
+    FAIL() << "training went on past an infinite reward";
+  } catch (const vn::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("training episode 1, step 2: the weighted reward (Eq. 12"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("= inf"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Trainer, WarnGoesOnPastNonFiniteValues) {
+  Config config = Config::parse(counter_config(), "counter.yaml");
+  config.set("env.params.nan_episode=3");
+  config.set("run.on_non_finite=warn");
+  auto ex = build(config);
+  EXPECT_EQ(train(ex).size(), 4u);
+}
+
 }  // namespace
