@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <fstream>
 #include <optional>
-#include <sstream>
 
 #include "cli/commands.hpp"
 #include "experiment/config.hpp"
@@ -32,13 +31,6 @@ std::string emitted(const YAML::Node& node) {
   YAML::Emitter out;
   out << node;
   return out.c_str();
-}
-
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 // A learn.csv of an earlier vnhost, without its step column, gets one from the run's own
@@ -69,7 +61,17 @@ struct EarlierRun {
 // Restores the trainer, agent and buffer from the folder's checkpoint, and cuts the run's
 // files back to the episodes it counts: those after it are redone.
 EarlierRun resume(const fs::path& folder, Experiment& ex, Trainer& trainer) {
-  if (read_text(folder / "config.yaml").find(emitted(ex.resolved)) == std::string::npos) {
+  // The run's config.yaml, resolved again by this vnhost: a setting or plugin param added
+  // since, with its default, is no difference.
+  const fs::path saved = folder / "config.yaml";
+  std::string started_with;
+  try {
+    started_with = emitted(resolve_config(Config::load(saved)));
+  } catch (const Error& e) {
+    throw Error("run " + folder.string() + " cannot be resumed: the config it started with no longer reads: " +
+                e.what());
+  }
+  if (started_with != emitted(ex.resolved)) {
     throw Error("the config differs from the one run " + folder.string() +
                 " started with (its config.yaml): resume with `vnhost run " + folder.string() +
                 " --resume`, or start a new run");

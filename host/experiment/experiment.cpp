@@ -184,6 +184,42 @@ Plan plan_experiment(const Config& config) {
 
 void check_experiment(const Config& config) { plan_experiment(config); }
 
+namespace {
+
+// The resolved config: what runs, with every default, readable by vnhost run as is.
+YAML::Node resolved_config(const Config& config, const Plan& p) {
+  YAML::Node out;
+  for (const auto& folder : config_plugin_path(config)) out["plugin_path"].push_back(folder.string());
+  Params run = read_params(config, "run", run_schema(), "the run", "");
+  run.set("name", p.run.name);
+  run.set("discount", p.run.discount);
+  out["run"] = resolved_section(run, run_schema());
+  out["exploration"] = resolved_section(
+      read_params(config, "exploration", exploration_schema(), "exploration", "", {"epsilon", "guide"}),
+      exploration_schema());
+  out["exploration"]["epsilon"] =
+      resolved_section(read_params(config, "exploration.epsilon", epsilon_schema(), "", ""), epsilon_schema());
+  auto component = [](const Built& b, const std::string& named) {
+    YAML::Node node;
+    node["plugin"] = is_plugin_path(named) ? b.plugin->file.string() : std::string(b.plugin->descriptor->name);
+    node["params"] = to_yaml(b.params);
+    return node;
+  };
+  out["env"] = component(p.env, p.env_config.plugin);
+  out["agent"] = component(p.agent, p.agent_config.plugin);
+  out["buffer"] = component(p.buffer, p.buffer_config.plugin);
+  if (p.guided) out["exploration"]["guide"] = component(p.guide, p.guide_config.plugin);
+  for (std::size_t i = 0; i < p.terms.size(); ++i) {
+    YAML::Node node = component(p.terms[i], p.reward_configs[i].component.plugin);
+    node["name"] = p.term_names[i];
+    node["weight"] = to_yaml(ParamValue(p.reward_configs[i].weight));
+    out["rewards"].push_back(node);
+  }
+  return out;
+}
+
+}  // namespace
+
 Experiment build_experiment(const Config& config, Logger& log) {
   const Plan p = plan_experiment(config);
   Experiment ex;
@@ -225,36 +261,11 @@ Experiment build_experiment(const Config& config, Logger& log) {
     ex.rewards.push_back({name, r.weight, std::move(term)});
   }
 
-  // The resolved config: what ran, with every default, readable by vnhost run as is.
-  YAML::Node& out = ex.resolved;
-  for (const auto& folder : config_plugin_path(config)) out["plugin_path"].push_back(folder.string());
-  Params run = read_params(config, "run", run_schema(), "the run", "");
-  run.set("name", ex.run.name);
-  run.set("discount", ex.run.discount);
-  out["run"] = resolved_section(run, run_schema());
-  out["exploration"] = resolved_section(
-      read_params(config, "exploration", exploration_schema(), "exploration", "", {"epsilon", "guide"}),
-      exploration_schema());
-  out["exploration"]["epsilon"] =
-      resolved_section(read_params(config, "exploration.epsilon", epsilon_schema(), "", ""), epsilon_schema());
-  auto component = [](const Built& b, const std::string& named) {
-    YAML::Node node;
-    node["plugin"] = is_plugin_path(named) ? b.plugin->file.string() : std::string(b.plugin->descriptor->name);
-    node["params"] = to_yaml(b.params);
-    return node;
-  };
-  out["env"] = component(p.env, p.env_config.plugin);
-  out["agent"] = component(p.agent, p.agent_config.plugin);
-  out["buffer"] = component(p.buffer, p.buffer_config.plugin);
-  if (p.guided) out["exploration"]["guide"] = component(p.guide, p.guide_config.plugin);
-  for (std::size_t i = 0; i < p.terms.size(); ++i) {
-    YAML::Node node = component(p.terms[i], p.reward_configs[i].component.plugin);
-    node["name"] = ex.rewards[i].name;
-    node["weight"] = to_yaml(ParamValue(ex.rewards[i].weight));
-    out["rewards"].push_back(node);
-  }
+  ex.resolved = resolved_config(config, p);
   return ex;
 }
+
+YAML::Node resolve_config(const Config& config) { return resolved_config(config, plan_experiment(config)); }
 
 std::vector<std::string> reward_names(const Experiment& ex) {
   std::vector<std::string> names;

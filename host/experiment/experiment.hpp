@@ -33,6 +33,10 @@ struct Experiment {
   Logger* log = nullptr;  // where the plugins write, and the training loop's warnings
 };
 
+// What build_experiment's Experiment::resolved would be, without building a plugin: the
+// config with every default of this vnhost and its plugins filled in.
+YAML::Node resolve_config(const Config& config);
+
 // The reward terms' names in the config's order: episodes.csv's r_<name> columns.
 std::vector<std::string> reward_names(const Experiment& ex);
 

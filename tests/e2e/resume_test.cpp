@@ -142,6 +142,30 @@ TEST(Resume, ADamagedCheckpointIsAClearError) {
   EXPECT_NE(changed.err.find("the config differs"), std::string::npos) << changed.err;
 }
 
+// A run folder of an earlier vnhost, whose config.yaml lacks a setting added since, resumes:
+// its config is resolved again by this vnhost, the new setting taking its default.
+TEST(Resume, ARunOfAnEarlierVnhostWithoutANewerSettingResumes) {
+  const fs::path dir = vn::test::test_dir();
+  const fs::path config = dir / "experiment.yaml";
+  std::ofstream(config) << kConfig;
+  const std::string sets = " --set run.episodes=12 --set agent.params.learn_ms=0 --out " + (dir / "run").string();
+  ASSERT_EQ(run_vnhost("run " + config.string() + sets).exit_code, 0);
+  fs::remove(dir / "run/summary.json");  // as if killed after its last checkpoint
+  std::string saved = read_file(dir / "run/config.yaml");
+  const auto line = saved.find("  on_non_finite: error\n");
+  ASSERT_NE(line, std::string::npos) << saved;
+  std::ofstream(dir / "run/config.yaml") << saved.erase(line, std::string("  on_non_finite: error\n").size());
+
+  const auto resumed = run_vnhost("run " + config.string() + sets + " --resume");
+  EXPECT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_TRUE(fs::exists(dir / "run/summary.json"));
+  // A setting that differs still refuses.
+  fs::remove(dir / "run/summary.json");
+  const auto other = run_vnhost("run " + config.string() + sets + " --set run.on_non_finite=warn --resume");
+  EXPECT_NE(other.exit_code, 0);
+  EXPECT_NE(other.err.find("the config differs"), std::string::npos) << other.err;
+}
+
 TEST(Eval, ACheckpointEvaluatesDeterministically) {
   const fs::path dir = vn::test::test_dir();
   const fs::path config = dir / "experiment.yaml";
