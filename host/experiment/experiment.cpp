@@ -1,6 +1,7 @@
 #include "experiment/experiment.hpp"
 
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <set>
@@ -71,6 +72,11 @@ std::shared_ptr<Interface> make(const Built& built, Logger& log, std::uint64_t s
   Context context{logger_for(log, d.kind, d.name), seed, obs, action};
   try {
     return create<Interface>(*built.plugin, built.params, context);
+  } catch (const std::bad_alloc&) {
+    const double gib = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * sysconf(_SC_PAGE_SIZE) / (1 << 30);
+    throw Error(fmt::format("{}: {} '{}' ran out of memory while it was built (this machine has {:.1f} GiB): a size in "
+                            "its params is too large for it; `vnhost plugins show {}` lists them",
+                            key_path, to_string(d.kind), d.name, gib, d.name));
   } catch (const std::exception& e) {
     throw Error(key_path + ": " + to_string(d.kind) + " '" + d.name + "' could not be built: " + e.what());
   }

@@ -106,7 +106,7 @@ Schema actor_critic_schema() {
       .integer_list("hidden", {256, 256},
                     "fully connected layers from FC4, where the streams are concatenated, to the output layer; "
                     "without images this is the whole MLP",
-                    {.min = 1})
+                    {.min = 1, .max = 8192})
       .integer("threads", 1,
                "threads for the network math; more help only on cores nothing else uses, since every product "
                "waits for its slowest thread; 0: OMP_NUM_THREADS, or one per core",

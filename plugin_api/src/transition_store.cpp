@@ -1,7 +1,9 @@
 #include <sys/mman.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <bit>
+#include <cstdio>
 #include <cstring>
 #include <istream>
 #include <ostream>
@@ -43,6 +45,23 @@ constexpr std::size_t align_up(std::size_t n, std::size_t a) { return (n + a - 1
 std::uint64_t mix(std::uint64_t hash, std::uint64_t word) {
   hash = (hash ^ word) * 0x9fb21c651e98df25ULL;
   return hash ^ (hash >> 29);
+}
+
+// What a full buffer holds, `capacity` transitions of `bytes` each (a record and up to 2
+// frames: obs and next_obs, consecutive steps sharing theirs), in long double so that no
+// capacity overflows the product. Refused before anything is allocated, with the figures,
+// rather than a std::bad_alloc here or, worse, after hours of training when it fills.
+template <class Describe>
+void refuse_more_than_memory(std::size_t capacity, std::size_t bytes, const Describe& describe) {
+  const long double full = static_cast<long double>(capacity) * static_cast<long double>(bytes);
+  const long double memory = static_cast<long double>(sysconf(_SC_PHYS_PAGES)) * sysconf(_SC_PAGE_SIZE);
+  if (memory > 0 && full > memory) {
+    constexpr long double gib = 1024.0L * 1024.0L * 1024.0L;
+    char figures[160];
+    std::snprintf(figures, sizeof figures, "%.1Lf GiB when full (%zu bytes a transition), more than this machine's %.1Lf GiB",
+                  full / gib, bytes, memory / gib);
+    throw Error(describe() + ": needs " + figures + "; lower its capacity");
+  }
 }
 
 // "capacity 1000, 7 features, RGB 64x64x3, depth 64x64x1 up to 100 m, 4 actions", for messages.
@@ -144,6 +163,9 @@ TransitionStore::TransitionStore(const ObservationSpec& observation, int action_
   chunks_.resize(std::bit_ceil((2 * capacity_ + 2) / frames_per_chunk_ + 3));
   chunk_mask_ = chunks_.size() - 1;
   record_bytes_ = line_friendly(kRecordAction + 4 * static_cast<std::size_t>(action_size_));
+  refuse_more_than_memory(capacity_, record_bytes_ + 2 * frame_bytes_, [&] {
+    return owner_ + ": " + shape(capacity_, features_, spec_.rgb, spec_.depth, spec_.depth_max, action_size_);
+  });
   records_ = allocate(capacity_ * record_bytes_);
   depth_scratch_.resize(depth_pixels_);
 }

@@ -149,6 +149,12 @@ INSTANTIATE_TEST_SUITE_P(
                 {"experiment.yaml:6:", "reward term name 'a\\nb' must be lower-case letters, digits and _"}},
         BadCase{"per_alpha_not_finite", replace(kGood, "buffer: {plugin: er}", "buffer: {plugin: per, params: {alpha: 1e300}}"),
                 "", {"experiment.yaml:4:", "buffer.params.alpha = 1e+300 must be <= 1"}},
+        // Sizes a machine cannot hold: refused with the figures before anything is allocated.
+        BadCase{"buffer_larger_than_memory", replace(kGood, "buffer: {plugin: er}", "buffer: {plugin: er, params: {capacity: 1000000000000}}"),
+                "", {"buffer: buffer 'er' could not be built: er: capacity 1000000000000", "GiB when full (",
+                     "more than this machine's", "lower its capacity"}},
+        BadCase{"camera_too_large", replace(kGood, "env: {plugin: pendulum}", "env: {plugin: neighborhood, params: {width: 4096}}"),
+                "", {"env.params.width = 4096 must be <= 1024"}},
         BadCase{"long_value", replace(kGood, "episodes: 2", "episodes: " + std::string(100000, 'v')), "",
                 {"experiment.yaml:1:", "run.episodes must be of type int, not 'vvvv", "…", "vvvv'"}},
         BadCase{"long_set", kGood, "--set run." + std::string(100000, 's') + "=1",

@@ -53,8 +53,10 @@ std::string metres(const Eigen::Vector3d& v) {
 
 vn::Schema DroneEnv::schema() {
   return vn::Schema{}
-      .integer("width", 64, "camera image width (pixels)", {.min = 1, .max = 4096})
-      .integer("height", 64, "camera image height (pixels)", {.min = 1, .max = 4096})
+      // Up to 1024: the paper's camera is 64 × 64, and a buffer of 100,000 frames of a
+      // larger camera would not fit a machine's memory anyway.
+      .integer("width", 64, "camera image width (pixels)", {.min = 1, .max = 1024})
+      .integer("height", 64, "camera image height (pixels)", {.min = 1, .max = 1024})
       .number("fov", 90, "camera's horizontal field of view (degrees)", {.min = 1, .max = 170})
       .boolean("images", true,
                "observe the camera (RGB, and depth unless depth is false); false: the features alone, for fast "

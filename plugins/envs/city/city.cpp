@@ -45,7 +45,7 @@ class City final : public uav::DroneEnv {
     const city::Layout d;
     vn::Schema s = uav::DroneEnv::schema();
     uav::add_world_source(s, "its buildings, route and traffic");
-    s.number("size", d.size, "side of the square world (m)", {.min = 50})
+    s.number("size", d.size, "side of the square world (m)", {.min = 50, .max = 5000})
         .number("block", d.block, "distance between the centre lines of neighbouring roads (m)", {.min = 10})
         .number("road_width", d.road_width, "road width (m): two lanes", {.min = 4})
         .number("sidewalk_width", d.sidewalk_width, "width of the sidewalk round each block (m)", {.min = 1})
