@@ -15,14 +15,26 @@ add_library(vnhost_core STATIC
   experiment/config.cpp experiment/settings.cpp experiment/experiment.cpp
   train/trainer.cpp train/exploration.cpp train/checkpoint.cpp train/periodic_checkpoint.cpp
   train/evaluation_during_training.cpp train/finite_checks.cpp
-  outputs/run_files.cpp outputs/run_summary.cpp outputs/file_writes.cpp outputs/console.cpp
+  outputs/run_files.cpp outputs/run_summary.cpp outputs/provenance.cpp outputs/file_writes.cpp outputs/console.cpp
   outputs/trajectories.cpp outputs/episode_video.cpp
   sweep/sweep.cpp sweep/sweep_runner.cpp sweep/report.cpp sweep/statistics.cpp
   figures/figure.cpp figures/plot.cpp figures/pictures.cpp)
 target_include_directories(vnhost_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vnhost_core PUBLIC
   VizNav::hosting yaml-cpp spdlog::spdlog fmt::fmt opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)
-target_link_libraries(vnhost_core PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(vnhost_core PRIVATE nlohmann_json::nlohmann_json PkgConfig::xxhash)
+
+# Provenance (outputs/provenance.hpp): the version is project()'s, typed once; the source
+# commit is found again at every build and recompiles one small file when it changes.
+target_compile_definitions(vnhost_core PUBLIC VN_VERSION="${PROJECT_VERSION}")
+set(source_commit_cpp ${CMAKE_CURRENT_BINARY_DIR}/source_commit.cpp)
+add_custom_target(vn_source_commit
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${source_commit_cpp}
+          -P ${PROJECT_SOURCE_DIR}/cmake/source_commit.cmake
+  BYPRODUCTS ${source_commit_cpp}
+  COMMENT "the source tree's git commit")
+target_sources(vnhost_core PRIVATE ${source_commit_cpp})
+add_dependencies(vnhost_core vn_source_commit)
 
 # Sweeps over the ranks of mpirun when Open MPI is there; without it sweeps run locally.
 find_package(MPI COMPONENTS CXX)

@@ -31,17 +31,8 @@ void eval_command(const EvalOptions& options) {
   EpisodeCsv csv(folder / "eval.csv", reward_names(ex));
   const std::vector<EpisodeResult> eval = trainer.evaluate(ex.run.eval_episodes, {&csv});
   csv.sync();
+  write_eval_summary(folder / "eval.json", {options.checkpoint, state.totals.episodes, eval, provenance_of(ex)});
   const EpisodeStats s = episode_stats(eval);
-  JsonObject()
-      .string("checkpoint", fs::absolute(options.checkpoint).lexically_normal().string())
-      .integer("trained_episodes", state.totals.episodes)
-      .integer("episodes", static_cast<std::int64_t>(eval.size()))
-      .number("return_mean", s.return_mean)
-      .number("return_std", s.return_std)
-      .number("success_rate", s.success_rate)
-      .number("collision_rate", s.collision_rate)
-      .number("out_of_bounds_rate", s.out_of_bounds_rate)
-      .write(folder / "eval.json");
   log.info(
       fmt::format("evaluated {} episodes after {} trained: return {:.2f} ± {:.2f}, success {:.0f}%, "
                   "collisions {:.0f}%, out of bounds {:.0f}%",

@@ -12,6 +12,7 @@
 #include "figures/pictures.hpp"
 #include "outputs/console.hpp"
 #include "outputs/episode_video.hpp"
+#include "outputs/provenance.hpp"
 #include "outputs/run_files.hpp"
 #include "outputs/run_summary.hpp"
 #include "outputs/trajectories.hpp"
@@ -162,6 +163,7 @@ void run_command(const RunOptions& options) {
   const fs::path folder = options.out                        ? *options.out
                           : fs::is_directory(options.config) ? options.config
                                                              : fs::path(ex.run.output) / ex.run.name;
+  const Provenance provenance = provenance_of(ex);
   refuse_foreign_folder(folder);
   const RunFolderLock lock(folder);
   if (options.resume && run_finished(folder)) {
@@ -176,7 +178,7 @@ void run_command(const RunOptions& options) {
     earlier = resume(folder, ex, trainer);
   } else {
     make_run_folder(folder, options.overwrite || options.resume);
-    write_config(folder / "config.yaml", ex.resolved);
+    write_config(folder / "config.yaml", ex.resolved, provenance_comment(provenance));
   }
   log.add_file(folder / "log.txt");
   log.info(fmt::format("run {}: env {}, agent {}, buffer {}, {} reward term(s); seed {}{}", ex.run.name,
@@ -184,7 +186,7 @@ void run_command(const RunOptions& options) {
                        ex.resolved["buffer"]["plugin"].Scalar(), ex.rewards.size(), ex.run.seed,
                        resumed ? fmt::format(", resumed after episode {}", earlier.episodes.size()) : ""));
 
-  RunSummary summary{.run = ex.run.name};
+  RunSummary summary{.run = ex.run.name, .provenance = provenance};
   std::string pictures;
   {
     Training training(folder, ex, trainer, earlier, resumed, log);

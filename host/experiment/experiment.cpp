@@ -268,6 +268,9 @@ Experiment build_experiment(const Config& config, Logger& log) {
   }
 
   ex.resolved = resolved_config(config, p);
+  ex.plugins = {{"env", p.env.plugin}, {"agent", p.agent.plugin}, {"buffer", p.buffer.plugin}};
+  if (p.guided) ex.plugins.emplace_back("exploration.guide", p.guide.plugin);
+  for (std::size_t i = 0; i < p.terms.size(); ++i) ex.plugins.emplace_back("rewards." + std::to_string(i), p.terms[i].plugin);
   return ex;
 }
 

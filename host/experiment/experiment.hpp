@@ -31,6 +31,8 @@ struct Experiment {
   std::vector<WeightedTerm> rewards;
   YAML::Node resolved;  // the merged config with every default filled in: config.yaml
   Logger* log = nullptr;  // where the plugins write, and the training loop's warnings
+  // Each plugin loaded, by its role: env, agent, buffer, exploration.guide, rewards.<i>.
+  std::vector<std::pair<std::string, const LoadedPlugin*>> plugins;
 };
 
 // What build_experiment's Experiment::resolved would be, without building a plugin: the

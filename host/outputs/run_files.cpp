@@ -138,12 +138,12 @@ bool run_finished(const fs::path& folder) {
   return !ec && size > 0;
 }
 
-void write_config(const fs::path& file, const YAML::Node& resolved) {
+void write_config(const fs::path& file, const YAML::Node& resolved, const std::string& provenance) {
   YAML::Emitter out;
   out << resolved;
   write_atomically(file, std::string("# The resolved config of this run: every value, defaults included. "
                                      "vnhost run FILE repeats it.\n") +
-                             out.c_str() + "\n");
+                             provenance + out.c_str() + "\n");
 }
 
 EpisodeCsv::EpisodeCsv(const fs::path& file, const std::vector<std::string>& term_names, bool append)
@@ -255,35 +255,5 @@ std::vector<EpisodeResult> read_episodes(const fs::path& file) {
   return rows;
 }
 
-JsonObject& JsonObject::number(const std::string& key, double value) {
-  entries_.emplace_back(key, std::isfinite(value) ? fmt::format("{:.9g}", value) : "null");
-  return *this;
-}
-
-JsonObject& JsonObject::integer(const std::string& key, std::int64_t value) {
-  entries_.emplace_back(key, std::to_string(value));
-  return *this;
-}
-
-JsonObject& JsonObject::string(const std::string& key, const std::string& value) {
-  std::string quoted = "\"";
-  for (char c : value) {
-    if (c == '"' || c == '\\') quoted += '\\';
-    if (static_cast<unsigned char>(c) < 0x20)
-      quoted += fmt::format("\\u{:04x}", c);
-    else
-      quoted += c;
-  }
-  entries_.emplace_back(key, quoted + "\"");
-  return *this;
-}
-
-void JsonObject::write(const fs::path& file) const {
-  std::string text = "{\n";
-  for (std::size_t i = 0; i < entries_.size(); ++i) {
-    text += "  \"" + entries_[i].first + "\": " + entries_[i].second + (i + 1 < entries_.size() ? ",\n" : "\n");
-  }
-  write_atomically(file, text + "}\n");
-}
 
 }  // namespace vn::host

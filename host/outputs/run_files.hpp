@@ -50,7 +50,9 @@ class RunFolderLock {
 // empty summary is an unfinished run, to be resumed.
 bool run_finished(const std::filesystem::path& folder);
 
-void write_config(const std::filesystem::path& file, const YAML::Node& resolved);
+// config.yaml: the resolved config, under a comment saying what it is and, from
+// `provenance` ("# ..." lines), what made it.
+void write_config(const std::filesystem::path& file, const YAML::Node& resolved, const std::string& provenance);
 
 // episodes.csv (and eval.csv): a row per episode, flushed as it is written, so a killed
 // run keeps its rows. The header is a contract:
@@ -109,16 +111,5 @@ std::vector<EvalPoint> read_evals_during_training(const std::filesystem::path& f
 // is not one.
 std::vector<EpisodeResult> read_episodes(const std::filesystem::path& file);
 
-// A flat JSON object, numbers and strings, written in the order given, atomically.
-class JsonObject {
- public:
-  JsonObject& number(const std::string& key, double value);  // NaN is written as null
-  JsonObject& integer(const std::string& key, std::int64_t value);
-  JsonObject& string(const std::string& key, const std::string& value);
-  void write(const std::filesystem::path& file) const;
-
- private:
-  std::vector<std::pair<std::string, std::string>> entries_;
-};
 
 }  // namespace vn::host

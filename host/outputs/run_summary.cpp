@@ -1,10 +1,30 @@
 #include "outputs/run_summary.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <tuple>
 
 namespace vn::host {
+namespace {
+
+// In the order written, so that a person reads the file top down.
+using json = nlohmann::ordered_json;
+
+json to_json(const Provenance& p) {
+  json plugins = json::array();
+  for (const auto& b : p.plugins) {
+    plugins.push_back({{"role", b.role}, {"name", b.name}, {"version", b.version}, {"file", b.file}, {"xxh3", b.xxh3}});
+  }
+  return {{"vnhost", p.vnhost_version}, {"source_commit", p.source_commit}, {"plugins", plugins}};
+}
+
+// NaN and infinity are written as null (nlohmann's dump), the figures a person reads with
+// no more digits than a double needs.
+void write_json(const std::filesystem::path& file, const json& value) { write_atomically(file, value.dump(2) + "\n"); }
+
+}  // namespace
 
 EpisodeStats episode_stats(const std::vector<EpisodeResult>& episodes) {
   EpisodeStats s;
@@ -38,30 +58,48 @@ void write_run_summary(const std::filesystem::path& file, const RunSummary& r) {
                                                      std::tie(b.success_rate, b.return_mean);
                                             });
   const TrainingTotals& t = r.totals;
-  JsonObject()
-      .string("run", r.run)
-      .integer("episodes", t.episodes)
-      .integer("total_steps", t.steps)
-      .integer("learn_calls", t.learn_calls)
-      .number("wall_time_s", t.wall_time_s)
-      .number("steps_per_second", t.wall_time_s > 0 ? t.steps / t.wall_time_s : NAN)
-      .number("train_return_mean_last10", last.return_mean)
-      .number("train_success_rate_last10", last.success_rate)
-      .number("train_collision_rate_last10", last.collision_rate)
-      .integer("eval_episodes", static_cast<std::int64_t>(r.eval.size()))
-      .number("eval_return_mean", evaluated.return_mean)
-      .number("eval_return_std", evaluated.return_std)
-      .number("eval_success_rate", evaluated.success_rate)
-      .number("eval_collision_rate", evaluated.collision_rate)
-      .number("eval_out_of_bounds_rate", evaluated.out_of_bounds_rate)
-      .integer("evals_during_training", static_cast<std::int64_t>(r.evals.size()))
-      .integer("best_eval_episode", best.episode)
-      .integer("best_eval_step", best.step)
-      .number("best_eval_success_rate", best.success_rate)
-      .number("best_eval_return_mean", best.return_mean)
-      .number("last_eval_success_rate", latest.success_rate)
-      .number("last_eval_return_mean", latest.return_mean)
-      .write(file);
+  const json summary = {
+      {"run", r.run},
+      {"episodes", t.episodes},
+      {"total_steps", t.steps},
+      {"learn_calls", t.learn_calls},
+      {"wall_time_s", t.wall_time_s},
+      {"steps_per_second", t.wall_time_s > 0 ? t.steps / t.wall_time_s : NAN},
+      {"train_return_mean_last10", last.return_mean},
+      {"train_success_rate_last10", last.success_rate},
+      {"train_collision_rate_last10", last.collision_rate},
+      {"eval_episodes", r.eval.size()},
+      {"eval_return_mean", evaluated.return_mean},
+      {"eval_return_std", evaluated.return_std},
+      {"eval_success_rate", evaluated.success_rate},
+      {"eval_collision_rate", evaluated.collision_rate},
+      {"eval_out_of_bounds_rate", evaluated.out_of_bounds_rate},
+      {"evals_during_training", r.evals.size()},
+      {"best_eval_episode", best.episode},
+      {"best_eval_step", best.step},
+      {"best_eval_success_rate", best.success_rate},
+      {"best_eval_return_mean", best.return_mean},
+      {"last_eval_success_rate", latest.success_rate},
+      {"last_eval_return_mean", latest.return_mean},
+      {"provenance", to_json(r.provenance)},
+  };
+  write_json(file, summary);
+}
+
+void write_eval_summary(const std::filesystem::path& file, const EvalSummary& e) {
+  const EpisodeStats s = episode_stats(e.episodes);
+  const json summary = {
+      {"checkpoint", std::filesystem::absolute(e.checkpoint).lexically_normal().string()},
+      {"trained_episodes", e.trained_episodes},
+      {"episodes", e.episodes.size()},
+      {"return_mean", s.return_mean},
+      {"return_std", s.return_std},
+      {"success_rate", s.success_rate},
+      {"collision_rate", s.collision_rate},
+      {"out_of_bounds_rate", s.out_of_bounds_rate},
+      {"provenance", to_json(e.provenance)},
+  };
+  write_json(file, summary);
 }
 
 }  // namespace vn::host

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "outputs/provenance.hpp"
 #include "outputs/run_files.hpp"
 #include "train/trainer.hpp"
 
@@ -24,9 +25,20 @@ struct RunSummary {
   std::vector<EpisodeResult> last_training;  // the last 10 training episodes
   std::vector<EpisodeResult> eval;           // run.eval_episodes after training
   std::vector<EvalPoint> evals;              // run.eval_every's, during training
+  Provenance provenance;
 };
 
 // summary.json, written atomically and last: a run with one is finished (run_finished).
+// Non-finite figures (no episodes of a kind) are null.
 void write_run_summary(const std::filesystem::path& file, const RunSummary& summary);
+
+// eval.json of `vnhost eval`.
+struct EvalSummary {
+  std::filesystem::path checkpoint;  // the run folder evaluated
+  std::int64_t trained_episodes = 0;
+  std::vector<EpisodeResult> episodes;
+  Provenance provenance;
+};
+void write_eval_summary(const std::filesystem::path& file, const EvalSummary& summary);
 
 }  // namespace vn::host

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -19,14 +20,25 @@ std::vector<EpisodeResult> episodes_of(const SweepRun& run) {
   return fs::exists(csv) ? read_episodes(csv) : std::vector<EpisodeResult>{};
 }
 
-double eval_success_of(const SweepRun& run) {
+// What a report reads of a run's summary.json: its eval success and what made it.
+void read_summary(const SweepRun& run, RunFigures& f) {
+  f.eval_success = NAN;
+  f.made_by = "not known: the run has not finished, or an older vnhost wrote its summary.json";
   const fs::path summary = run.folder / "summary.json";
-  if (!fs::exists(summary)) return NAN;
+  if (!fs::exists(summary)) return;
   try {
     const YAML::Node json = YAML::LoadFile(summary.string());  // JSON is YAML
-    return json["eval_success_rate"] ? json["eval_success_rate"].as<double>() : NAN;
+    const YAML::Node eval = json["eval_success_rate"];
+    if (eval && !eval.IsNull()) f.eval_success = eval.as<double>();
+    if (const YAML::Node p = json["provenance"]; p && p.IsMap()) {
+      f.made_by = fmt::format("vnhost {} (source {})", p["vnhost"].as<std::string>(), p["source_commit"].as<std::string>());
+      for (const auto& b : p["plugins"]) {
+        f.made_by += fmt::format("; {} {} {} {}", b["role"].as<std::string>(), b["name"].as<std::string>(),
+                                 b["version"].as<std::string>(), b["xxh3"].as<std::string>().substr(0, 8));
+      }
+    }
   } catch (const YAML::Exception&) {
-    return NAN;  // a summary being written, or damaged: the run has no eval figure yet
+    // A summary being written, or damaged: the run has no eval figure yet.
   }
 }
 
@@ -41,7 +53,7 @@ RunFigures figures_of(const SweepRun& run, const std::vector<EpisodeResult>& row
   f.final_return /= static_cast<double>(k);
   f.success /= static_cast<double>(k);
   f.collision /= static_cast<double>(k);
-  f.eval_success = eval_success_of(run);
+  read_summary(run, f);
   // A window of `smooth` episodes, as the learning curves are smoothed; the first full one
   // counts from its last episode. Only episodes once ε has come to its final value count:
   // while a schedule (or a guide, exploration.guide) still flies most episodes, their
@@ -201,6 +213,15 @@ void write_summary_md(const Sweep& sweep, const std::vector<VariantSummary>& sum
                         cell(c.final_return, 1, "{:.1f}"), cell(c.episodes_to_half, 1, "{:.0f}"));
     }
   }
+  md << "\n## Made by\n\nThe vnhost and the plugin builds (name, version, the first digits of the file's XXH3 "
+        "hash) of each variant's runs, from their summary.json.\n\n";
+  for (const auto& s : summaries) {
+    if (s.builds.size() == 1) md << "- " << s.variant << ": " << s.builds[0] << "\n";
+    if (s.builds.size() < 2) continue;
+    md << "- " << s.variant << ": **its runs were made by " << s.builds.size() << " different builds**, so their "
+       << "spread is not only the seeds':\n";
+    for (const auto& b : s.builds) md << "  - " << b << "\n";
+  }
   write_atomically(sweep.folder / "summary.md", md.str());
 }
 
@@ -292,6 +313,9 @@ std::vector<VariantSummary> summarize_sweep(const Sweep& sweep) {
       if (!rows.empty()) s.runs.push_back(figures_of(run, rows, sweep.report));
     }
     s.seeds = static_cast<int>(s.runs.size());
+    for (const auto& r : s.runs) {
+      if (std::find(s.builds.begin(), s.builds.end(), r.made_by) == s.builds.end()) s.builds.push_back(r.made_by);
+    }
     s.final_return = estimate(column(s.runs, &RunFigures::final_return));
     s.success = estimate(column(s.runs, &RunFigures::success));
     s.collision = estimate(column(s.runs, &RunFigures::collision));
@@ -330,6 +354,12 @@ std::vector<PairComparison> compare_variants(const Sweep& sweep, const std::vect
 
 void write_report(const Sweep& sweep) {
   const auto summaries = summarize_sweep(sweep);
+  for (const auto& s : summaries) {
+    if (s.builds.size() > 1) {
+      fmt::print(stderr, "warning: the runs of variant {} were made by {} different builds (summary.md: Made by)\n",
+                 s.variant, s.builds.size());
+    }
+  }
   const auto pairs = compare_variants(sweep, summaries);
   write_summary_csv(sweep.folder / "summary.csv", summaries);
   if (!sweep.compare.empty()) write_comparisons_csv(sweep.folder / "comparisons.csv", pairs);

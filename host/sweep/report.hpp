@@ -21,6 +21,9 @@ struct RunFigures {
   // 50%, counting from the episode where ε reached its final value; NaN if it never does.
   double episodes_to_half = 0;
   double wall_time_s = 0;
+  // What made it (summary.json's provenance): "vnhost 0.1.0 (source 1234abcd5678); env
+  // neighborhood 1.0.0 b65af3d5, ..." with the first 8 digits of each plugin's file hash.
+  std::string made_by;
 };
 
 struct VariantSummary {
@@ -28,6 +31,7 @@ struct VariantSummary {
   int seeds = 0;  // runs with at least one episode
   std::vector<RunFigures> runs;
   Estimate final_return, success, collision, eval_success, episodes_to_half, wall_time_s;
+  std::vector<std::string> builds;  // the distinct made_by of its runs, in seed order
 };
 
 std::vector<VariantSummary> summarize_sweep(const Sweep& sweep);

@@ -1,6 +1,8 @@
 // vnhost run end to end, checked through the files it writes: pendulum with the random
 // agent, whose numbers are known in closed form, and the quickstart as `make run` runs it.
 #include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -67,6 +69,29 @@ TEST(PendulumRun, WritesEveryOutputWithSaneNumbers) {
   double eval_sum = 0;
   for (std::size_t i = 1; i < eval.size(); ++i) eval_sum += std::stod(split(eval[i], ',')[2]);
   EXPECT_NEAR(summary["eval_return_mean"].as<double>(), eval_sum / 5, 1e-3);
+}
+
+// Provenance: config.yaml and summary.json say which vnhost and which plugin files made
+// the run, each file with its XXH3-128 hash.
+TEST(PendulumRun, SaysWhatMadeIt) {
+  const fs::path dir = vn::test::test_dir() / "run";
+  ASSERT_EQ(run_vnhost("run " VN_SOURCE_DIR "/configs/pendulum.yaml --set run.episodes=2 --out " + dir.string()).exit_code, 0);
+  const auto summary = nlohmann::json::parse(read_file(dir / "summary.json"));
+  const auto& p = summary.at("provenance");
+  EXPECT_EQ(p.at("vnhost"), VN_VERSION);
+  EXPECT_FALSE(p.at("source_commit").get<std::string>().empty());
+  std::vector<std::string> roles, names;
+  for (const auto& plugin : p.at("plugins")) {
+    roles.push_back(plugin.at("role"));
+    names.push_back(plugin.at("name"));
+    EXPECT_TRUE(fs::exists(plugin.at("file").get<std::string>())) << plugin;
+    EXPECT_EQ(plugin.at("xxh3").get<std::string>().size(), 32u) << plugin;
+  }
+  EXPECT_EQ(roles, (std::vector<std::string>{"env", "agent", "buffer", "rewards.0"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"pendulum", "random", "er", "env_reward"}));
+  const std::string config = read_file(dir / "config.yaml");
+  EXPECT_NE(config.find("\n# made by vnhost " VN_VERSION " (source "), std::string::npos) << config;
+  EXPECT_NE(config.find("#   env: pendulum 1.0.0, "), std::string::npos) << config;
 }
 
 TEST(PendulumRun, TheResolvedConfigRepeatsTheRunExactly) {

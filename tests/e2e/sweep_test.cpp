@@ -89,6 +89,22 @@ TEST(Sweep, RunsInParallelIntoTheirOwnFoldersAndReports) {
   ASSERT_EQ(run_vnhost("report " + sweep.string()).exit_code, 0);
   EXPECT_EQ(summary_without_time(sweep / "summary.csv"), expected);
 
+  // Made by: one build per variant, the run's own plugin hashes; a run whose plugin build
+  // differs from its variant's other run is warned about.
+  const std::string md = read_file(sweep / "summary.md");
+  EXPECT_NE(md.find("- exploration.noise_sigma=0.0: vnhost " VN_VERSION " (source "), std::string::npos) << md;
+  const fs::path changed = sweep / "exploration.noise_sigma=0.3/seed_2/summary.json";
+  std::string json = read_file(changed);
+  const auto hash = json.find("\"xxh3\": \"") + 9;
+  json[hash] = json[hash] == '0' ? '1' : '0';
+  std::ofstream(changed) << json;
+  const auto warned = run_vnhost("report " + sweep.string());
+  ASSERT_EQ(warned.exit_code, 0) << warned.err;
+  EXPECT_NE(warned.err.find("warning: the runs of variant exploration.noise_sigma=0.3 were made by 2 different builds"),
+            std::string::npos)
+      << warned.err;
+  EXPECT_NE(read_file(sweep / "summary.md").find("**its runs were made by 2 different builds**"), std::string::npos);
+
   // vnhost plot draws any runs.
   const auto plot = run_vnhost("plot " + (sweep / "exploration.noise_sigma=0.0/seed_1").string() + " " +
                                (sweep / "exploration.noise_sigma=0.3/seed_1").string() + " -o " +

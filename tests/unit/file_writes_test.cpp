@@ -36,3 +36,21 @@ TEST(FileWrites, AFolderInTheWayIsAnErrorNamingIt) {
 }
 
 }  // namespace
+
+#include "outputs/provenance.hpp"
+
+namespace {
+
+// The reference vectors of XXH3-128 (xxHash's own test suite): the empty input, and the
+// hash changes with one byte.
+TEST(Provenance, FileHashIsXxh3Of128BitsOfTheBytes) {
+  const fs::path empty = fs::temp_directory_path() / "vn_empty_file";
+  std::ofstream(empty).close();
+  EXPECT_EQ(vn::host::file_hash(empty), "99aa06d3014798d86001c324468d497f");
+  const fs::path one = fs::temp_directory_path() / "vn_one_byte_file";
+  std::ofstream(one) << 'a';
+  EXPECT_NE(vn::host::file_hash(one), vn::host::file_hash(empty));
+  EXPECT_THROW(vn::host::file_hash(fs::temp_directory_path() / "vn_no_such_file"), vn::Error);
+}
+
+}  // namespace
