@@ -34,6 +34,9 @@ find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+# XXH3, the checkpoints' hash (vn/checkpoint_io.hpp). The prefix names the imported target,
+# PkgConfig::xxhash, which the installed SDK's package finds under the same name.
+pkg_check_modules(xxhash REQUIRED IMPORTED_TARGET libxxhash)
 
 # The build tree is laid out like the install tree, so vnhost finds the shipped
 # plugins the same way in both: <bin>/../lib/viznav/plugins.

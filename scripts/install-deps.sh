@@ -14,6 +14,8 @@ packages=(
   libboost-dev libboost-filesystem-dev libyaml-cpp-dev libspdlog-dev libfmt-dev libcli11-dev
   # machine-readable output (vnhost plugins show --json)
   nlohmann-json3-dev
+  # checkpoints' streaming hash (XXH3)
+  libxxhash-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # sweeps over several machines
