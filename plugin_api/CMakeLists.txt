@@ -1,10 +1,12 @@
 # The SDK: the public headers every plugin includes and a small support library.
-add_library(vn_plugin_api STATIC src/params.cpp src/transition_store.cpp)
+add_library(vn_plugin_api STATIC src/params.cpp src/transition_store.cpp src/checkpoint_io.cpp)
 add_library(VizNav::plugin_api ALIAS vn_plugin_api)
 target_include_directories(vn_plugin_api PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(vn_plugin_api PUBLIC Eigen3::Eigen Boost::headers)
+# Checkpoints' hash; not in the headers, but a static library's dependencies are its users'.
+target_link_libraries(vn_plugin_api PRIVATE PkgConfig::xxhash)
 target_compile_features(vn_plugin_api PUBLIC cxx_std_20)
 # Linked into every plugin: hidden, so plugins never export the SDK's symbols or bind to
 # another plugin's copy of them.

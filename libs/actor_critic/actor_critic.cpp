@@ -321,7 +321,7 @@ void ActorCritic::policy(const Observation& obs, Eigen::VectorXf& action) {
 }
 
 void ActorCritic::save(std::ostream& out) const {
-  nn::CheckpointWriter w;
+  nn::CheckpointWriter w(out, name_, kCheckpointVersion);
   w.put(total_it_);
   w.put(actor_loss_);
   w.put(actor_saturation_);
@@ -336,7 +336,7 @@ void ActorCritic::save(std::ostream& out) const {
   if (normalizer_) normalizer_->save(w);
   w.put(static_cast<std::uint64_t>(encoder_ != nullptr));
   if (encoder_) learner(*encoder_);
-  w.write(out, name_, kCheckpointVersion);
+  w.finish();
 }
 
 void ActorCritic::load(std::istream& in) {

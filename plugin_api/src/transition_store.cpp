@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <bit>
 #include <cstring>
-#include <istream>
-#include <ostream>
 #include <sstream>
 #include <vn/error.hpp>
 #include <vn/transition_store.hpp>
@@ -40,11 +38,6 @@ inline void copy_floats(float* to, const float* from, std::size_t n) {
 
 constexpr std::size_t align_up(std::size_t n, std::size_t a) { return (n + a - 1) / a * a; }
 
-std::uint64_t mix(std::uint64_t hash, std::uint64_t word) {
-  hash = (hash ^ word) * 0x9fb21c651e98df25ULL;
-  return hash ^ (hash >> 29);
-}
-
 // "capacity 1000, 7 features, RGB 64x64x3, depth 64x64x1 up to 100 m, 4 actions", for messages.
 std::string shape(std::uint64_t capacity, std::uint64_t features, const ImageSpec& rgb, const ImageSpec& depth,
                   float depth_max, int action_size) {
@@ -60,60 +53,6 @@ std::string shape(std::uint64_t capacity, std::uint64_t features, const ImageSpe
 }
 
 }  // namespace
-
-void CheckpointWriter::Checksum::add(const std::byte* p, std::size_t n) {
-  length += n;
-  while (pending_bytes > 0 && n > 0) {
-    pending |= std::uint64_t(*p++) << (8 * pending_bytes);
-    --n;
-    if (++pending_bytes == 8) {
-      hash = mix(hash, pending);
-      pending = 0;
-      pending_bytes = 0;
-    }
-  }
-  for (; n >= 8; n -= 8, p += 8) {
-    std::uint64_t word;
-    std::memcpy(&word, p, 8);
-    hash = mix(hash, word);
-  }
-  for (std::size_t i = 0; i < n; ++i) pending |= std::uint64_t(p[i]) << (8 * pending_bytes++);
-}
-
-std::uint64_t CheckpointWriter::Checksum::value() const {
-  std::uint64_t h = pending_bytes > 0 ? mix(hash, pending) : hash;
-  return mix(h, length);
-}
-
-void CheckpointWriter::bytes(const void* data, std::size_t n) {
-  out_.write(static_cast<const char*>(data), static_cast<std::streamsize>(n));
-  checksum_.add(static_cast<const std::byte*>(data), n);
-}
-
-void CheckpointWriter::finish() {
-  const std::uint64_t sum = checksum_.value();
-  out_.write(reinterpret_cast<const char*>(&sum), sizeof(sum));
-}
-
-void CheckpointReader::bytes(void* data, std::size_t n) {
-  if (!in_.read(static_cast<char*>(data), static_cast<std::streamsize>(n))) {
-    throw Error(owner_ + ": the checkpoint is truncated: it ends before the buffer's data does");
-  }
-  checksum_.add(static_cast<const std::byte*>(data), n);
-}
-
-void CheckpointReader::finish() {
-  const std::uint64_t expected = checksum_.value();
-  std::uint64_t stored;
-  if (!in_.read(reinterpret_cast<char*>(&stored), sizeof(stored))) {
-    throw Error(owner_ + ": the checkpoint is truncated: it ends before the buffer's checksum");
-  }
-  if (stored != expected) corrupted("its checksum does not match its contents");
-}
-
-void CheckpointReader::corrupted(const std::string& what) const {
-  throw Error(owner_ + ": the checkpoint is corrupted (" + what + "); resume from another checkpoint");
-}
 
 TransitionStore::TransitionStore(const ObservationSpec& observation, int action_size, std::size_t capacity,
                                  std::string owner)

@@ -22,73 +22,16 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
-#include <iosfwd>
 #include <memory>
 #include <new>
 #include <span>
 #include <string>
-#include <type_traits>
 #include <vector>
+#include <vn/checkpoint_io.hpp>
 #include <vn/replay_buffer.hpp>
 #include <vn/spaces.hpp>
 
 namespace vn {
-
-// Writes a checkpoint section and a checksum of everything written, so a reader can tell
-// a corrupted checkpoint from a good one.
-class CheckpointWriter {
- public:
-  explicit CheckpointWriter(std::ostream& out) : out_(out) {}
-
-  void bytes(const void* data, std::size_t n);
-  template <class T>
-  void value(const T& v) {
-    static_assert(std::is_trivially_copyable_v<T>);
-    bytes(&v, sizeof(T));
-  }
-  // Writes the checksum; the section ends here.
-  void finish();
-
- private:
-  friend class CheckpointReader;
-  // A 64-bit multiply-xorshift hash over 8-byte words; any one changed word changes it.
-  struct Checksum {
-    std::uint64_t hash = 0x6a09e667f3bcc908ULL;
-    std::uint64_t pending = 0;  // bytes not yet a whole word
-    int pending_bytes = 0;
-    std::uint64_t length = 0;
-    void add(const std::byte* p, std::size_t n);
-    std::uint64_t value() const;
-  };
-  std::ostream& out_;
-  Checksum checksum_;
-};
-
-// Reads what a CheckpointWriter wrote. `owner` starts every message ("per: ...").
-class CheckpointReader {
- public:
-  CheckpointReader(std::istream& in, std::string owner) : in_(in), owner_(std::move(owner)) {}
-
-  // Throws vn::Error when the stream ends first.
-  void bytes(void* data, std::size_t n);
-  template <class T>
-  T value() {
-    static_assert(std::is_trivially_copyable_v<T>);
-    T v;
-    bytes(&v, sizeof(T));
-    return v;
-  }
-  // Reads the checksum; throws vn::Error when it does not match what was read.
-  void finish();
-
-  // A vn::Error saying the checkpoint is corrupted, and `what` is wrong with it.
-  [[noreturn]] void corrupted(const std::string& what) const;
-
- private:
-  std::istream& in_;
-  std::string owner_;
-  CheckpointWriter::Checksum checksum_;
-};
 
 class TransitionStore {
  public:
@@ -127,7 +70,8 @@ class TransitionStore {
   std::size_t memory_bytes() const;
   std::size_t frames() const { return static_cast<std::size_t>(frame_end_ - frame_first_); }
 
-  // Every kept transition and frame. A load that throws leaves the store empty.
+  // Every kept transition and frame, into the buffer's checkpoint section, straight from
+  // the store's memory. A load that throws leaves the store empty.
   void save(CheckpointWriter& out) const;
   void load(CheckpointReader& in);
   void clear();

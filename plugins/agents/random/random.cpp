@@ -1,5 +1,6 @@
 // random: uniform actions within the bounds, learning nothing. The baseline a learning
 // agent must beat, and the agent for measuring the host and the envs on their own.
+#include <vn/checkpoint_io.hpp>
 #include <vn/plugin.hpp>
 
 namespace {
@@ -20,12 +21,14 @@ class RandomAgent final : public vn::Agent {
   void learn(vn::ReplayBuffer&, vn::Rng&, std::span<double>) override {}
 
   void save(std::ostream& out) const override {
-    const auto& s = rng_.state();
-    out.write(reinterpret_cast<const char*>(s.data()), sizeof(s));
+    vn::CheckpointWriter writer(out, "random", 1);
+    writer.value(rng_.state());
+    writer.finish();
   }
   void load(std::istream& in) override {
-    vn::Rng::State s;
-    if (!in.read(reinterpret_cast<char*>(s.data()), sizeof(s))) throw vn::Error("random agent: truncated state");
+    vn::CheckpointReader reader(in, "random", 1);
+    const auto s = reader.value<vn::Rng::State>();
+    reader.finish();
     rng_.set_state(s);
   }
 

@@ -1,14 +1,12 @@
 // er: experience replay (Lin 1992; Mnih et al. 2015): the last `capacity` transitions in
 // the SDK's compact store, sampled uniformly with replacement.
-#include <cstring>
-#include <istream>
-#include <ostream>
 #include <vn/plugin.hpp>
 #include <vn/transition_store.hpp>
 
 namespace {
 
-constexpr char kMagic[8] = {'V', 'N', 'E', 'R', 'v', '0', '0', '2'};
+// The content version of er's checkpoint section.
+constexpr std::uint32_t kCheckpointVersion = 3;
 
 class ExperienceReplay final : public vn::ReplayBuffer {
  public:
@@ -37,27 +35,19 @@ class ExperienceReplay final : public vn::ReplayBuffer {
   }
 
   void save(std::ostream& out) const override {
-    out.write(kMagic, sizeof(kMagic));
-    vn::CheckpointWriter writer(out);
+    vn::CheckpointWriter writer(out, "er", kCheckpointVersion);
     store_.save(writer);
     writer.finish();
   }
 
   void load(std::istream& in) override {
-    char magic[sizeof(kMagic)];
-    if (!in.read(magic, sizeof(magic)) || std::memcmp(magic, kMagic, 4) != 0) {
-      throw vn::Error("er: the checkpoint is not an er buffer checkpoint; resume from one an er buffer wrote");
-    }
-    if (std::memcmp(magic, kMagic, sizeof(kMagic)) != 0) {
-      throw vn::Error("er: the checkpoint is in format " + std::string(magic + 4, 4) + ", this er reads " +
-                      std::string(kMagic + 4, 4) + "; resume it with the version of VizNav that wrote it");
-    }
-    vn::CheckpointReader reader(in, "er");
+    vn::CheckpointReader reader(in, "er", kCheckpointVersion);
     try {
       store_.load(reader);
       reader.finish();
     } catch (...) {
       store_.clear();
+      reader.throw_if_damaged();
       throw;
     }
   }

@@ -8,9 +8,6 @@
 // rising linearly from beta0 to 1 over beta_steps samples.
 #include <algorithm>
 #include <cmath>
-#include <cstring>
-#include <istream>
-#include <ostream>
 #include <sstream>
 #include <vn/plugin.hpp>
 #include <vn/transition_store.hpp>
@@ -20,7 +17,8 @@
 
 namespace {
 
-constexpr char kMagic[8] = {'V', 'N', 'P', 'R', 'v', '0', '0', '1'};
+// The content version of per's checkpoint section.
+constexpr std::uint32_t kCheckpointVersion = 2;
 
 std::string text(float x) {
   std::ostringstream out;
@@ -131,8 +129,7 @@ class PrioritizedReplay final : public vn::ReplayBuffer {
   }
 
   void save(std::ostream& out) const override {
-    out.write(kMagic, sizeof(kMagic));
-    vn::CheckpointWriter writer(out);
+    vn::CheckpointWriter writer(out, "per", kCheckpointVersion);
     store_.save(writer);
     writer.value(alpha_);
     writer.value(max_priority_);
@@ -144,15 +141,7 @@ class PrioritizedReplay final : public vn::ReplayBuffer {
   }
 
   void load(std::istream& in) override {
-    char magic[sizeof(kMagic)];
-    if (!in.read(magic, sizeof(magic)) || std::memcmp(magic, kMagic, 4) != 0) {
-      throw vn::Error("per: the checkpoint is not a per buffer checkpoint; resume from one a per buffer wrote");
-    }
-    if (std::memcmp(magic, kMagic, sizeof(kMagic)) != 0) {
-      throw vn::Error("per: the checkpoint is in format " + std::string(magic + 4, 4) + ", this per reads " +
-                      std::string(kMagic + 4, 4) + "; resume it with the version of VizNav that wrote it");
-    }
-    vn::CheckpointReader reader(in, "per");
+    vn::CheckpointReader reader(in, "per", kCheckpointVersion);
     try {
       store_.load(reader);
       const auto alpha = reader.value<float>();
@@ -178,6 +167,7 @@ class PrioritizedReplay final : public vn::ReplayBuffer {
       tree_.set_all({});
       max_priority_ = 1;
       samples_ = 0;
+      reader.throw_if_damaged();
       throw;
     }
   }

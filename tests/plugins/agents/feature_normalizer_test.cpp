@@ -54,10 +54,10 @@ TEST(FeatureNormalizer, ACheckpointRestoresTheSameScaling) {
   a << 2, 4, 9;
   FeatureNormalizer n(1), restored(1);
   n.update(vn::nn::view(a));
-  vn::nn::CheckpointWriter w;
-  n.save(w);
   std::stringstream file;
-  w.write(file, "test", 1);
+  vn::nn::CheckpointWriter w(file, "test", 1);
+  n.save(w);
+  w.finish();
   vn::nn::CheckpointReader r(file, "test", 1);
   restored.load(r);
   r.finish();

@@ -103,11 +103,11 @@ TEST(Gemm, SplitOverThreadsGivesTheWholeProduct) {
 }
 
 std::string checkpoint(const Matrix& m, std::uint64_t counter) {
-  vn::nn::CheckpointWriter w;
+  std::stringstream out;
+  vn::nn::CheckpointWriter w(out, "td3", 1);
   w.put(counter);
   w.put(m);
-  std::stringstream out;
-  w.write(out, "td3", 1);
+  w.finish();
   return out.str();
 }
 
@@ -143,9 +143,12 @@ TEST(Checkpoint, RoundTripsAndRejectsTruncatedCorruptedAndForeignFiles) {
     flipped[at] ^= 0x10;
     EXPECT_NE(error(flipped, "td3", 1).find("td3: the checkpoint is corrupted"), std::string::npos) << "byte " << at;
   }
-  EXPECT_NE(error("not a checkpoint at all", "td3", 1).find("not a network checkpoint"), std::string::npos);
+  EXPECT_NE(error("not a checkpoint at all", "td3", 1).find("td3: not a VizNav checkpoint"), std::string::npos);
   EXPECT_NE(error(bytes, "ddpg", 1).find("written by 'td3', not 'ddpg'"), std::string::npos);
-  EXPECT_NE(error(bytes, "td3", 2).find("version 1; this plugin reads version 2"), std::string::npos);
+  EXPECT_NE(error(bytes, "td3", 2)
+                .find("holds td3 version 1, written by an older version of it; this td3 reads "
+                      "version 2"),
+            std::string::npos);
   const std::string other_shape = vn::test::error_of([&] {
     std::stringstream in(bytes);
     vn::nn::CheckpointReader r(in, "td3", 1);

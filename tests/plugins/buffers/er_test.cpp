@@ -111,7 +111,13 @@ TEST(Er, SaveLoadGivesIdenticalSamplesAndBadFilesAreErrors) {
   std::stringstream truncated(bytes.substr(0, bytes.size() / 2));
   EXPECT_NE(vn::test::error_of([&] { make_er(16, spec)->load(truncated); }).find("truncated"), std::string::npos);
   std::stringstream garbage("definitely not a buffer");
-  EXPECT_NE(vn::test::error_of([&] { make_er(16, spec)->load(garbage); }).find("not an er buffer"), std::string::npos);
+  EXPECT_EQ(vn::test::error_of([&] { make_er(16, spec)->load(garbage); }),
+            "er: not a VizNav checkpoint (it does not start with VNCKPT02)");
+  // What er wrote before the one checkpoint container.
+  std::stringstream old("VNERv002" + bytes.substr(8));
+  const std::string old_error = vn::test::error_of([&] { make_er(16, spec)->load(old); });
+  EXPECT_EQ(old_error.rfind("er: the checkpoint was written by an older version of VizNav (in format VNERv002", 0), 0u)
+      << old_error;
 }
 
 TEST(Er, SamplingMoreThanItHoldsIsAnError) {

@@ -310,11 +310,11 @@ TEST(Per, SaveLoadGivesIdenticalSamplesAndBadFilesAreErrors) {
   std::string flipped = bytes;
   flipped[bytes.size() - 20] ^= 0x40;  // inside the priorities
   EXPECT_NE(load_error(flipped).find("per: the checkpoint is corrupted"), std::string::npos);
-  EXPECT_EQ(load_error("definitely not a buffer"),
-            "per: the checkpoint is not a per buffer checkpoint; resume from one a per buffer wrote");
+  EXPECT_EQ(load_error("definitely not a buffer"), "per: not a VizNav checkpoint (it does not start with VNCKPT02)");
   std::stringstream er_checkpoint;
   vn::test::make_plugin<vn::ReplayBuffer>("er", {}, spec, action_spec())->save(er_checkpoint);
-  EXPECT_NE(load_error(er_checkpoint.str()).find("not a per buffer checkpoint"), std::string::npos);
+  EXPECT_EQ(load_error(er_checkpoint.str()),
+            "per: the checkpoint was written by 'er', not 'per'; load it into what wrote it");
   EXPECT_NE(load_error(bytes, {.capacity = 16, .alpha = 0.7}).find("alpha 0.6"), std::string::npos);
 }
 

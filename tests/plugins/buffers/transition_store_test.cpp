@@ -174,14 +174,14 @@ TEST(TransitionStore, ACheckpointRestoresEveryTransitionAndBadOnesAreClearErrors
   a.add({x, action, 1, y, false, false});
   std::stringstream saved;
   {
-    vn::CheckpointWriter out(saved);
+    vn::CheckpointWriter out(saved, "test", 1);
     a.save(out);
     out.finish();
   }
   const std::string bytes = saved.str();
   vn::TransitionStore b(spec, 2, 9, "test");
   {
-    vn::CheckpointReader in(saved, "test");
+    vn::CheckpointReader in(saved, "test", 1);
     b.load(in);
     in.finish();
   }
@@ -195,7 +195,7 @@ TEST(TransitionStore, ACheckpointRestoresEveryTransitionAndBadOnesAreClearErrors
     return vn::test::error_of([&] {
       vn::TransitionStore c(s, 2, capacity, "test");
       std::stringstream in(data);
-      vn::CheckpointReader reader(in, "test");
+      vn::CheckpointReader reader(in, "test", 1);
       try {
         c.load(reader);
       } catch (...) {
@@ -212,8 +212,7 @@ TEST(TransitionStore, ACheckpointRestoresEveryTransitionAndBadOnesAreClearErrors
   std::string flipped = bytes;
   flipped[bytes.size() / 2] ^= 0x10;  // inside the frames: only the checksum can tell
   EXPECT_EQ(load(flipped, spec, 9),
-            "test: the checkpoint is corrupted (its checksum does not match its contents); resume from another "
-            "checkpoint");
+            "test: the checkpoint is corrupted (checksum mismatch): its 'test' section is not what was written");
   EXPECT_EQ(load(bytes, spec, 10),
             "test: the checkpoint holds a buffer of capacity 9, 2 features, RGB 4x3x3, depth 4x3x1 up to 100 m, 2 "
             "actions, but this run's is capacity 10, 2 features, RGB 4x3x3, depth 4x3x1 up to 100 m, 2 actions; "

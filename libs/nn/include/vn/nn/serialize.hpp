@@ -1,10 +1,8 @@
-// Versioned binary checkpoints with a checksum, for networks, optimiser state and counters.
-//
-// Layout (little-endian): the magic "VNNNCKPT", the format version (u32), the writer's
-// name (u32 length, bytes: e.g. "td3"), the writer's own content version (u32), the
-// payload size (u64), the payload, and the payload's FNV-1a 64-bit hash. The whole file is
-// read and checked before any of it is used, so a truncated, corrupted or foreign file is
-// an error that says which, and leaves the reader as it was.
+// Checkpoints of networks, optimiser state and counters: a section of the SDK's one
+// checkpoint container (vn/checkpoint_io.hpp), named by the agent ("td3") and versioned by
+// it. A writer streams what it is given; a reader reads and checks the whole section
+// before any of it is used, so a truncated, corrupted or foreign one is an error that says
+// which, and leaves the agent as it was.
 #pragma once
 
 #include <cstdint>
@@ -12,6 +10,7 @@
 #include <string>
 #include <string_view>
 #include <vector>
+#include <vn/checkpoint_io.hpp>
 
 #include "layer.hpp"
 
@@ -19,15 +18,19 @@ namespace vn::nn {
 
 class CheckpointWriter {
  public:
+  // Starts the section of `name` in content version `version` on `out`.
+  CheckpointWriter(std::ostream& out, std::string_view name, std::uint32_t version) : section_(out, name, version) {}
+
   void put(std::uint64_t value);
   void put(double value);
   void put(const Matrix& m);                            // rows, cols, then the floats
   void put(const std::vector<Parameter*>& parameters);  // every value, in order
 
-  void write(std::ostream& out, std::string_view name, std::uint32_t version) const;
+  // Ends the section; throws vn::Error when the stream failed.
+  void finish() { section_.finish(); }
 
  private:
-  std::string payload_;
+  vn::CheckpointWriter section_;
 };
 
 class CheckpointReader {
