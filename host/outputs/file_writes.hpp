@@ -5,6 +5,8 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <functional>
+#include <iosfwd>
 #include <memory>
 #include <string_view>
 
@@ -14,6 +16,12 @@ namespace vn::host {
 // `file`: `file` is its old self or the whole new text, never half written, even when the
 // disk fills or the power goes.
 void write_atomically(const std::filesystem::path& file, std::string_view bytes);
+
+// The same for what is too large to hold in memory (a checkpoint): `write` writes the
+// content to the stream, which sends it on to the temporary file as it comes. A failed
+// write throws from the stream's writes; when `write` throws, the temporary file goes and
+// `file` stays as it was.
+void write_atomically(const std::filesystem::path& file, const std::function<void(std::ostream&)>& write);
 
 // A file written a line at a time (episodes.csv and the like). Each write is flushed to
 // the kernel, so a killed run keeps its rows, and checked.

@@ -1,9 +1,9 @@
 #include "train/checkpoint.hpp"
 
-#include <array>
+#include <cerrno>
 #include <cstring>
 #include <fstream>
-#include <sstream>
+#include <vn/checkpoint_io.hpp>
 
 #include "outputs/file_writes.hpp"
 
@@ -11,71 +11,47 @@ namespace vn::host {
 namespace fs = std::filesystem;
 namespace {
 
-constexpr char kMagic[8] = {'V', 'N', 'C', 'K', 'P', 'T', '0', '1'};
+// The content version of each of the host's sections.
+constexpr std::uint32_t kSectionVersion = 1;
 
-// FNV-1a: enough to tell a damaged file from a whole one.
-std::uint64_t checksum(std::string_view bytes) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char c : bytes) h = (h ^ c) * 0x100000001b3ULL;
-  return h;
+template <class Save>
+void write_section(std::ostream& out, const char* name, Save save) {
+  CheckpointWriter section(out, name, kSectionVersion);
+  save(section);
+  section.finish();
 }
 
-template <class T>
-void put(std::string& out, const T& value) {
-  out.append(reinterpret_cast<const char*>(&value), sizeof(value));
-}
-
-void put_section(std::string& out, const std::string& bytes) {
-  put(out, static_cast<std::uint64_t>(bytes.size()));
-  out += bytes;
-}
-
-class Reader {
- public:
-  Reader(std::string_view bytes, std::string file) : bytes_(bytes), file_(std::move(file)) {}
-  template <class T>
-  T get() {
-    T value;
-    std::memcpy(&value, take(sizeof(T)).data(), sizeof(T));
-    return value;
+// A damaged section is the error, whatever `load` made of its bytes: a flipped byte in a
+// buffer's sizes would otherwise read as a buffer of another shape.
+template <class Load>
+void read_section(std::istream& in, const char* name, const std::string& file, Load load) {
+  CheckpointReader section(in, name, kSectionVersion, file);
+  try {
+    load(section);
+    section.finish();
+  } catch (...) {
+    section.throw_if_damaged();
+    throw;
   }
-  std::string_view section() { return take(get<std::uint64_t>()); }
-
- private:
-  std::string_view take(std::size_t n) {
-    if (n > bytes_.size() - at_) throw Error("checkpoint " + file_ + " is truncated");
-    const std::string_view part = bytes_.substr(at_, n);
-    at_ += n;
-    return part;
-  }
-  std::string_view bytes_;
-  std::string file_;
-  std::size_t at_ = 0;
-};
+}
 
 }  // namespace
 
 void write_checkpoint(const fs::path& run_folder, const TrainerState& state, const Agent& agent,
                       const ReplayBuffer& buffer) {
-  std::string body;
-  const TrainingTotals& t = state.totals;
-  put(body, t.episodes);
-  put(body, t.steps);
-  put(body, t.learn_calls);
-  put(body, t.wall_time_s);
-  put(body, state.explore_rng);
-  put(body, state.learn_rng);
-  std::ostringstream agent_bytes, buffer_bytes;
-  agent.save(agent_bytes);
-  buffer.save(buffer_bytes);
-  put_section(body, agent_bytes.str());
-  put_section(body, buffer_bytes.str());
-
-  std::string file(kMagic, sizeof(kMagic));
-  put_section(file, body);
-  put(file, checksum(body));
-
-  write_atomically(run_folder / "checkpoint.bin", file);
+  write_atomically(run_folder / "checkpoint.bin", [&](std::ostream& out) {
+    write_section(out, "trainer", [&](CheckpointWriter& s) {
+      const TrainingTotals& t = state.totals;
+      s.value(t.episodes);
+      s.value(t.steps);
+      s.value(t.learn_calls);
+      s.value(t.wall_time_s);
+      s.value(state.explore_rng);
+      s.value(state.learn_rng);
+    });
+    write_section(out, "agent", [&](CheckpointWriter& s) { agent.save(s.stream()); });
+    write_section(out, "buffer", [&](CheckpointWriter& s) { buffer.save(s.stream()); });
+  });
 }
 
 bool read_checkpoint(const fs::path& run_folder, TrainerState& state, Agent& agent, ReplayBuffer* buffer) {
@@ -84,30 +60,23 @@ bool read_checkpoint(const fs::path& run_folder, TrainerState& state, Agent& age
   const std::string name = path.string();
   // A folder opens as a file would and fails on the first read, with a message that
   // names neither the file nor the problem.
-  if (!fs::is_regular_file(path)) throw Error(name + " is a folder, not a checkpoint file; move it out of the run folder");
+  if (!fs::is_regular_file(path))
+    throw Error(name + " is a folder, not a checkpoint file; move it out of the run folder");
   std::ifstream in(path, std::ios::binary);
-  const std::string file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (file.size() < sizeof(kMagic) || std::memcmp(file.data(), kMagic, sizeof(kMagic)) != 0) {
-    throw Error(name + " is not a VizNav checkpoint; delete it to start the run afresh");
-  }
-  Reader outer(std::string_view(file).substr(sizeof(kMagic)), name);
-  const std::string_view body = outer.section();
-  if (outer.get<std::uint64_t>() != checksum(body)) {
-    throw Error("checkpoint " + name + " is corrupted (checksum mismatch); delete it to start the run afresh");
-  }
-  Reader r(body, name);
-  state.totals.episodes = r.get<std::int64_t>();
-  state.totals.steps = r.get<std::int64_t>();
-  state.totals.learn_calls = r.get<std::int64_t>();
-  state.totals.wall_time_s = r.get<double>();
-  state.explore_rng = r.get<Rng::State>();
-  state.learn_rng = r.get<Rng::State>();
-  std::istringstream agent_bytes{std::string(r.section())};
-  agent.load(agent_bytes);
-  if (buffer) {
-    std::istringstream buffer_bytes{std::string(r.section())};
-    buffer->load(buffer_bytes);
-  }
+  if (!in) throw Error("cannot read " + name + ": " + std::strerror(errno));
+  TrainerState read;
+  read_section(in, "trainer", name, [&](CheckpointReader& s) {
+    TrainingTotals& t = read.totals;
+    t.episodes = s.value<std::int64_t>();
+    t.steps = s.value<std::int64_t>();
+    t.learn_calls = s.value<std::int64_t>();
+    t.wall_time_s = s.value<double>();
+    read.explore_rng = s.value<Rng::State>();
+    read.learn_rng = s.value<Rng::State>();
+  });
+  read_section(in, "agent", name, [&](CheckpointReader& s) { agent.load(s.stream()); });
+  if (buffer) read_section(in, "buffer", name, [&](CheckpointReader& s) { buffer->load(s.stream()); });
+  state = read;
   return true;
 }
 

@@ -1,9 +1,13 @@
-// A run's checkpoint: checkpoint.bin in the run folder, holding the trainer's counters and
-// random streams, the agent (networks, optimiser, counters) and the replay buffer.
+// A run's checkpoint: checkpoint.bin in the run folder, three sections of the SDK's one
+// checkpoint container (vn/checkpoint_io.hpp): "trainer" (the trainer's counters and random
+// streams), "agent" (what the agent saves: networks, optimiser, counters) and "buffer"
+// (what the replay buffer saves).
 //
-// It is written atomically (write_atomically: a temporary file, flushed to disk, renamed
-// over the previous one), so the last good checkpoint stays until the new one is complete,
-// and a run killed at any moment resumes from a whole checkpoint. A truncated or corrupted file is a clear error.
+// It is streamed to a temporary file as it is written, with no copy of the buffer in
+// memory, flushed to disk and renamed over the previous one (write_atomically), so the
+// last good checkpoint stays until the new one is complete, and a run killed at any moment
+// resumes from a whole checkpoint. A truncated, corrupted, foreign or older file is a
+// one-line error that says which.
 #pragma once
 
 #include <filesystem>
@@ -18,7 +22,6 @@ void write_checkpoint(const std::filesystem::path& run_folder, const TrainerStat
 
 // False when the folder has no checkpoint; otherwise restores the state, the agent and,
 // unless `buffer` is null (evaluation needs none), the buffer, or throws.
-bool read_checkpoint(const std::filesystem::path& run_folder, TrainerState& state, Agent& agent,
-                     ReplayBuffer* buffer);
+bool read_checkpoint(const std::filesystem::path& run_folder, TrainerState& state, Agent& agent, ReplayBuffer* buffer);
 
 }  // namespace vn::host
