@@ -8,7 +8,7 @@ function(vn_add_bench name)
   add_dependencies(${name} vn_plugins)
 endfunction()
 
-vn_add_bench(bench_host host/host_throughput.cpp)
+vn_add_bench(bench_host host/host_throughput.cpp host/checkpoint_memory.cpp)
 
 add_subdirectory(agents)
 add_subdirectory(buffers)
