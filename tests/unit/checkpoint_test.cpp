@@ -76,6 +76,21 @@ std::vector<Section> sections_of(const std::string& file) {
   return out;
 }
 
+// A checkpoint of 12 transitions in a fresh folder, and its bytes.
+struct Written {
+  Written() {
+    Parts saved(3);
+    saved.add(12);
+    vn::host::write_checkpoint(dir, saved.state, *saved.agent, *saved.buffer);
+    bytes = read_file(file);
+    sections = sections_of(bytes);
+  }
+  fs::path dir = vn::test::fresh_dir("checkpoint");
+  fs::path file = dir / "checkpoint.bin";
+  std::string bytes;
+  std::vector<Section> sections;
+};
+
 std::string reading_error(const fs::path& folder, Parts& into) {
   return error_of([&] { vn::host::read_checkpoint(folder, into.state, *into.agent, into.buffer.get()); });
 }
@@ -119,13 +134,8 @@ TEST(Checkpoint, TheTrainerTheAgentAndTheBufferComeBack) {
 }
 
 TEST(Checkpoint, AFileCutAtOrInsideASectionSaysWhere) {
-  const fs::path dir = vn::test::fresh_dir("checkpoint");
-  Parts saved(3);
-  saved.add(12);
-  vn::host::write_checkpoint(dir, saved.state, *saved.agent, *saved.buffer);
-  const fs::path file = dir / "checkpoint.bin";
-  const std::string bytes = read_file(file);
-  const auto sections = sections_of(bytes);
+  const Written w;
+  const auto& [dir, file, bytes, sections] = w;
   const std::string name = file.string();
   const auto cut_at = [&](std::size_t size) {
     write_file(file, bytes.substr(0, size));
@@ -147,13 +157,8 @@ TEST(Checkpoint, AFileCutAtOrInsideASectionSaysWhere) {
 }
 
 TEST(Checkpoint, AFlippedByteIsCorruptionWhateverThePartMakesOfIt) {
-  const fs::path dir = vn::test::fresh_dir("checkpoint");
-  Parts saved(3);
-  saved.add(12);
-  vn::host::write_checkpoint(dir, saved.state, *saved.agent, *saved.buffer);
-  const fs::path file = dir / "checkpoint.bin";
-  const std::string bytes = read_file(file);
-  const auto sections = sections_of(bytes);
+  const Written w;
+  const auto& [dir, file, bytes, sections] = w;
   // The er section inside the buffer's: its header (18 bytes), its first chunk's size, the
   // store's tag (8), then its count of features, which a flip would make a buffer of
   // another shape.
@@ -195,12 +200,9 @@ TEST(Checkpoint, AForeignFileAndOneOfTheFormatBeforeSayWhatTheyAre) {
 }
 
 TEST(Checkpoint, APartThatDoesNotFitSaysWhyInItsOwnWords) {
-  const fs::path dir = vn::test::fresh_dir("checkpoint");
-  Parts saved(3);
-  saved.add(12);
-  vn::host::write_checkpoint(dir, saved.state, *saved.agent, *saved.buffer);
+  const Written w;
   Parts other(5, 60);
-  EXPECT_NE(reading_error(dir, other).find("er: the checkpoint holds a buffer of capacity 50"), std::string::npos);
+  EXPECT_NE(reading_error(w.dir, other).find("er: the checkpoint holds a buffer of capacity 50"), std::string::npos);
 }
 
 // What reaches it, and the most the heap grew beyond `base` while it did.
