@@ -241,7 +241,7 @@ CurveSummary summarize(const Curve& curve, int smooth_window, PlotOptions::Band 
 
 namespace {
 
-cv::Mat draw_learning_curves(const std::vector<Curve>& curves, const PlotOptions& options, const std::string& where) {
+void check_figure_options(const PlotOptions& options, const std::string& where) {
   if (options.smooth < 1) {
     throw Error(where + ": the smoothing window must be at least 1 episode (1 = no smoothing), not " +
                 std::to_string(options.smooth));
@@ -252,162 +252,240 @@ cv::Mat draw_learning_curves(const std::vector<Curve>& curves, const PlotOptions
                 " figure is too small; make it at least " + std::to_string(min_width) + "x" +
                 std::to_string(min_height) + " pixels");
   }
+}
 
-  std::vector<CurveSummary> summaries;
-  std::vector<bool> has_data;
-  double y_low = std::numeric_limits<double>::infinity(), y_high = -y_low;
-  std::size_t episodes = 0;
+// What is drawn of each curve, and the extent of all of them together.
+struct Summaries {
+  std::vector<CurveSummary> curves;
+  std::vector<bool> has_data;  // a finite mean in some episode
+  std::vector<bool> has_band;  // a band asked for, with several runs to spread across
+  double y_low, y_high;        // the lowest band edge and the highest
+  std::size_t episodes;        // up to the last with a finite mean in any curve
+};
+
+Summaries summarize_curves(const std::vector<Curve>& curves, const PlotOptions& options, const std::string& where) {
+  Summaries out{{}, {}, {}, std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), 0};
   for (const auto& curve : curves) {
-    summaries.push_back(summarize(curve, options.smooth, options.band));
-    const CurveSummary& s = summaries.back();
+    out.curves.push_back(summarize(curve, options.smooth, options.band));
+    const CurveSummary& s = out.curves.back();
     bool any = false;
     for (std::size_t e = 0; e < s.mean.size(); ++e) {
       if (!finite(s.mean[e])) continue;
       any = true;
-      y_low = std::min(y_low, s.low[e]);
-      y_high = std::max(y_high, s.high[e]);
-      episodes = std::max(episodes, e + 1);
+      out.y_low = std::min(out.y_low, s.low[e]);
+      out.y_high = std::max(out.y_high, s.high[e]);
+      out.episodes = std::max(out.episodes, e + 1);
     }
-    has_data.push_back(any);
+    out.has_data.push_back(any);
+    out.has_band.push_back(options.band != PlotOptions::Band::none && curve.runs.size() > 1 && any);
   }
-  if (episodes == 0) {
+  if (out.episodes == 0) {
     throw Error(where + ": nothing to plot: " +
                 (curves.empty() ? std::string("no curves were given")
                                 : "no curve has a finite value in the episodes that all its runs have"));
   }
-  const double dx = options.x_step;
-  const Range xr = padded(dx, dx * double(episodes)), yr = padded(y_low, y_high);
+  return out;
+}
 
-  // Layout, from the outside in: the text sizes fix the margins, the plot takes the rest.
-  const int text_height = measure("0123456789", kTickScale).size.height;
-  const int label_height = measure("Agy", kLabelScale).size.height + measure("Agy", kLabelScale).baseline;
-  int top = kMargin + text_height / 2;  // room for the top tick label, centred on its tick
-  double title_fit = title_scale;
-  if (!options.title.empty()) {
-    title_fit = fitted(options.title, title_scale, 2, options.width - 2 * kMargin);
-    const TextBox title = measure(options.title, title_fit, 2);
-    top = kMargin + title.size.height + title.baseline + 2 * kGap;
-  }
-  const int bottom = options.height - (kMargin + label_height + kGap + text_height + kGap + kTickLength);
-  const int plot_height = bottom - top;
+// The legend's entries in rows and columns, the first column filled first.
+struct Legend {
+  std::vector<std::string> entries;  // the curves' labels, shortened to fit
+  int row_height, rows, column_width, width, height;
+};
 
-  const auto y_ticks = labelled(nice_ticks(yr.low, yr.high, std::max(2, plot_height / 45)), false);
-  int y_tick_width = 0;
-  for (const auto& t : y_ticks) y_tick_width = std::max(y_tick_width, measure(t.label, kTickScale).size.width);
-  const int left = kMargin + label_height + kGap + y_tick_width + kGap + kTickLength;
-
-  // The legend sits right of the plot, where it never hides a line, in as many columns as
-  // the plot's height needs.
-  std::vector<std::string> entries;
+// The legend sits right of the plot, where it never hides a line, in as many columns as
+// the plot's height needs.
+Legend lay_out_legend(const std::vector<Curve>& curves, const Summaries& summaries, int text_height, int plot_height,
+                      int figure_width) {
+  Legend legend;
   int entry_width = 0;
   for (std::size_t i = 0; i < curves.size(); ++i) {
-    const std::string label = curves[i].label + (has_data[i] ? "" : " (no data)");
-    entries.push_back(shortened(label, kTickScale, options.width / 4));
-    entry_width = std::max(entry_width, measure(entries.back(), kTickScale).size.width);
+    const std::string label = curves[i].label + (summaries.has_data[i] ? "" : " (no data)");
+    legend.entries.push_back(shortened(label, kTickScale, figure_width / 4));
+    entry_width = std::max(entry_width, measure(legend.entries.back(), kTickScale).size.width);
   }
-  const int row_height = text_height + 10;
-  const int rows = std::max(1, std::min<int>(entries.size(), (plot_height - 2 * legend_padding) / row_height));
-  const int columns = (int(entries.size()) + rows - 1) / rows;
-  const int column_width = legend_sample + kGap + entry_width;
-  const int legend_width = 2 * legend_padding + columns * column_width + (columns - 1) * legend_column_gap;
-  const int legend_height = 2 * legend_padding + rows * row_height;
+  legend.row_height = text_height + 10;
+  legend.rows =
+      std::max(1, std::min<int>(legend.entries.size(), (plot_height - 2 * legend_padding) / legend.row_height));
+  const int columns = (int(legend.entries.size()) + legend.rows - 1) / legend.rows;
+  legend.column_width = legend_sample + kGap + entry_width;
+  legend.width = 2 * legend_padding + columns * legend.column_width + (columns - 1) * legend_column_gap;
+  legend.height = 2 * legend_padding + legend.rows * legend.row_height;
+  return legend;
+}
+
+// Where everything goes, in pixels, and the axes' mapping from data to pixels.
+struct Layout {
+  double dx;        // x between neighbouring entries of a curve (PlotOptions::x_step)
+  Range xr, yr;     // the axes' data ranges
+  int text_height;  // of a tick label or legend entry
+  int top, bottom, left, right, plot_width, plot_height;  // the plot's frame
+  double title_fit;                                       // the title's scale, shrunk to fit the width
+  std::vector<Tick> x_ticks, y_ticks;
+  Legend legend;
+  cv::Rect legend_frame;
+
+  double px(double x) const { return left + (x - xr.low) / (xr.high - xr.low) * plot_width; }
+  double py(double y) const { return bottom - (y - yr.low) / (yr.high - yr.low) * plot_height; }
+  double episode_px(std::size_t e) const { return px((e + 1.0) * dx); }
+};
+
+Layout lay_out(const std::vector<Curve>& curves, const Summaries& summaries, const PlotOptions& options,
+               const std::string& where) {
+  Layout l;
+  l.dx = options.x_step;
+  l.xr = padded(l.dx, l.dx * double(summaries.episodes));
+  l.yr = padded(summaries.y_low, summaries.y_high);
+
+  // Layout, from the outside in: the text sizes fix the margins, the plot takes the rest.
+  l.text_height = measure("0123456789", kTickScale).size.height;
+  const int label_height = measure("Agy", kLabelScale).size.height + measure("Agy", kLabelScale).baseline;
+  l.top = kMargin + l.text_height / 2;  // room for the top tick label, centred on its tick
+  l.title_fit = title_scale;
+  if (!options.title.empty()) {
+    l.title_fit = fitted(options.title, title_scale, 2, options.width - 2 * kMargin);
+    const TextBox title = measure(options.title, l.title_fit, 2);
+    l.top = kMargin + title.size.height + title.baseline + 2 * kGap;
+  }
+  l.bottom = options.height - (kMargin + label_height + kGap + l.text_height + kGap + kTickLength);
+  l.plot_height = l.bottom - l.top;
+
+  l.y_ticks = labelled(nice_ticks(l.yr.low, l.yr.high, std::max(2, l.plot_height / 45)), false);
+  int y_tick_width = 0;
+  for (const auto& t : l.y_ticks) y_tick_width = std::max(y_tick_width, measure(t.label, kTickScale).size.width);
+  l.left = kMargin + label_height + kGap + y_tick_width + kGap + kTickLength;
+
+  l.legend = lay_out_legend(curves, summaries, l.text_height, l.plot_height, options.width);
   // The last x tick label may stand out half its width beyond the frame.
-  const int x_label_width = measure(tick_label(dx * double(episodes), 1), kTickScale).size.width;
+  const int x_label_width = measure(tick_label(l.dx * double(summaries.episodes), 1), kTickScale).size.width;
   const int legend_gap = std::max(2 * kGap, x_label_width / 2 + kGap);
-  const int right = options.width - (kMargin + legend_width + legend_gap);
-  const int plot_width = right - left;
+  l.right = options.width - (kMargin + l.legend.width + legend_gap);
+  l.plot_width = l.right - l.left;
   constexpr int min_plot = 80;
-  if (plot_width < min_plot || plot_height < min_plot) {
+  if (l.plot_width < min_plot || l.plot_height < min_plot) {
     throw Error(where + ": a " + std::to_string(options.width) + "x" + std::to_string(options.height) +
                 " figure leaves no room to plot beside the labels and the legend of " + std::to_string(curves.size()) +
                 " curves; make it larger or the labels shorter");
   }
-  const auto x_ticks = labelled(nice_ticks(xr.low, xr.high, std::max(2, plot_width / (x_label_width + 40))), true);
+  l.x_ticks = labelled(nice_ticks(l.xr.low, l.xr.high, std::max(2, l.plot_width / (x_label_width + 40))), true);
+  l.legend_frame = cv::Rect(l.right + legend_gap, l.top, l.legend.width, l.legend.height);
+  return l;
+}
 
-  const auto px = [&](double x) { return left + (x - xr.low) / (xr.high - xr.low) * plot_width; };
-  const auto py = [&](double y) { return bottom - (y - yr.low) / (yr.high - yr.low) * plot_height; };
+void draw_grid(cv::Mat& img, const Layout& l) {
+  for (const auto& t : l.y_ticks) {
+    cv::line(img, {l.left, cvRound(l.py(t.value))}, {l.right, cvRound(l.py(t.value))}, grid);
+  }
+  for (const auto& t : l.x_ticks) {
+    cv::line(img, {cvRound(l.px(t.value)), l.top}, {cvRound(l.px(t.value)), l.bottom}, grid);
+  }
+}
 
-  cv::Mat img(options.height, options.width, CV_8UC3, kBackground);
-  for (const auto& t : y_ticks) cv::line(img, {left, cvRound(py(t.value))}, {right, cvRound(py(t.value))}, grid);
-  for (const auto& t : x_ticks) cv::line(img, {cvRound(px(t.value)), top}, {cvRound(px(t.value)), bottom}, grid);
+// Runs of consecutive episodes with a value; a missing episode breaks the line and band.
+std::vector<std::pair<std::size_t, std::size_t>> stretches(const CurveSummary& s) {
+  std::vector<std::pair<std::size_t, std::size_t>> out;
+  for (std::size_t e = 0; e < s.mean.size(); ++e) {
+    if (!finite(s.mean[e])) continue;
+    if (out.empty() || out.back().second != e) out.push_back({e, e});
+    out.back().second = e + 1;
+  }
+  return out;
+}
 
-  // Runs of consecutive episodes with a value; a missing episode breaks the line and band.
-  const auto stretches = [](const CurveSummary& s) {
-    std::vector<std::pair<std::size_t, std::size_t>> out;
-    for (std::size_t e = 0; e < s.mean.size(); ++e) {
-      if (!finite(s.mean[e])) continue;
-      if (out.empty() || out.back().second != e) out.push_back({e, e});
-      out.back().second = e + 1;
-    }
-    return out;
-  };
-  const auto has_band = [&](std::size_t i) {
-    return options.band != PlotOptions::Band::none && curves[i].runs.size() > 1 && has_data[i];
-  };
-  for (std::size_t i = 0; i < curves.size(); ++i) {
-    if (!has_band(i)) continue;
-    const CurveSummary& s = summaries[i];
+// Every band before any line, so that no band covers a line.
+void draw_bands(cv::Mat& img, const Summaries& summaries, const Layout& l) {
+  for (std::size_t i = 0; i < summaries.curves.size(); ++i) {
+    if (!summaries.has_band[i]) continue;
+    const CurveSummary& s = summaries.curves[i];
     std::vector<std::vector<cv::Point>> polygons;
     for (const auto [begin, end] : stretches(s)) {
       std::vector<cv::Point> polygon;
-      for (std::size_t e = begin; e < end; ++e) polygon.push_back(fixed({px((e + 1.0) * dx), py(s.high[e])}));
-      for (std::size_t e = end; e-- > begin;) polygon.push_back(fixed({px((e + 1.0) * dx), py(s.low[e])}));
+      for (std::size_t e = begin; e < end; ++e) polygon.push_back(fixed({l.episode_px(e), l.py(s.high[e])}));
+      for (std::size_t e = end; e-- > begin;) polygon.push_back(fixed({l.episode_px(e), l.py(s.low[e])}));
       polygons.push_back(std::move(polygon));
     }
     translucent(img, bgr(i), [&](cv::Mat& overlay, const cv::Scalar& colour) {
       cv::fillPoly(overlay, polygons, colour, cv::LINE_AA, kShift);
     });
   }
-  for (std::size_t i = 0; i < curves.size(); ++i) {
-    const CurveSummary& s = summaries[i];
+}
+
+void draw_means(cv::Mat& img, const Summaries& summaries, const Layout& l) {
+  for (std::size_t i = 0; i < summaries.curves.size(); ++i) {
+    const CurveSummary& s = summaries.curves[i];
     for (const auto [begin, end] : stretches(s)) {
       std::vector<cv::Point2d> line;
-      for (std::size_t e = begin; e < end; ++e) line.push_back({px((e + 1.0) * dx), py(s.mean[e])});
+      for (std::size_t e = begin; e < end; ++e) line.push_back({l.episode_px(e), l.py(s.mean[e])});
       draw_line(img, line, bgr(i), dash_of(i));
     }
   }
+}
 
-  cv::rectangle(img, {left, top}, {right, bottom}, kInk);
-  for (const auto& t : y_ticks) {
-    const int y = cvRound(py(t.value));
-    cv::line(img, {left - kTickLength, y}, {left, y}, kInk);
+// The frame, its ticks and their labels.
+void draw_axes(cv::Mat& img, const Layout& l) {
+  cv::rectangle(img, {l.left, l.top}, {l.right, l.bottom}, kInk);
+  for (const auto& t : l.y_ticks) {
+    const int y = cvRound(l.py(t.value));
+    cv::line(img, {l.left - kTickLength, y}, {l.left, y}, kInk);
     const int w = measure(t.label, kTickScale).size.width;
-    put_text(img, t.label, {left - kTickLength - kGap / 2 - w, y + text_height / 2}, kTickScale);
+    put_text(img, t.label, {l.left - kTickLength - kGap / 2 - w, y + l.text_height / 2}, kTickScale);
   }
-  for (const auto& t : x_ticks) {
-    const int x = cvRound(px(t.value));
-    cv::line(img, {x, bottom}, {x, bottom + kTickLength}, kInk);
+  for (const auto& t : l.x_ticks) {
+    const int x = cvRound(l.px(t.value));
+    cv::line(img, {x, l.bottom}, {x, l.bottom + kTickLength}, kInk);
     const int w = measure(t.label, kTickScale).size.width;
-    put_text(img, t.label, {x - w / 2, bottom + kTickLength + kGap + text_height}, kTickScale);
+    put_text(img, t.label, {x - w / 2, l.bottom + kTickLength + kGap + l.text_height}, kTickScale);
   }
+}
 
-  const double x_label_fit = fitted(options.x_label, kLabelScale, 1, plot_width);
+// The axis labels and the title.
+void draw_labels(cv::Mat& img, const Layout& l, const PlotOptions& options) {
+  const double x_label_fit = fitted(options.x_label, kLabelScale, 1, l.plot_width);
   const TextBox x_label = measure(options.x_label, x_label_fit);
   put_text(img, options.x_label,
-           {left + (plot_width - x_label.size.width) / 2, options.height - kMargin - x_label.baseline}, x_label_fit);
+           {l.left + (l.plot_width - x_label.size.width) / 2, options.height - kMargin - x_label.baseline},
+           x_label_fit);
   if (!options.y_label.empty()) {
-    put_upwards(img, options.y_label, kMargin, top + plot_height / 2, fitted(options.y_label, kLabelScale, 1, plot_height));
+    put_upwards(img, options.y_label, kMargin, l.top + l.plot_height / 2,
+                fitted(options.y_label, kLabelScale, 1, l.plot_height));
   }
   if (!options.title.empty()) {
-    const TextBox title = measure(options.title, title_fit, 2);
+    const TextBox title = measure(options.title, l.title_fit, 2);
     const int x =
-        std::clamp(left + (plot_width - title.size.width) / 2, kMargin, options.width - kMargin - title.size.width);
-    put_text(img, options.title, {x, kMargin + title.size.height}, title_fit, 2);
+        std::clamp(l.left + (l.plot_width - title.size.width) / 2, kMargin, options.width - kMargin - title.size.width);
+    put_text(img, options.title, {x, kMargin + title.size.height}, l.title_fit, 2);
   }
+}
 
-  const cv::Rect legend(right + legend_gap, top, legend_width, legend_height);
-  cv::rectangle(img, legend, kLegendBorder);
-  for (std::size_t i = 0; i < entries.size(); ++i) {
-    const int x = legend.x + legend_padding + int(i) / rows * (column_width + legend_column_gap);
-    const int y = legend.y + legend_padding + int(i) % rows * row_height + row_height / 2;
-    if (has_band(i)) {
+void draw_legend(cv::Mat& img, const Layout& l, const Summaries& summaries) {
+  const Legend& legend = l.legend;
+  const cv::Rect& frame = l.legend_frame;
+  cv::rectangle(img, frame, kLegendBorder);
+  for (std::size_t i = 0; i < legend.entries.size(); ++i) {
+    const int x = frame.x + legend_padding + int(i) / legend.rows * (legend.column_width + legend_column_gap);
+    const int y = frame.y + legend_padding + int(i) % legend.rows * legend.row_height + legend.row_height / 2;
+    if (summaries.has_band[i]) {
       translucent(img, bgr(i), [&](cv::Mat& overlay, const cv::Scalar& colour) {
-        cv::rectangle(overlay, {x, y - row_height / 3}, {x + legend_sample, y + row_height / 3}, colour, cv::FILLED);
+        cv::rectangle(overlay, {x, y - legend.row_height / 3}, {x + legend_sample, y + legend.row_height / 3}, colour,
+                      cv::FILLED);
       });
     }
     draw_line(img, {{double(x), double(y)}, {double(x + legend_sample), double(y)}}, bgr(i), dash_of(i));
-    put_text(img, entries[i], {x + legend_sample + kGap, y + text_height / 2}, kTickScale);
+    put_text(img, legend.entries[i], {x + legend_sample + kGap, y + l.text_height / 2}, kTickScale);
   }
+}
+
+cv::Mat draw_learning_curves(const std::vector<Curve>& curves, const PlotOptions& options, const std::string& where) {
+  check_figure_options(options, where);
+  const Summaries summaries = summarize_curves(curves, options, where);
+  const Layout layout = lay_out(curves, summaries, options, where);
+  cv::Mat img(options.height, options.width, CV_8UC3, kBackground);
+  draw_grid(img, layout);
+  draw_bands(img, summaries, layout);
+  draw_means(img, summaries, layout);
+  draw_axes(img, layout);
+  draw_labels(img, layout, options);
+  draw_legend(img, layout, summaries);
   return img;
 }
 
