@@ -62,13 +62,9 @@ struct Variant {
   std::vector<std::string> sets;
 };
 
-}  // namespace
-
-Sweep plan_sweep(const fs::path& file) {
-  const Config config = Config::load(file);
-  const Params p = read_params(config, "", sweep_schema(), "the sweep", "see docs/config.md", {"set", "grid", "report", "compare"});
+// The sweep's own settings: its name and folder, seeds and report.
+Sweep read_settings(const Config& config, const Params& p, const fs::path& file) {
   const Params report = read_params(config, "report", report_schema(), "the sweep's report", "see docs/config.md");
-
   Sweep sweep;
   sweep.name = p.string("name").empty() ? file.stem().string() : p.string("name");
   check_folder_name(config, "name", sweep.name);
@@ -81,102 +77,119 @@ Sweep plan_sweep(const fs::path& file) {
     throw Error(config.where("") + ": a sweep names the experiment it runs: config: path/to/experiment.yaml (or a "
                 "grid over config: [a.yaml, b.yaml])");
   }
-  const fs::path experiment = (config.directory() / p.string("config")).lexically_normal();
   if (sweep.seeds.empty()) throw Error(config.where("seeds") + ": seeds is empty: name at least one");
+  return sweep;
+}
 
+// `set:` as --set values, the overrides every run shares.
+std::vector<std::string> fixed_sets(const Config& config) {
   std::vector<std::string> fixed;
   if (const YAML::Node set = config.root()["set"]) {
     if (!set.IsMap()) throw Error(config.where("set") + ": set must be a map of key paths to values");
     for (const auto& entry : set) fixed.push_back(entry.first.Scalar() + "=" + flow(entry.second));
   }
+  return fixed;
+}
 
-  // The grid's combinations, the first key varying slowest.
-  std::vector<Variant> variants{{"", experiment, fixed}};
-  if (const YAML::Node grid = config.root()["grid"]) {
-    if (!grid.IsMap()) throw Error(config.where("grid") + ": grid must map key paths to lists of values");
-    for (const auto& entry : grid) {
-      const std::string key = entry.first.Scalar();
-      if (!entry.second.IsSequence() || entry.second.size() == 0) {
-        throw Error(config.where("grid." + key) + ": grid." + key + " must be a list of values, e.g. [er, per]");
-      }
-      std::vector<Variant> expanded;
-      for (const auto& v : variants) {
-        for (const auto& value : entry.second) {
-          Variant next = v;
-          if (key == "config") {
-            // A grid over experiment files: the variant is named by the file's folder and
-            // name (paper/city/td3_per_drgb.yaml -> city/td3_per_drgb).
-            const fs::path file = fs::path(value.Scalar());
-            next.config = (config.directory() / file).lexically_normal();
-            next.name += (next.name.empty() ? "" : ",") + (file.parent_path().filename() / file.stem()).string();
-          } else {
-            next.name += (next.name.empty() ? "" : ",") + short_key(key) + "=" + flow(value);
-            next.sets.push_back(key + "=" + flow(value));
-          }
-          expanded.push_back(std::move(next));
-        }
-      }
-      variants = std::move(expanded);
+// The grid's combinations, the first key varying slowest.
+std::vector<Variant> expand_grid(const Config& config, std::vector<Variant> variants) {
+  const YAML::Node grid = config.root()["grid"];
+  if (!grid) return variants;
+  if (!grid.IsMap()) throw Error(config.where("grid") + ": grid must map key paths to lists of values");
+  for (const auto& entry : grid) {
+    const std::string key = entry.first.Scalar();
+    if (!entry.second.IsSequence() || entry.second.size() == 0) {
+      throw Error(config.where("grid." + key) + ": grid." + key + " must be a list of values, e.g. [er, per]");
     }
-  }
-
-  // Reward ablation: the full reward, then each term left out, for every grid variant.
-  if (p.string("ablate") == "rewards") {
     std::vector<Variant> expanded;
     for (const auto& v : variants) {
-      Config resolved = Config::load(v.config);
-      for (const auto& s : v.sets) resolved.set(s);
-      const YAML::Node rewards = resolved.root()["rewards"];
-      if (!rewards.IsSequence() || rewards.size() < 2) {
-        throw Error(config.where("ablate") + ": ablating rewards needs at least two reward terms in " +
-                    v.config.string());
-      }
-      const std::string prefix = v.name.empty() ? "" : v.name + ",";
-      expanded.push_back({prefix + "full_reward", v.config, v.sets});
-      for (std::size_t i = 0; i < rewards.size(); ++i) {
-        YAML::Node without(YAML::NodeType::Sequence);
-        for (std::size_t j = 0; j < rewards.size(); ++j) {
-          if (j != i) without.push_back(rewards[j]);
+      for (const auto& value : entry.second) {
+        Variant next = v;
+        if (key == "config") {
+          // A grid over experiment files: the variant is named by the file's folder and
+          // name (paper/city/td3_per_drgb.yaml -> city/td3_per_drgb).
+          const fs::path file = fs::path(value.Scalar());
+          next.config = (config.directory() / file).lexically_normal();
+          next.name += (next.name.empty() ? "" : ",") + (file.parent_path().filename() / file.stem()).string();
+        } else {
+          next.name += (next.name.empty() ? "" : ",") + short_key(key) + "=" + flow(value);
+          next.sets.push_back(key + "=" + flow(value));
         }
-        const YAML::Node term = rewards[i];
-        const std::string name = term["name"] ? term["name"].Scalar() : fs::path(term["plugin"].Scalar()).stem().string();
-        Variant ablated{prefix + "no_" + name, v.config, v.sets};
-        ablated.sets.push_back("rewards=" + flow(without));
-        expanded.push_back(std::move(ablated));
+        expanded.push_back(std::move(next));
       }
     }
     variants = std::move(expanded);
   }
+  return variants;
+}
 
-  // compare: key → [a, b], both among the grid's values of that key.
-  if (const YAML::Node compare = config.root()["compare"]) {
-    if (!compare.IsMap()) throw Error(config.where("compare") + ": compare must map grid keys to two values, e.g. {buffer: [per, er]}");
-    const YAML::Node grid = config.root()["grid"];
-    for (const auto& entry : compare) {
-      const std::string key = entry.first.Scalar(), where = config.where("compare." + key);
-      if (!entry.second.IsSequence() || entry.second.size() != 2) {
-        throw Error(where + ": compare." + key + " must be two values of the grid's " + key + ", e.g. [per, er]");
+// Reward ablation: the full reward, then each term left out, for every grid variant.
+std::vector<Variant> ablate_rewards(const Config& config, const std::vector<Variant>& variants) {
+  std::vector<Variant> expanded;
+  for (const auto& v : variants) {
+    Config resolved = Config::load(v.config);
+    for (const auto& s : v.sets) resolved.set(s);
+    const YAML::Node rewards = resolved.root()["rewards"];
+    if (!rewards.IsSequence() || rewards.size() < 2) {
+      throw Error(config.where("ablate") + ": ablating rewards needs at least two reward terms in " +
+                  v.config.string());
+    }
+    const std::string prefix = v.name.empty() ? "" : v.name + ",";
+    expanded.push_back({prefix + "full_reward", v.config, v.sets});
+    for (std::size_t i = 0; i < rewards.size(); ++i) {
+      YAML::Node without(YAML::NodeType::Sequence);
+      for (std::size_t j = 0; j < rewards.size(); ++j) {
+        if (j != i) without.push_back(rewards[j]);
       }
-      YAML::Node values;
-      bool in_grid = false;
-      if (grid && grid.IsMap()) {
-        for (const auto& g : grid) {
-          if (short_key(g.first.Scalar()) != short_key(key)) continue;
-          values = g.second;
-          in_grid = true;
-        }
-      }
-      if (!in_grid) throw Error(where + ": " + key + " is not a key of the grid; compare pairs grid values");
-      ComparePair pair{short_key(key), flow(entry.second[0]), flow(entry.second[1])};
-      for (const std::string* v : {&pair.a, &pair.b}) {
-        bool found = false;
-        for (const auto& g : values) found = found || flow(g) == *v;
-        if (!found) throw Error(where + ": " + *v + " is not among the grid's values of " + key + " (" + flow(values) + ")");
-      }
-      sweep.compare.push_back(std::move(pair));
+      const YAML::Node term = rewards[i];
+      const std::string name = term["name"] ? term["name"].Scalar() : fs::path(term["plugin"].Scalar()).stem().string();
+      Variant ablated{prefix + "no_" + name, v.config, v.sets};
+      ablated.sets.push_back("rewards=" + flow(without));
+      expanded.push_back(std::move(ablated));
     }
   }
+  return expanded;
+}
 
+// compare: key → [a, b], both among the grid's values of that key.
+std::vector<ComparePair> read_compare(const Config& config) {
+  std::vector<ComparePair> pairs;
+  const YAML::Node compare = config.root()["compare"];
+  if (!compare) return pairs;
+  if (!compare.IsMap()) {
+    throw Error(config.where("compare") + ": compare must map grid keys to two values, e.g. {buffer: [per, er]}");
+  }
+  const YAML::Node grid = config.root()["grid"];
+  for (const auto& entry : compare) {
+    const std::string key = entry.first.Scalar(), where = config.where("compare." + key);
+    if (!entry.second.IsSequence() || entry.second.size() != 2) {
+      throw Error(where + ": compare." + key + " must be two values of the grid's " + key + ", e.g. [per, er]");
+    }
+    YAML::Node values;
+    bool in_grid = false;
+    if (grid && grid.IsMap()) {
+      for (const auto& g : grid) {
+        if (short_key(g.first.Scalar()) != short_key(key)) continue;
+        values = g.second;
+        in_grid = true;
+      }
+    }
+    if (!in_grid) throw Error(where + ": " + key + " is not a key of the grid; compare pairs grid values");
+    ComparePair pair{short_key(key), flow(entry.second[0]), flow(entry.second[1])};
+    for (const std::string* v : {&pair.a, &pair.b}) {
+      bool found = false;
+      for (const auto& g : values) found = found || flow(g) == *v;
+      if (!found) {
+        throw Error(where + ": " + *v + " is not among the grid's values of " + key + " (" + flow(values) + ")");
+      }
+    }
+    pairs.push_back(std::move(pair));
+  }
+  return pairs;
+}
+
+// One run per variant and seed, variant-major, each in its own folder.
+void add_runs(Sweep& sweep, const std::vector<Variant>& variants) {
   for (const auto& v : variants) {
     const std::string name = v.name.empty() ? "base" : v.name;
     sweep.variants.push_back(name);
@@ -187,8 +200,11 @@ Sweep plan_sweep(const fs::path& file) {
       sweep.runs.push_back(std::move(run));
     }
   }
-  // Every run must be valid before the first starts: a typo in a grid key or a value out
-  // of range in set: fails here, not hours into the sweep.
+}
+
+// Every run must be valid before the first starts: a typo in a grid key or a value out
+// of range in set: fails here, not hours into the sweep.
+void check_runs(const Sweep& sweep, const fs::path& file) {
   for (const auto& run : sweep.runs) {
     try {
       Config c = Config::load(run.config);
@@ -198,6 +214,20 @@ Sweep plan_sweep(const fs::path& file) {
       throw Error(file.string() + ": run " + run.variant + " seed " + std::to_string(run.seed) + ": " + e.what());
     }
   }
+}
+
+}  // namespace
+
+Sweep plan_sweep(const fs::path& file) {
+  const Config config = Config::load(file);
+  const Params p = read_params(config, "", sweep_schema(), "the sweep", "see docs/config.md", {"set", "grid", "report", "compare"});
+  Sweep sweep = read_settings(config, p, file);
+  const Variant base{"", (config.directory() / p.string("config")).lexically_normal(), fixed_sets(config)};
+  std::vector<Variant> variants = expand_grid(config, {base});
+  if (p.string("ablate") == "rewards") variants = ablate_rewards(config, variants);
+  sweep.compare = read_compare(config);
+  add_runs(sweep, variants);
+  check_runs(sweep, file);
   return sweep;
 }
 
