@@ -151,6 +151,22 @@ class Frustum {
   Eigen::Vector3d sides_[4];
 };
 
+// Distances go into a float colour buffer, which OpenGL ES has only from 3.2 or with an
+// extension.
+void require_float_colour_buffer(const EglContext& context) {
+  const char* extensions = reinterpret_cast<const char*>(glGetString(GL_EXTENSIONS));
+  GLint major = 0, minor = 0;
+  glGetIntegerv(GL_MAJOR_VERSION, &major);
+  glGetIntegerv(GL_MINOR_VERSION, &minor);
+  if ((major < 3 || (major == 3 && minor < 2)) &&
+      !(extensions && std::strstr(extensions, "GL_EXT_color_buffer_float"))) {
+    throw vn::Error(
+        "the camera renders distances into a float framebuffer, which needs OpenGL ES 3.2 or "
+        "GL_EXT_color_buffer_float; this driver (" +
+        context.description() + ") has neither");
+  }
+}
+
 }  // namespace
 
 struct Camera::Group {
@@ -160,7 +176,41 @@ struct Camera::Group {
   std::vector<float> instance_data;  // every static body's (moving ones are written per frame)
   std::vector<float> visible;        // this frame's: the bodies in view
   std::vector<double> radius;        // of each body's bounding sphere
+
+  void upload(const Mesh& mesh);
 };
+
+// The shape's mesh, drawn once per body: attributes 0-1 per vertex from the mesh, 2-8 per
+// instance from a buffer that render() fills with the bodies in view.
+void Camera::Group::upload(const Mesh& mesh) {
+  index_count = static_cast<GLsizei>(mesh.indices.size());
+  glGenVertexArrays(1, &vertex_array);
+  glBindVertexArray(vertex_array);
+  glGenBuffers(1, &vertices);
+  glBindBuffer(GL_ARRAY_BUFFER, vertices);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(float)), mesh.vertices.data(),
+               GL_STATIC_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+  glGenBuffers(1, &indices);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint16_t)),
+               mesh.indices.data(), GL_STATIC_DRAW);
+  glGenBuffers(1, &instances);
+  glBindBuffer(GL_ARRAY_BUFFER, instances);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(instance_data.size() * sizeof(float)), nullptr, GL_STREAM_DRAW);
+  const int sizes[] = {4, 4, 4, 3, 3, 3, 3};
+  int offset = 0;
+  for (int a = 0; a < 7; ++a) {
+    glEnableVertexAttribArray(2 + a);
+    glVertexAttribPointer(2 + a, sizes[a], GL_FLOAT, GL_FALSE, kInstanceFloats * sizeof(float),
+                          reinterpret_cast<void*>(offset * sizeof(float)));
+    glVertexAttribDivisor(2 + a, 1);
+    offset += sizes[a];
+  }
+}
 
 Camera::Camera(const World& world, const CameraParams& params, vn::Logger& log) : params_(params) {
   // llvmpipe mallocs and frees its vertex and scene buffers at every frame. With glibc's
@@ -171,17 +221,7 @@ Camera::Camera(const World& world, const CameraParams& params, vn::Logger& log) 
   context_.make_current();
   log.info("camera: " + std::to_string(params.width) + "x" + std::to_string(params.height) + " RGB and depth on " +
            context_.description());
-  const char* extensions = reinterpret_cast<const char*>(glGetString(GL_EXTENSIONS));
-  GLint major = 0, minor = 0;
-  glGetIntegerv(GL_MAJOR_VERSION, &major);
-  glGetIntegerv(GL_MINOR_VERSION, &minor);
-  if ((major < 3 || (major == 3 && minor < 2)) &&
-      !(extensions && std::strstr(extensions, "GL_EXT_color_buffer_float"))) {
-    throw vn::Error(
-        "the camera renders distances into a float framebuffer, which needs OpenGL ES 3.2 or "
-        "GL_EXT_color_buffer_float; this driver (" +
-        context_.description() + ") has neither");
-  }
+  require_float_colour_buffer(context_);
 
   program_ = link_program();
   view_projection_ = glGetUniformLocation(program_, "u_view_projection");
@@ -189,6 +229,18 @@ Camera::Camera(const World& world, const CameraParams& params, vn::Logger& log) 
   glUseProgram(program_);
   glUniform1f(glGetUniformLocation(program_, "u_max_range"), static_cast<float>(params.max_range));
 
+  upload_bodies(world);
+  create_framebuffer();
+  glEnable(GL_DEPTH_TEST);
+  glViewport(0, 0, params.width, params.height);
+  pixels_.resize(static_cast<std::size_t>(params.width) * params.height * 4);
+  if (glGetError() != GL_NO_ERROR) {
+    throw vn::Error("the camera could not set up OpenGL ES on " + context_.description());
+  }
+}
+
+// One group per shape the world has, the static bodies' instance data written once here.
+void Camera::upload_bodies(const World& world) {
   for (Shape shape : {Shape::box, Shape::cylinder, Shape::sphere, Shape::cone}) {
     Group g;
     for (const Body& b : world.bodies)
@@ -200,59 +252,28 @@ Camera::Camera(const World& world, const CameraParams& params, vn::Logger& log) 
       write_instance(g.bodies[i], 0, &g.instance_data[i * kInstanceFloats]);
       g.radius.push_back(g.bodies[i].size.norm() / 2);
     }
-    const Mesh mesh = unit_mesh(shape);
-    g.index_count = static_cast<GLsizei>(mesh.indices.size());
-    glGenVertexArrays(1, &g.vertex_array);
-    glBindVertexArray(g.vertex_array);
-    glGenBuffers(1, &g.vertices);
-    glBindBuffer(GL_ARRAY_BUFFER, g.vertices);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(float)), mesh.vertices.data(),
-                 GL_STATIC_DRAW);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
-    glGenBuffers(1, &g.indices);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.indices);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint16_t)),
-                 mesh.indices.data(), GL_STATIC_DRAW);
-    glGenBuffers(1, &g.instances);
-    glBindBuffer(GL_ARRAY_BUFFER, g.instances);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(g.instance_data.size() * sizeof(float)), nullptr,
-                 GL_STREAM_DRAW);
-    const int sizes[] = {4, 4, 4, 3, 3, 3, 3};
-    int offset = 0;
-    for (int a = 0; a < 7; ++a) {
-      glEnableVertexAttribArray(2 + a);
-      glVertexAttribPointer(2 + a, sizes[a], GL_FLOAT, GL_FALSE, kInstanceFloats * sizeof(float),
-                            reinterpret_cast<void*>(offset * sizeof(float)));
-      glVertexAttribDivisor(2 + a, 1);
-      offset += sizes[a];
-    }
+    g.upload(unit_mesh(shape));
     groups_.push_back(std::move(g));
   }
   glBindVertexArray(0);
+}
 
+// Headless, the camera draws into renderbuffers: RGB and distance as floats, and depth.
+void Camera::create_framebuffer() {
   glGenRenderbuffers(1, &colour_buffer_);
   glBindRenderbuffer(GL_RENDERBUFFER, colour_buffer_);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA32F, params.width, params.height);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA32F, params_.width, params_.height);
   glGenRenderbuffers(1, &depth_buffer_);
   glBindRenderbuffer(GL_RENDERBUFFER, depth_buffer_);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, params.width, params.height);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, params_.width, params_.height);
   glGenFramebuffers(1, &framebuffer_);
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_buffer_);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_buffer_);
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-    throw vn::Error("the camera's " + std::to_string(params.width) + "x" + std::to_string(params.height) +
+    throw vn::Error("the camera's " + std::to_string(params_.width) + "x" + std::to_string(params_.height) +
                     " float framebuffer is not supported by " + context_.description() +
                     "; try a smaller width and height");
-  }
-  glEnable(GL_DEPTH_TEST);
-  glViewport(0, 0, params.width, params.height);
-  pixels_.resize(static_cast<std::size_t>(params.width) * params.height * 4);
-  if (glGetError() != GL_NO_ERROR) {
-    throw vn::Error("the camera could not set up OpenGL ES on " + context_.description());
   }
 }
 

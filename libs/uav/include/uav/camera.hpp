@@ -45,6 +45,8 @@ class Camera {
  private:
   struct Group;  // the bodies of one shape, drawn with one instanced call
   void write_instance(const Body& body, double t, float* out) const;
+  void upload_bodies(const World& world);  // into groups_
+  void create_framebuffer();
 
   CameraParams params_;
   EglContext context_;
