@@ -176,7 +176,7 @@ struct PluginsCommand {
 
 int main(int argc, char** argv) {
   CLI::App app{"vnhost: train vision-based drone navigation agents with off-policy deep RL"};
-  app.set_version_flag("--version", "vnhost 0.1.0 (plugin API " + std::to_string(VN_PLUGIN_ABI_VERSION) + ")");
+  app.set_version_flag("--version", std::string("vnhost ") + VN_VERSION + " (plugin API " + std::to_string(VN_PLUGIN_ABI_VERSION) + ")");
   app.require_subcommand(1);
   RunCommand run(app);
   EvalCommand eval(app);
