@@ -47,7 +47,7 @@ TEST(PluginsShow, EnvShowsItsImagesFeaturesActionsAndSignalsFromItsDefaults) {
       << out;
   // The params come first, as before.
   EXPECT_LT(out.find("parameters:"), out.find("built with"));
-  EXPECT_TRUE(has(out, "default 64 [1, 4096]")) << out;
+  EXPECT_TRUE(has(out, "default 64 [1, 1024]")) << out;
 }
 
 TEST(PluginsShow, SetChangesWhatTheEnvDeclares) {
@@ -125,7 +125,7 @@ TEST(PluginsShow, JsonHoldsTheSameContractForTools) {
     EXPECT_EQ(p["type"], "int");
     EXPECT_EQ(p["default"], 64);
     EXPECT_EQ(p["min"], 1);
-    EXPECT_EQ(p["max"], 4096);
+    EXPECT_EQ(p["max"], 1024);
   }
   EXPECT_TRUE(width_found) << shown.out;
 
