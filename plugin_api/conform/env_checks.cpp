@@ -1,9 +1,12 @@
 // Checks of an environment, after Gymnasium's check_env and OpenSpiel's RandomSimTest:
-// specs agree with what reset and step write, a seed decides an episode, random episodes
-// run, and a terminated episode cannot be stepped.
+// specs agree with what reset and step write, reset and step write every field whatever
+// the EnvStep held, a seed decides an episode, random episodes run, and a terminated
+// episode cannot be stepped.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <limits>
 #include <set>
 
 #include "conform.hpp"
@@ -25,10 +28,13 @@ struct Rollout {
   std::vector<bool> terminated;
 };
 
-Rollout rollout(Environment& env, std::uint64_t seed, std::uint64_t action_seed, int steps) {
+// `handed_in`, when given, sets what the EnvStep holds before each reset and step.
+Rollout rollout(Environment& env, std::uint64_t seed, std::uint64_t action_seed, int steps,
+                void (*handed_in)(EnvStep&) = nullptr) {
   Rollout r;
   EnvStep step;
   env.prepare_step(step);
+  if (handed_in) handed_in(step);
   env.reset(seed, step);
   Rng rng(action_seed);
   Eigen::VectorXf action;
@@ -38,9 +44,90 @@ Rollout rollout(Environment& env, std::uint64_t seed, std::uint64_t action_seed,
     r.terminated.push_back(step.terminated);
     if (t == steps || step.terminated) break;
     random_action(env.action_spec(), rng, action);
+    if (handed_in) handed_in(step);
     env.step(action, step);
   }
   return r;
+}
+
+// The host hands reset and step an EnvStep it used before (it keeps two and alternates
+// them), still holding an earlier step's values. This is such a step at its worst: NaN
+// where numbers were, `terminated` set, garbage pixels.
+void poison(EnvStep& s) {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  s.obs.features.setConstant(nan);
+  std::fill(s.obs.rgb.data.begin(), s.obs.rgb.data.end(), std::uint8_t{0xA5});
+  std::fill(s.obs.depth.data.begin(), s.obs.depth.data.end(), nan);
+  std::fill(s.signals.begin(), s.signals.end(), std::numeric_limits<double>::quiet_NaN());
+  s.terminated = true;
+}
+
+// And at its best: every number 0, `terminated` false.
+void clear(EnvStep& s) {
+  s.obs.features.setZero();
+  std::fill(s.obs.rgb.data.begin(), s.obs.rgb.data.end(), std::uint8_t{0});
+  std::fill(s.obs.depth.data.begin(), s.obs.depth.data.end(), 0.0f);
+  std::fill(s.signals.begin(), s.signals.end(), 0.0);
+  s.terminated = false;
+}
+
+template <class T>
+bool same_bits(const T& a, const T& b) {
+  return std::memcmp(&a, &b, sizeof(T)) == 0;
+}
+
+// Where an episode whose EnvSteps were handed in poisoned differs from the same episode
+// handed cleared ones: a field that reset or step left as it was, or one they read.
+::testing::AssertionResult same_episode(const Environment& env, const Rollout& cleared, const Rollout& poisoned) {
+  const char* rule =
+      ": reset and step must write every field of `out` and read none, since the host hands in "
+      "an EnvStep of an earlier step";
+  const std::size_t n = std::min(cleared.observations.size(), poisoned.observations.size());
+  for (std::size_t t = 0; t < n; ++t) {
+    const std::string when = t == 0 ? "after reset" : "after step " + std::to_string(t);
+    const Observation &c = cleared.observations[t], &p = poisoned.observations[t];
+    if (cleared.terminated[t] != poisoned.terminated[t]) {
+      return ::testing::AssertionFailure()
+             << when << ", `terminated` is " << poisoned.terminated[t] << " when the EnvStep handed in had it set, "
+             << cleared.terminated[t] << " when not" << rule << "; `terminated` left set makes every later "
+             << "episode of a run last one step";
+    }
+    for (Eigen::Index i = 0; i < c.features.size(); ++i) {
+      if (!same_bits(c.features[i], p.features[i])) {
+        return ::testing::AssertionFailure()
+               << when << ", feature '" << env.observation_spec().feature_names[static_cast<std::size_t>(i)] << "' is "
+               << p.features[i] << " when the EnvStep handed in held NaN, " << c.features[i] << " when it held 0"
+               << rule;
+      }
+    }
+    for (std::size_t i = 0; i < c.rgb.data.size(); ++i) {
+      if (c.rgb.data[i] != p.rgb.data[i]) {
+        return ::testing::AssertionFailure()
+               << when << ", rgb byte " << i << " is " << int{p.rgb.data[i]}
+               << " when the EnvStep handed in held 165 there, " << int{c.rgb.data[i]} << " when it held 0" << rule;
+      }
+    }
+    for (std::size_t i = 0; i < c.depth.data.size(); ++i) {
+      if (!same_bits(c.depth.data[i], p.depth.data[i])) {
+        return ::testing::AssertionFailure()
+               << when << ", depth value " << i << " is " << p.depth.data[i]
+               << " when the EnvStep handed in held NaN there, " << c.depth.data[i] << " when it held 0" << rule;
+      }
+    }
+    for (std::size_t i = 0; i < cleared.signals[t].size(); ++i) {
+      if (!same_bits(cleared.signals[t][i], poisoned.signals[t][i])) {
+        return ::testing::AssertionFailure()
+               << when << ", signal '" << env.signal_names()[i] << "' is " << poisoned.signals[t][i]
+               << " when the EnvStep handed in held NaN, " << cleared.signals[t][i] << " when it held 0" << rule;
+      }
+    }
+  }
+  if (cleared.observations.size() != poisoned.observations.size()) {
+    return ::testing::AssertionFailure() << "the episode lasted " << poisoned.observations.size() - 1
+                                         << " steps when handed poisoned EnvSteps, " << cleared.observations.size() - 1
+                                         << " when handed cleared ones" << rule;
+  }
+  return ::testing::AssertionSuccess();
 }
 
 bool same(const Observation& a, const Observation& b) {
@@ -124,6 +211,18 @@ TEST(Env, ResetAndStepWriteWhatTheSpecsDeclare) {
     random_action(env->action_spec(), rng, action);
     env->step(action, step);
     ASSERT_TRUE(matches_spec(*env, step)) << "after step " << t + 1;
+  }
+}
+
+TEST(Env, ResetAndStepOverwriteEveryField) {
+  // Two instances, given the same episodes in the same order, so that only what was
+  // handed in differs, even for an env whose seed does not decide its episodes (that is
+  // Env.TheSameSeedGivesTheSameEpisode's to report).
+  auto for_cleared = make_env(), for_poisoned = make_env();
+  for (std::uint64_t seed = 21; seed < 24; ++seed) {
+    const Rollout cleared = rollout(*for_cleared, seed, seed, options().max_steps, clear);
+    const Rollout poisoned = rollout(*for_poisoned, seed, seed, options().max_steps, poison);
+    ASSERT_TRUE(same_episode(*for_cleared, cleared, poisoned)) << "(seed " << seed << ")";
   }
 }
 

@@ -35,8 +35,23 @@ function(vn_conform_must_fail kind name check)
     FAIL_REGULAR_EXPRESSION "PASSED  \\].*tests?\\.\n*$")
 endfunction()
 
+# vn_conform_must_say(TEST KIND NAME CHECK MESSAGE ARGS...): the same with vn-conform's ARGS,
+# and the failure must say MESSAGE (a regular expression): which path of the check caught
+# it, or which flag would let it skip.
+function(vn_conform_must_say test kind name check message)
+  add_test(NAME conform_catches.${kind}.${test}
+           COMMAND vn-conform ${VN_BROKEN_FIXTURE_DIR}/${kind}_${name}.so ${ARGN})
+  set_tests_properties(conform_catches.${kind}.${test} PROPERTIES
+    PASS_REGULAR_EXPRESSION "${message}.*\\[  FAILED  \\] ${check} "
+    FAIL_REGULAR_EXPRESSION "PASSED  \\].*tests?\\.\n*$")
+endfunction()
+
 vn_conform_must_fail(env ignores_seed Env.TheSameSeedGivesTheSameEpisode)
 vn_conform_must_fail(env returns_nan Env.ResetAndStepWriteWhatTheSpecsDeclare)
+vn_conform_must_say(sticky_terminated env sticky_terminated Env.ResetAndStepOverwriteEveryField
+  "after reset, `terminated` is true when the EnvStep handed in had it set, false when not")
+vn_conform_must_say(unwritten_feature env unwritten_feature Env.ResetAndStepOverwriteEveryField
+  "after reset, feature 'v' is nan when the EnvStep handed in held NaN, 0 when it held 0")
 vn_conform_must_fail(buffer wrong_transition Buffer.SampledTransitionsEqualWhatWasAdded)
 vn_conform_must_fail(agent out_of_bounds Agent.ActionsAreFiniteAndWithinBounds)
 vn_conform_must_fail(reward undeclared_signal Reward.ReadsOnlyTheSignalsItDeclared)

@@ -40,7 +40,12 @@ class Environment : public Plugin {
   virtual const std::vector<std::string>& signal_names() const = 0;
 
   // Both calls write into `out`, which arrives sized for observation_spec() and
-  // signal_names() (prepare_step), so a step allocates nothing.
+  // signal_names() (prepare_step), so a step allocates nothing. It is not cleared between
+  // calls: the host hands in the EnvStep of an earlier step (it reuses two, alternately),
+  // still holding that step's features, signals, images and `terminated`. So reset and
+  // step write every field of `out`, `terminated` included (false as well as true), and
+  // read none of it: a flag set once and never cleared ends every later episode after one
+  // step. vn-conform hands in poisoned EnvSteps to check (Env.ResetAndStepOverwriteEveryField).
 
   // Starts an episode. The same seed gives the same episode, so the host hands each
   // episode its own seed and an env keeps no random state across episodes.
