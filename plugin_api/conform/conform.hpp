@@ -19,6 +19,7 @@ struct Options {
   bool deterministic_env = false; // --deterministic: the env does not depend on its seed
   int episodes = 5;               // --episodes: random episodes an env must run
   int max_steps = 50;             // --max-steps: steps per episode in env checks
+  bool never_terminates = false;  // --never-terminates: the env has no terminal state
 };
 
 const Options& options();

@@ -286,7 +286,11 @@ TEST(Env, SteppingATerminatedEpisodeIsAnError) {
       return;
     }
   }
-  GTEST_SKIP() << "no random episode terminated within --max-steps " << options().max_steps;
+  const std::string why = "no random episode of " + std::to_string(options().episodes * 4) +
+                          " terminated within --max-steps " + std::to_string(options().max_steps);
+  if (options().never_terminates) GTEST_SKIP() << why << " (--never-terminates)";
+  FAIL() << why << ", so stepping a terminated episode went unchecked: raise --max-steps, or pass "
+         << "--never-terminates if the env has no terminal state (this check then skips)";
 }
 
 }  // namespace

@@ -52,6 +52,12 @@ vn_conform_must_say(sticky_terminated env sticky_terminated Env.ResetAndStepOver
   "after reset, `terminated` is true when the EnvStep handed in had it set, false when not")
 vn_conform_must_say(unwritten_feature env unwritten_feature Env.ResetAndStepOverwriteEveryField
   "after reset, feature 'v' is nan when the EnvStep handed in held NaN, 0 when it held 0")
+# A check that cannot run fails, naming the flag that lets it skip; given the steps it
+# needs, it finds the fault.
+vn_conform_must_say(steps_past_the_end env steps_past_the_end Env.SteppingATerminatedEpisodeIsAnError
+  "no random episode of 20 terminated within --max-steps 50.*pass --never-terminates")
+vn_conform_must_say(steps_past_the_end_longer env steps_past_the_end Env.SteppingATerminatedEpisodeIsAnError
+  "a step after termination must throw vn::Error" --max-steps 250)
 vn_conform_must_fail(buffer wrong_transition Buffer.SampledTransitionsEqualWhatWasAdded)
 vn_conform_must_fail(agent out_of_bounds Agent.ActionsAreFiniteAndWithinBounds)
 vn_conform_must_fail(reward undeclared_signal Reward.ReadsOnlyTheSignalsItDeclared)
