@@ -20,6 +20,8 @@ Options g_options;
 const LoadedPlugin* g_plugin = nullptr;
 ObservationSpec g_observation;
 ActionSpec g_action;
+std::shared_ptr<Environment> g_env;  // the --env, kept for env_recording()
+std::string g_env_name;
 
 class StderrLogger final : public Logger {
  public:
@@ -43,9 +45,10 @@ void synthetic_specs(Kind kind) {
 void specs_from_env(const std::string& env) {
   const PluginFinder finder = PluginFinder::standard({g_options.plugin.parent_path()});
   const LoadedPlugin& p = finder.find(Kind::env, env);
-  auto made = create<Environment>(p, p.schema.defaults(), Context{logger(), 1, {}, {}});
-  g_observation = made->observation_spec();
-  g_action = made->action_spec();
+  g_env_name = p.descriptor->name;
+  g_env = create<Environment>(p, p.schema.defaults(), Context{logger(), 1, {}, {}});
+  g_observation = g_env->observation_spec();
+  g_action = g_env->action_spec();
 }
 
 }  // namespace
@@ -85,6 +88,37 @@ Observation random_observation(const ObservationSpec& spec, Rng& rng) {
   return o;
 }
 
+void random_action(const ActionSpec& spec, Rng& rng, Eigen::VectorXf& action) {
+  action.resize(spec.size());
+  for (int i = 0; i < spec.size(); ++i) action[i] = static_cast<float>(rng.uniform(spec.low[i], spec.high[i]));
+}
+
+const EnvRecording& env_recording() {
+  static const EnvRecording recording = [] {
+    EnvRecording r;
+    if (!g_env) return r;
+    r.env = g_env_name;
+    r.signal_names = g_env->signal_names();
+    Rng rng(2000);
+    EnvStep step;
+    Eigen::VectorXf action;
+    int recorded = 0;
+    for (int e = 0; e < g_options.episodes && recorded < kMaxRecordedSteps; ++e) {
+      auto& episode = r.episodes.emplace_back();
+      g_env->prepare_step(step);
+      g_env->reset(1000 + static_cast<std::uint64_t>(e), step);
+      episode.push_back(step);
+      for (int t = 0; t < g_options.max_steps && !step.terminated && recorded < kMaxRecordedSteps; ++t, ++recorded) {
+        random_action(g_env->action_spec(), rng, action);
+        g_env->step(action, step);
+        episode.push_back(step);
+      }
+    }
+    return r;
+  }();
+  return recording;
+}
+
 }  // namespace vn::conform
 
 int main(int argc, char** argv) {
@@ -94,12 +128,16 @@ int main(int argc, char** argv) {
   app.allow_extras();  // GoogleTest's own flags (--gtest_filter=...) pass through
   app.add_option("plugin", g_options.plugin, "the plugin .so to check")->required();
   app.add_option("--set", g_options.sets, "a plugin parameter, key=value (repeatable)");
-  app.add_option("--env", g_options.env, "agents and buffers: take the specs from this env (name or .so)");
+  app.add_option("--env", g_options.env,
+                 "agents and buffers: take the specs from this env (name or .so); agents and reward terms are "
+                 "also checked on its observations and signals");
   app.add_flag("--deterministic", g_options.deterministic_env, "envs: the episode does not depend on the seed");
   app.add_flag("--never-terminates", g_options.never_terminates,
                "envs: no terminal state (only a step limit ends an episode), so the checks that need one skip");
-  app.add_option("--episodes", g_options.episodes, "envs: random episodes to run")->check(CLI::Range(1, 10000));
-  app.add_option("--max-steps", g_options.max_steps, "envs: steps per episode")->check(CLI::Range(1, 1000000));
+  app.add_option("--episodes", g_options.episodes, "envs, and the --env's recording: random episodes to run")
+      ->check(CLI::Range(1, 10000));
+  app.add_option("--max-steps", g_options.max_steps, "envs, and the --env's recording: steps per episode")
+      ->check(CLI::Range(1, 1000000));
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {

@@ -15,10 +15,10 @@ namespace vn::conform {
 struct Options {
   std::filesystem::path plugin;
   std::vector<std::string> sets;  // --set key=value, for the plugin's params
-  std::string env;                // --env NAME|PATH: specs for agents and buffers from this env
+  std::string env;                // --env NAME|PATH: specs for agents and buffers, episodes for agents and rewards
   bool deterministic_env = false; // --deterministic: the env does not depend on its seed
-  int episodes = 5;               // --episodes: random episodes an env must run
-  int max_steps = 50;             // --max-steps: steps per episode in env checks
+  int episodes = 5;               // --episodes: random episodes an env must run (and --env's)
+  int max_steps = 50;             // --max-steps: steps per episode in env checks (and --env's)
   bool never_terminates = false;  // --never-terminates: the env has no terminal state
 };
 
@@ -44,5 +44,19 @@ std::shared_ptr<Interface> make(const Params& p, std::uint64_t seed = 1) {
 
 // Sizes an Observation for the spec and fills it with values drawn from `rng`.
 Observation random_observation(const ObservationSpec& spec, Rng& rng);
+
+// An action drawn uniformly within the spec's bounds.
+void random_action(const ActionSpec& spec, Rng& rng, Eigen::VectorXf& action);
+
+// What the --env does under random actions (--episodes episodes of at most --max-steps
+// steps, at most kMaxRecordedSteps in all), recorded once: the observations and signals
+// agents and reward terms meet in a run, beside the synthetic ones. Empty without --env.
+struct EnvRecording {
+  std::string env;  // the env's name, for messages
+  std::vector<std::string> signal_names;
+  std::vector<std::vector<EnvStep>> episodes;  // each from its reset on
+};
+inline constexpr int kMaxRecordedSteps = 1000;
+const EnvRecording& env_recording();
 
 }  // namespace vn::conform

@@ -16,11 +16,6 @@ namespace {
 
 std::shared_ptr<Environment> make_env() { return make<Environment>(params()); }
 
-void random_action(const ActionSpec& spec, Rng& rng, Eigen::VectorXf& action) {
-  action.resize(spec.size());
-  for (int i = 0; i < spec.size(); ++i) action[i] = static_cast<float>(rng.uniform(spec.low[i], spec.high[i]));
-}
-
 // What one rollout produced, to compare rollouts exactly.
 struct Rollout {
   std::vector<Observation> observations;

@@ -61,6 +61,10 @@ vn_conform_must_say(steps_past_the_end_longer env steps_past_the_end Env.Steppin
 vn_conform_must_fail(buffer wrong_transition Buffer.SampledTransitionsEqualWhatWasAdded)
 vn_conform_must_fail(agent out_of_bounds Agent.ActionsAreFiniteAndWithinBounds)
 vn_conform_must_fail(reward undeclared_signal Reward.ReadsOnlyTheSignalsItDeclared)
+vn_conform_must_say(nan_for_negative reward nan_for_negative Reward.FiniteForFiniteSignals
+  "reward nan for theta = -")
+vn_conform_must_say(nan_for_negative_on_pendulum reward nan_for_negative Reward.FiniteForFiniteSignals
+  "reward nan for the signals of pendulum's episode 1" --env pendulum)
 
 add_test(NAME conform_catches.abi_mismatch COMMAND vn-conform ${VN_FIXTURE_DIR}/agent_abi_mismatch.so)
 set_tests_properties(conform_catches.abi_mismatch PROPERTIES
