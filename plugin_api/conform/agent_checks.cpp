@@ -1,6 +1,7 @@
-// Checks of an agent: its policy is finite, within bounds and deterministic; learn()
-// reports finite statistics and changes the policy; a save/load round trip keeps the
-// actions; on a one-step task the policy moves toward the best action; and with a
+// Checks of an agent: its policy is finite and within bounds, also on extreme and real
+// observations; deterministic, also when calls interleave; repeatable from its seed;
+// learn() reports finite statistics and changes the policy; a save/load round trip keeps
+// the actions; on a one-step task the policy moves toward the best action; and with a
 // prioritised buffer it sends priorities back.
 //
 // An agent with a `batch_size` parameter is checked with batch size 32 unless --set says
@@ -9,6 +10,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <iomanip>
 #include <sstream>
 
 #include "conform.hpp"
@@ -44,6 +47,68 @@ void fill(ReplayBuffer& buffer, int n, Rng& rng, const Eigen::VectorXf* best = n
   }
 }
 
+// An observation and what it is, for messages.
+struct Probe {
+  Observation obs;
+  std::string what;
+};
+
+// Observations at the edges of what a policy may be handed: every feature zero, tiny or
+// huge, of one sign or alternating; black and white images, depth at 0 and at depth_max.
+// Noise inside a policy that saturation hides on ordinary inputs shows at zero and tiny
+// ones; huge ones find overflow.
+std::vector<Probe> extreme_observations() {
+  const ObservationSpec& spec = observation_spec();
+  auto uniform = [&](float feature, bool alternate, std::uint8_t pixel, float depth, std::string what) {
+    Probe p{{}, std::move(what)};
+    p.obs.resize(spec);
+    for (Eigen::Index i = 0; i < p.obs.features.size(); ++i)
+      p.obs.features[i] = alternate && i % 2 ? -feature : feature;
+    std::fill(p.obs.rgb.data.begin(), p.obs.rgb.data.end(), pixel);
+    std::fill(p.obs.depth.data.begin(), p.obs.depth.data.end(), depth);
+    return p;
+  };
+  const float far = spec.depth_max;
+  return {uniform(0, false, 0, 0, "all-zero observation"),
+          uniform(1e-30f, false, 0, 0, "observation with features 1e-30"),
+          uniform(-1e-30f, true, 255, far, "observation with features -1e-30, 1e-30, ..."),
+          uniform(1e6f, false, 255, far, "observation with features 1e6"),
+          uniform(-1e6f, false, 0, 0, "observation with features -1e6"),
+          uniform(1e6f, true, 0, far, "observation with features 1e6, -1e6, ...")};
+}
+
+// Random observations, the extreme ones, and with --env up to `from_env` observations of
+// its episodes, spread over them.
+std::vector<Probe> probes(Rng& rng, int random, std::size_t from_env) {
+  std::vector<Probe> all;
+  for (int k = 0; k < random; ++k) all.push_back({random_observation(observation_spec(), rng), "random observation"});
+  for (auto& p : extreme_observations()) all.push_back(std::move(p));
+  const EnvRecording& recording = env_recording();
+  std::size_t steps = 0;
+  for (const auto& episode : recording.episodes) steps += episode.size();
+  const std::size_t stride = std::max<std::size_t>(1, steps / std::max<std::size_t>(1, from_env));
+  std::size_t k = 0;
+  for (std::size_t e = 0; e < recording.episodes.size(); ++e) {
+    for (std::size_t t = 0; t < recording.episodes[e].size(); ++t, ++k) {
+      if (k % stride != 0) continue;
+      all.push_back({recording.episodes[e][t].obs, "observation of " + recording.env + "'s episode " +
+                                                       std::to_string(e + 1) + " at step " + std::to_string(t)});
+    }
+  }
+  return all;
+}
+
+bool same_bits(const Eigen::VectorXf& a, const Eigen::VectorXf& b) {
+  return a.size() == b.size() &&
+         std::memcmp(a.data(), b.data(), sizeof(float) * static_cast<std::size_t>(a.size())) == 0;
+}
+
+std::string shown(const Eigen::VectorXf& action) {
+  std::ostringstream out;
+  out << std::setprecision(9) << "(" << action.transpose() << ")";
+  return out.str();
+}
+
 std::vector<double> learn(Agent& agent, ReplayBuffer& buffer, Rng& rng, int times) {
   std::vector<double> stats(agent.stat_names().size());
   for (int i = 0; i < times; ++i) agent.learn(buffer, rng, stats);
@@ -60,13 +125,14 @@ TEST(Agent, ActionsAreFiniteAndWithinBounds) {
   auto agent = make_agent();
   Rng rng(1);
   const ActionSpec& a = action_spec();
-  for (int t = 0; t < 100; ++t) {
-    const Eigen::VectorXf action = act(*agent, random_observation(observation_spec(), rng));
-    ASSERT_EQ(action.size(), a.size());
+  for (const Probe& p : probes(rng, 100, 100)) {
+    const Eigen::VectorXf action = act(*agent, p.obs);
+    ASSERT_EQ(action.size(), a.size()) << "for the " << p.what;
     for (int i = 0; i < a.size(); ++i) {
-      ASSERT_TRUE(std::isfinite(action[i])) << "action '" << a.names[i] << "' is " << action[i];
-      ASSERT_GE(action[i], a.low[i]) << "action '" << a.names[i] << "' below its bound";
-      ASSERT_LE(action[i], a.high[i]) << "action '" << a.names[i] << "' above its bound";
+      ASSERT_TRUE(std::isfinite(action[i]))
+          << "action '" << a.names[i] << "' is " << action[i] << " for the " << p.what;
+      ASSERT_GE(action[i], a.low[i]) << "action '" << a.names[i] << "' below its bound for the " << p.what;
+      ASSERT_LE(action[i], a.high[i]) << "action '" << a.names[i] << "' above its bound for the " << p.what;
     }
   }
 }
@@ -74,10 +140,34 @@ TEST(Agent, ActionsAreFiniteAndWithinBounds) {
 TEST(Agent, DeterministicPolicy) {
   auto agent = make_agent();
   Rng rng(2);
-  const Observation obs = random_observation(observation_spec(), rng);
-  const Eigen::VectorXf first = act(*agent, obs);
-  act(*agent, random_observation(observation_spec(), rng));
-  EXPECT_EQ(act(*agent, obs), first) << "the same observation gave another action";
+  const std::vector<Probe> all = probes(rng, 10, 20);
+  // Each observation a is asked in the order a, b, a, a, b, a, b the next one: a policy that
+  // keeps anything between calls (a toggle, a counter, noise) answers some a otherwise.
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    const Probe& a = all[k];
+    const Probe& b = all[(k + 1) % all.size()];
+    const Eigen::VectorXf first = act(*agent, a.obs);
+    int call = 1;
+    for (const Probe* p : {&b, &a, &a, &b, &a}) {
+      ++call;
+      const Eigen::VectorXf action = act(*agent, p->obs);
+      if (p != &a) continue;
+      ASSERT_TRUE(same_bits(action, first))
+          << "the " << a.what << " gave " << shown(first) << " at call 1 and " << shown(action) << " at call " << call
+          << " of a, b, a, a, b, a (b the " << b.what << "): the policy must be a function of the observation alone";
+    }
+  }
+}
+
+TEST(Agent, TheSameSeedGivesTheSameActions) {
+  auto one = make_agent();
+  auto two = make_agent();
+  Rng rng(10);
+  for (const Probe& p : probes(rng, 10, 20)) {
+    const Eigen::VectorXf a = act(*one, p.obs), b = act(*two, p.obs);
+    ASSERT_TRUE(same_bits(a, b)) << "two agents made with the same seed gave " << shown(a) << " and " << shown(b)
+                                 << " for the " << p.what << ": an agent's randomness comes from its Context seed";
+  }
 }
 
 TEST(Agent, LearnReportsFiniteStatsAndChangesThePolicy) {

@@ -60,6 +60,9 @@ vn_conform_must_say(steps_past_the_end_longer env steps_past_the_end Env.Steppin
   "a step after termination must throw vn::Error" --max-steps 250)
 vn_conform_must_fail(buffer wrong_transition Buffer.SampledTransitionsEqualWhatWasAdded)
 vn_conform_must_fail(agent out_of_bounds Agent.ActionsAreFiniteAndWithinBounds)
+vn_conform_must_fail(agent flips_sign Agent.DeterministicPolicy)
+vn_conform_must_say(saturated_noise agent saturated_noise Agent.DeterministicPolicy
+  "the all-zero observation gave")
 vn_conform_must_fail(reward undeclared_signal Reward.ReadsOnlyTheSignalsItDeclared)
 vn_conform_must_say(nan_for_negative reward nan_for_negative Reward.FiniteForFiniteSignals
   "reward nan for theta = -")

@@ -16,8 +16,11 @@ namespace vn {
 
 class Agent : public Plugin {
  public:
-  // The deterministic policy μ(s), within the action bounds of Context::action. The host
-  // adds exploration (ε-greedy and noise) itself.
+  // The deterministic policy μ(s), within the action bounds of Context::action for any
+  // observation: a function of `obs` alone, so no noise and nothing that changes from call
+  // to call (learn() and load() may change it). The host adds exploration (ε-greedy and
+  // noise) itself. Only a baseline that learns nothing may draw at random on purpose, as
+  // `random` does, from its Context seed.
   virtual void policy(const Observation& obs, Eigen::VectorXf& action) = 0;
 
   // Names of the statistics learn() reports (e.g. critic_loss), in the order it writes them.
