@@ -5,8 +5,9 @@
 // prioritised buffer it sends priorities back.
 //
 // An agent with a `batch_size` parameter is checked with batch size 32 unless --set says
-// otherwise. The random agent is not a learning agent: its conformance run leaves out the
-// Agent.Deterministic*, Agent.Learn*, and Agent.MovesToward* checks.
+// otherwise. An agent that learns nothing (a scripted or random policy, as the shipped
+// `random`) is checked with --fixed-policy: the checks of learning and of determinism skip
+// (a fixed policy may draw at random), its repeatability from the seed still counts.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -138,6 +139,10 @@ TEST(Agent, ActionsAreFiniteAndWithinBounds) {
 }
 
 TEST(Agent, DeterministicPolicy) {
+  if (options().fixed_policy) {
+    GTEST_SKIP() << "--fixed-policy: a fixed policy may draw at random; Agent.TheSameSeedGivesTheSameActions "
+                    "checks that it repeats from its seed";
+  }
   auto agent = make_agent();
   Rng rng(2);
   const std::vector<Probe> all = probes(rng, 10, 20);
@@ -170,8 +175,15 @@ TEST(Agent, TheSameSeedGivesTheSameActions) {
   }
 }
 
+// A --fixed-policy agent names no statistics: one that does is treated by runs as learning.
 TEST(Agent, LearnReportsFiniteStatsAndChangesThePolicy) {
   auto agent = make_agent();
+  if (options().fixed_policy) {
+    ASSERT_TRUE(agent->stat_names().empty())
+        << "--fixed-policy, but stat_names() names " << agent->stat_names().size()
+        << " statistics, so runs treat the agent as learning: leave out --fixed-policy, or name none";
+    GTEST_SKIP() << "--fixed-policy: the agent learns nothing";
+  }
   Rng rng(3);
   MemoryBuffer buffer(observation_spec(), false);
   fill(buffer, 300, rng);
@@ -207,6 +219,7 @@ TEST(Agent, SaveLoadKeepsActionsAndLearning) {
 }
 
 TEST(Agent, LearnMovesThePolicyTowardTheBestActionOfAOneStepTask) {
+  if (options().fixed_policy) GTEST_SKIP() << "--fixed-policy: the agent learns nothing";
   auto agent = make_agent();
   Rng rng(7);
   const ActionSpec& a = action_spec();
@@ -222,6 +235,7 @@ TEST(Agent, LearnMovesThePolicyTowardTheBestActionOfAOneStepTask) {
 }
 
 TEST(Agent, SendsPrioritiesBackToAPrioritisedBuffer) {
+  if (options().fixed_policy) GTEST_SKIP() << "--fixed-policy: the agent learns nothing";
   auto agent = make_agent();
   Rng rng(8);
   MemoryBuffer buffer(observation_spec(), true);

@@ -1,5 +1,5 @@
 // vn-conform PLUGIN.so [--set key=value]... [--env NAME] [--deterministic] [--never-terminates]
-//            [--episodes N] [--max-steps N] [gtest flags]
+//            [--fixed-policy] [--episodes N] [--max-steps N] [gtest flags]
 //
 // Loads the plugin, finds its kind, and runs the checks of that kind (and those of every
 // plugin) with GoogleTest: its output, and a non-zero exit when a check fails.
@@ -134,6 +134,8 @@ int main(int argc, char** argv) {
   app.add_flag("--deterministic", g_options.deterministic_env, "envs: the episode does not depend on the seed");
   app.add_flag("--never-terminates", g_options.never_terminates,
                "envs: no terminal state (only a step limit ends an episode), so the checks that need one skip");
+  app.add_flag("--fixed-policy", g_options.fixed_policy,
+               "agents: learns nothing (a scripted or random policy), so the checks of learning skip");
   app.add_option("--episodes", g_options.episodes, "envs, and the --env's recording: random episodes to run")
       ->check(CLI::Range(1, 10000));
   app.add_option("--max-steps", g_options.max_steps, "envs, and the --env's recording: steps per episode")

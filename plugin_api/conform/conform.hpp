@@ -20,6 +20,7 @@ struct Options {
   int episodes = 5;               // --episodes: random episodes an env must run (and --env's)
   int max_steps = 50;             // --max-steps: steps per episode in env checks (and --env's)
   bool never_terminates = false;  // --never-terminates: the env has no terminal state
+  bool fixed_policy = false;      // --fixed-policy: the agent does not learn
 };
 
 const Options& options();
