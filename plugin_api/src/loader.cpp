@@ -5,6 +5,7 @@
 
 #include <boost/dll/import.hpp>
 #include <boost/dll/runtime_symbol_info.hpp>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -44,21 +45,24 @@ void check_not_truncated(const fs::path& file) {
       header.e_phentsize != sizeof(Elf64_Phdr)) {
     return;
   }
-  auto need = [&](std::uintmax_t end, const char* what) {
+  // A damaged header can hold any offset and length: their sum saturates instead of
+  // wrapping around 2^64 to a small end that would pass.
+  auto need = [&](std::uint64_t offset, std::uint64_t length, const char* what) {
+    const std::uintmax_t end = offset > UINT64_MAX - length ? UINT64_MAX : offset + length;
     if (end > size) {
       throw Error(file.string() + " is cut short: its " + what + " end at byte " + std::to_string(end) +
                   ", but the file has " + std::to_string(size) + " bytes (an interrupted copy or build?); rebuild "
                   "or reinstall it");
     }
   };
-  need(header.e_phoff + std::uintmax_t{header.e_phnum} * header.e_phentsize, "program headers");
+  need(header.e_phoff, std::uint64_t{header.e_phnum} * header.e_phentsize, "program headers");
   in.seekg(static_cast<std::streamoff>(header.e_phoff));
   for (int i = 0; i < header.e_phnum; ++i) {
     Elf64_Phdr segment;
     in.read(reinterpret_cast<char*>(&segment), sizeof segment);
-    need(segment.p_offset + segment.p_filesz, "segments");
+    need(segment.p_offset, segment.p_filesz, "segments");
   }
-  need(header.e_shoff + std::uintmax_t{header.e_shnum} * header.e_shentsize, "section headers");
+  need(header.e_shoff, std::uint64_t{header.e_shnum} * header.e_shentsize, "section headers");
 }
 
 }  // namespace
