@@ -151,8 +151,12 @@ void TransitionStore::quantise_depth(const DepthImage& depth, std::uint16_t* out
 
 bool TransitionStore::is_last_frame(const Observation& obs) {
   const std::byte* f = frame(frame_end_ - 1);
-  if (std::memcmp(f, obs.features.data(), 4 * features_) != 0) return false;
-  if (std::memcmp(f + 4 * features_ + 2 * depth_pixels_, obs.rgb.data.data(), rgb_bytes_) != 0) return false;
+  // memcmp and memcpy take no null pointer, not even with 0 bytes, and an observation with
+  // no features or no camera holds null buffers: those parts are skipped.
+  if (features_ > 0 && std::memcmp(f, obs.features.data(), 4 * features_) != 0) return false;
+  if (rgb_bytes_ > 0 && std::memcmp(f + 4 * features_ + 2 * depth_pixels_, obs.rgb.data.data(), rgb_bytes_) != 0) {
+    return false;
+  }
   if (depth_pixels_ == 0) return true;
   quantise_depth(obs.depth, depth_scratch_.data());
   return std::memcmp(f + 4 * features_, depth_scratch_.data(), 2 * depth_pixels_) == 0;
@@ -163,9 +167,9 @@ std::uint64_t TransitionStore::append_frame(const Observation& obs) {
   Block& chunk = chunks_[(number >> chunk_shift_) & chunk_mask_];
   if (!chunk) chunk = spare_chunk_ ? std::move(spare_chunk_) : allocate(frames_per_chunk_ * frame_bytes_);
   std::byte* f = frame(number);
-  std::memcpy(f, obs.features.data(), 4 * features_);
+  if (features_ > 0) std::memcpy(f, obs.features.data(), 4 * features_);
   if (depth_pixels_ > 0) quantise_depth(obs.depth, reinterpret_cast<std::uint16_t*>(f + 4 * features_));
-  std::memcpy(f + 4 * features_ + 2 * depth_pixels_, obs.rgb.data.data(), rgb_bytes_);
+  if (rgb_bytes_ > 0) std::memcpy(f + 4 * features_ + 2 * depth_pixels_, obs.rgb.data.data(), rgb_bytes_);
   ++frame_end_;
   return number;
 }
