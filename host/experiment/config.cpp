@@ -18,7 +18,8 @@ YAML::Node parse_yaml(std::string_view text, const std::string& file) {
   try {
     return YAML::Load(std::string(text));
   } catch (const YAML::ParserException& e) {
-    throw Error(location(file, e.mark) + ": YAML syntax error: " + e.msg);
+    // yaml-cpp's message can quote the offending character raw: a NUL, a newline.
+    throw Error(location(file, e.mark) + ": YAML syntax error: " + shorten(e.msg));
   }
 }
 
@@ -146,7 +147,7 @@ void Config::set(std::string_view assignment) {
   try {
     value = YAML::Load(value_text);
   } catch (const YAML::ParserException& e) {
-    throw Error("--set '" + shown + "': the value is not valid YAML: " + e.msg);
+    throw Error("--set '" + shown + "': the value is not valid YAML: " + shorten(e.msg));
   }
 
   // Walk down, making sections that do not exist yet; validation later names any key
