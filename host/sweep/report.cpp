@@ -134,12 +134,12 @@ std::string md_estimate(const Estimate& e, double scale, const char* format, con
 
 void write_summary_csv(const fs::path& file, const std::vector<VariantSummary>& summaries) {
   std::ostringstream csv;
-  csv << "variant,seeds,final_discounted_return_mean,final_discounted_return_std,final_discounted_return_ci95,"
+  csv << "variant,seeds,unfinished,final_discounted_return_mean,final_discounted_return_std,final_discounted_return_ci95,"
          "success_rate,success_rate_ci95,collision_rate,eval_success_rate,eval_success_rate_ci95,"
          "episodes_to_50pct_success,episodes_to_50pct_success_ci95,reached_50pct_success,wall_time_s\n";
   for (const auto& s : summaries) {
     // Variant names hold commas: quoted, as CSV readers expect.
-    csv << fmt::format("\"{}\",{},{},{},{},{},{},{},{},{},{},{},{},{}\n", s.variant, s.seeds,
+    csv << fmt::format("\"{}\",{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", s.variant, s.seeds, s.unfinished,
                        csv_number(s.final_return.mean), csv_number(s.final_return.std), csv_number(s.final_return.ci95),
                        csv_number(s.success.mean, "{:.6g}"), csv_number(s.success.ci95, "{:.6g}"),
                        csv_number(s.collision.mean, "{:.6g}"), csv_number(s.eval_success.mean, "{:.6g}"),
@@ -183,12 +183,14 @@ void write_summary_md(const Sweep& sweep, const std::vector<VariantSummary>& sum
      << sweep.report.last_episodes
      << " training episodes; eval success, the deterministic policy's after training; the first episode at which "
         "the success rate over "
-     << sweep.report.smooth << " episodes reaches 50% (over the seeds that reach it: n of them).\n\n"
-     << "| variant | seeds | discounted return | success | collisions | eval success | episodes to 50% | wall time (s) "
+     << sweep.report.smooth
+     << " episodes reaches 50% (over the seeds that reach it: n of them). Only finished runs count (those with a "
+        "summary.json); runs part-way are counted under unfinished and drawn in the learning curves.\n\n"
+     << "| variant | seeds | unfinished | discounted return | success | collisions | eval success | episodes to 50% | wall time (s) "
         "|\n"
-     << "|---|---|---|---|---|---|---|---|\n";
+     << "|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& s : summaries) {
-    md << fmt::format("| {} | {} | {} | {} | {} | {} | {} (n={}) | {:.1f} |\n", s.variant, s.seeds,
+    md << fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} (n={}) | {:.1f} |\n", s.variant, s.seeds, s.unfinished,
                       md_estimate(s.final_return, 1, "{:.2f}"), md_estimate(s.success, 100, "{:.0f}", "%"),
                       md_estimate(s.collision, 100, "{:.0f}", "%"), md_estimate(s.eval_success, 100, "{:.0f}", "%"),
                       md_estimate(s.episodes_to_half, 1, "{:.0f}"), s.episodes_to_half.n, s.wall_time_s.mean);
@@ -310,7 +312,11 @@ std::vector<VariantSummary> summarize_sweep(const Sweep& sweep) {
     for (const auto& run : sweep.runs) {
       if (run.variant != variant) continue;
       const auto rows = episodes_of(run);
-      if (!rows.empty()) s.runs.push_back(figures_of(run, rows, sweep.report));
+      if (rows.empty()) continue;
+      if (run_finished(run.folder))
+        s.runs.push_back(figures_of(run, rows, sweep.report));
+      else
+        ++s.unfinished;
     }
     s.seeds = static_cast<int>(s.runs.size());
     for (const auto& r : s.runs) {
@@ -354,6 +360,12 @@ std::vector<PairComparison> compare_variants(const Sweep& sweep, const std::vect
 
 void write_report(const Sweep& sweep) {
   const auto summaries = summarize_sweep(sweep);
+  int unfinished = 0;
+  for (const auto& s : summaries) unfinished += s.unfinished;
+  if (unfinished > 0) {
+    fmt::print(stderr, "note: {} run(s) have not finished: the tables leave them out, the learning curves show them "
+                       "(summary.md: unfinished)\n", unfinished);
+  }
   for (const auto& s : summaries) {
     if (s.builds.size() > 1) {
       fmt::print(stderr, "warning: the runs of variant {} were made by {} different builds (summary.md: Made by)\n",

@@ -28,7 +28,9 @@ struct RunFigures {
 
 struct VariantSummary {
   std::string variant;
-  int seeds = 0;  // runs with at least one episode
+  int seeds = 0;       // finished runs (summary.json written), the only ones its figures count
+  int unfinished = 0;  // runs part-way (episodes, no summary.json): left out, as their last
+                       // episodes are not their final ones
   std::vector<RunFigures> runs;
   Estimate final_return, success, collision, eval_success, episodes_to_half, wall_time_s;
   std::vector<std::string> builds;  // the distinct made_by of its runs, in seed order

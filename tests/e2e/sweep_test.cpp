@@ -64,10 +64,10 @@ TEST(Sweep, RunsInParallelIntoTheirOwnFoldersAndReports) {
   const auto summary = lines_of(read_file(sweep / "summary.csv"));
   ASSERT_EQ(summary.size(), 3u);
   EXPECT_EQ(summary[0],
-            "variant,seeds,final_discounted_return_mean,final_discounted_return_std,final_discounted_return_ci95,"
+            "variant,seeds,unfinished,final_discounted_return_mean,final_discounted_return_std,final_discounted_return_ci95,"
             "success_rate,success_rate_ci95,collision_rate,eval_success_rate,eval_success_rate_ci95,"
             "episodes_to_50pct_success,episodes_to_50pct_success_ci95,reached_50pct_success,wall_time_s");
-  EXPECT_EQ(summary[1].rfind("\"exploration.noise_sigma=0.0\",2,", 0), 0u) << summary[1];
+  EXPECT_EQ(summary[1].rfind("\"exploration.noise_sigma=0.0\",2,0,", 0), 0u) << summary[1];
   // The one pair, 0.3 against 0.0, in each of the four figures.
   const auto compared = lines_of(read_file(sweep / "comparisons.csv"));
   ASSERT_EQ(compared.size(), 5u);

@@ -107,9 +107,19 @@ TEST_F(SweepFiles, ReportNumbersEqualAHandComputation) {
     csv << "episode,steps,return,discounted_return,success,collided,epsilon,wall_time_s\n";
     for (const auto& r : rows[static_cast<std::size_t>(i)]) csv << r << "\n";
   }
+  // Until a run writes its summary.json it is part-way: its last episodes are not its final
+  // ones, so no figure counts it.
+  std::ofstream(s.runs[0].folder / "summary.json") << "{}\n";
+  const auto part_way = vn::host::summarize_sweep(s);
+  EXPECT_EQ(part_way[0].seeds, 1);
+  EXPECT_EQ(part_way[0].unfinished, 1);
+  EXPECT_DOUBLE_EQ(part_way[0].final_return.mean, -15.0);  // seed 1 alone
+  std::ofstream(s.runs[1].folder / "summary.json") << "{}\n";
+
   const auto summary = vn::host::summarize_sweep(s);
   ASSERT_EQ(summary.size(), 1u);
   EXPECT_EQ(summary[0].seeds, 2);
+  EXPECT_EQ(summary[0].unfinished, 0);
   EXPECT_DOUBLE_EQ(summary[0].final_return.mean, -25.0);            // (-15 + -35) / 2
   EXPECT_DOUBLE_EQ(summary[0].final_return.std, std::sqrt(200.0));  // sample std of -15, -35
   // t₀.₉₇₅ with 1 degree of freedom is 12.7062047: the interval of two seeds is wide.
@@ -117,7 +127,7 @@ TEST_F(SweepFiles, ReportNumbersEqualAHandComputation) {
   EXPECT_DOUBLE_EQ(summary[0].success.mean, 0.5);     // (1/2 + 1/2) / 2
   EXPECT_DOUBLE_EQ(summary[0].collision.mean, 0.25);  // (0/2 + 1/2) / 2
   EXPECT_DOUBLE_EQ(summary[0].wall_time_s.mean, 3.5);  // (3 + 4) / 2
-  EXPECT_EQ(summary[0].eval_success.n, 0);            // no summary.json
+  EXPECT_EQ(summary[0].eval_success.n, 0);            // no eval_success_rate in summary.json
 
   vn::host::write_report(s);
   std::ifstream csv(s.folder / "summary.csv");
@@ -125,7 +135,7 @@ TEST_F(SweepFiles, ReportNumbersEqualAHandComputation) {
   std::getline(csv, header);
   std::getline(csv, row);
   // The smoothing window is 10 episodes, longer than the runs: no run reaches 50% in one.
-  EXPECT_EQ(row, "\"buffer=er\",2,-25,14.1421356,127.062047,0.5,0,0.25,,,,,0,3.500");
+  EXPECT_EQ(row, "\"buffer=er\",2,0,-25,14.1421356,127.062047,0.5,0,0.25,,,,,0,3.500");
   EXPECT_FALSE(fs::exists(s.folder / "comparisons.csv"));  // nothing to compare
   EXPECT_TRUE(fs::exists(s.folder / "learning_curves.png"));
   EXPECT_GT(fs::file_size(s.folder / "learning_curves.png"), 1000u);
@@ -211,6 +221,7 @@ TEST_F(SweepFiles, EpisodesToHalfCountOnceEpsilonHasEnded) {
   const double epsilon[] = {1, 1, 0.5, 0.1, 0.1, 0.1};
   for (int e = 0; e < 6; ++e) csv << e + 1 << ",5,-1,-1," << success[e] << ",0," << epsilon[e] << ",1\n";
   csv.close();
+  std::ofstream(s.runs[0].folder / "summary.json") << "{}\n";
   const auto summary = vn::host::summarize_sweep(s);
   ASSERT_EQ(summary[0].runs.size(), 1u);
   EXPECT_DOUBLE_EQ(summary[0].runs[0].episodes_to_half, 5);  // episodes 4 and 5: one success in two
