@@ -190,10 +190,11 @@ void write_summary_md(const Sweep& sweep, const std::vector<VariantSummary>& sum
         "|\n"
      << "|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& s : summaries) {
-    md << fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} (n={}) | {:.1f} |\n", s.variant, s.seeds, s.unfinished,
+    md << fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} (n={}) | {} |\n", s.variant, s.seeds, s.unfinished,
                       md_estimate(s.final_return, 1, "{:.2f}"), md_estimate(s.success, 100, "{:.0f}", "%"),
                       md_estimate(s.collision, 100, "{:.0f}", "%"), md_estimate(s.eval_success, 100, "{:.0f}", "%"),
-                      md_estimate(s.episodes_to_half, 1, "{:.0f}"), s.episodes_to_half.n, s.wall_time_s.mean);
+                      md_estimate(s.episodes_to_half, 1, "{:.0f}"), s.episodes_to_half.n,
+                      s.seeds > 0 ? fmt::format("{:.1f}", s.wall_time_s.mean) : "–");
   }
   if (!pairs.empty()) {
     md << "\n## Compared\n\nEach pair differs in one key; the difference is a − b across seeds, with its 95% "
