@@ -1,5 +1,5 @@
 # Thin wrapper: dependencies, build, quickstart, tests. CMake presets do the real work.
-.PHONY: all deps build run test bench clean
+.PHONY: all deps build run test sanitize bench clean
 
 all: build
 
@@ -20,10 +20,18 @@ run: build
 
 test: build
 	ctest --preset release
+	$(MAKE) sanitize
+
+# The unit, plugin, conformance and fuzz tests again, built with ASan + UBSan (the
+# sanitize preset; the e2e tests are left to the release build, CMakePresets.json says why).
+sanitize: deps
+	cmake --preset sanitize
+	cmake --build --preset sanitize
+	ctest --preset sanitize
 
 # Every benchmark program, medians of 5 repetitions.
 bench: build
 	for b in build/bin/bench_*; do $$b --benchmark_repetitions=5 --benchmark_report_aggregates_only=true; done
 
 clean:
-	rm -rf build build-debug
+	rm -rf build build-sanitize

@@ -10,12 +10,17 @@ target_link_libraries(vn_test_support INTERFACE vnhost_core GTest::gtest_main)
 target_compile_definitions(vn_test_support INTERFACE
   VN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" VN_FIXTURE_DIR="${VN_FIXTURE_DIR}")
 
-# vn_add_test(NAME SOURCES...): a gtest program that runs after the plugins are built.
+# vn_add_test(NAME SOURCES...): a gtest program that runs after the plugins are built. Its
+# tests are labelled with the folder under tests/ that holds its first source (unit, e2e,
+# plugins), so that a test preset can pick folders (ctest -L, -LE).
 function(vn_add_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE vn_test_support)
   add_dependencies(${name} vn_plugins vn_test_fixtures)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  get_filename_component(first ${ARGV1} ABSOLUTE)
+  file(RELATIVE_PATH first ${PROJECT_SOURCE_DIR}/tests ${first})
+  string(REGEX REPLACE "/.*" "" folder ${first})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${folder})
 endfunction()
 
 # The SDK and the host.
@@ -42,6 +47,9 @@ add_subdirectory(plugins/envs)
 add_subdirectory(plugins/agents)
 add_subdirectory(plugins/buffers)
 add_subdirectory(plugins/rewards)
+
+# Fuzz targets over a config with --set, a checkpoint, a plugin file.
+add_subdirectory(fuzz)
 
 # The SDK: a plugin built outside the tree against the installed SDK, used by the
 # installed vnhost.

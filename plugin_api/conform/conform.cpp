@@ -159,6 +159,8 @@ int main(int argc, char** argv) {
     }
     rest.push_back(extra.data());
   }
+  // InitGoogleTest reads argv[argc] as it removes the flags it took: a null, as main's argv.
+  rest.push_back(nullptr);
 
   try {
     g_plugin = &vn::load_plugin(g_options.plugin);
@@ -171,7 +173,7 @@ int main(int argc, char** argv) {
     return 1;
   }
 
-  int rest_argc = static_cast<int>(rest.size());
+  int rest_argc = static_cast<int>(rest.size()) - 1;
   ::testing::InitGoogleTest(&rest_argc, rest.data());
   // The checks of every plugin and those of this plugin's kind; a --gtest_filter narrows.
   const std::string suite = std::string(vn::to_string(g_plugin->descriptor->kind));
