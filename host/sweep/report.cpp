@@ -264,6 +264,33 @@ void put_on_axis(std::vector<Curve>& curves, const ReportSettings& report, PlotO
   options.x_label = "environment steps";
 }
 
+// A grid of panels, four wide, each of its curves mean and band over seeds, into `file`;
+// `width` a panel (its legend takes up to a quarter).
+void write_panels(const Sweep& sweep, std::vector<Panel> panels, bool success, const fs::path& file,
+                  int width = 560) {
+  if (panels.empty()) return;
+  PlotOptions options = plot_options(sweep.report);
+  if (sweep.report.x == "steps") {
+    // One step grid for every panel: the shortest run of all sets it.
+    std::vector<Curve> all;
+    for (Panel& p : panels) all.insert(all.end(), p.curves.begin(), p.curves.end());
+    put_on_axis(all, sweep.report, options);
+    std::size_t next = 0;
+    for (Panel& p : panels) {
+      for (Curve& c : p.curves) c = all[next++];
+    }
+  }
+  options.y_label = success ? "success rate" : "discounted return";
+  options.width = width;
+  options.height = 360;
+  write_learning_curve_panels(panels, options, std::min<int>(4, static_cast<int>(panels.size())), file);
+}
+
+Curve metric_curve(const Sweep& sweep, const std::string& variant, const std::string& label, bool success) {
+  return success ? curve_of(sweep, variant, label, &EpisodeResult::success)
+                 : curve_of(sweep, variant, label, &EpisodeResult::discounted_return);
+}
+
 // The paper's layout (Figures 8, 11 and 12): per compared key, one panel per pair with the
 // two values' curves, mean and band over seeds; once for the discounted return (the
 // paper's metric) and once for the success rate.
@@ -275,31 +302,31 @@ void write_compared_figures(const Sweep& sweep, const std::vector<PairComparison
         if (p.key != c.key || p.a != c.a || p.b != c.b) continue;
         Panel panel{p.with, {}};
         for (const auto& [variant, value] : {std::pair{p.variant_a, p.a}, std::pair{p.variant_b, p.b}}) {
-          const std::string label = label_of(c.key + "=" + value);
-          Curve curve = success ? curve_of(sweep, variant, label, &EpisodeResult::success)
-                                : curve_of(sweep, variant, label, &EpisodeResult::discounted_return);
+          Curve curve = metric_curve(sweep, variant, label_of(c.key + "=" + value), success);
           if (!curve.runs.empty()) panel.curves.push_back(std::move(curve));
         }
         if (!panel.curves.empty()) panels.push_back(std::move(panel));
       }
-      if (panels.empty()) continue;
-      PlotOptions options = plot_options(sweep.report);
-      if (sweep.report.x == "steps") {
-        // One step grid for every panel: the shortest run of all sets it.
-        std::vector<Curve> all;
-        for (Panel& p : panels) all.insert(all.end(), p.curves.begin(), p.curves.end());
-        put_on_axis(all, sweep.report, options);
-        std::size_t next = 0;
-        for (Panel& p : panels) {
-          for (Curve& c : p.curves) c = all[next++];
+      write_panels(sweep, std::move(panels), success,
+                   sweep.folder / ("compare_" + c.key + (success ? "_success.png" : "_return.png")));
+    }
+  }
+}
+
+void write_settings_figures(const Sweep& sweep) {
+  for (const ComparePair& by : sweep.compare) {
+    for (const bool success : {false, true}) {
+      std::vector<Panel> panels;
+      for (const SettingsPanel& p : settings_panels(sweep, by)) {
+        Panel panel{p.title, {}};
+        for (const auto& [variant, label] : p.curves) {
+          Curve curve = metric_curve(sweep, variant, label, success);
+          if (!curve.runs.empty()) panel.curves.push_back(std::move(curve));
         }
+        if (!panel.curves.empty()) panels.push_back(std::move(panel));
       }
-      options.y_label = success ? "success rate" : "discounted return";
-      options.width = 560;
-      options.height = 360;
-      const int columns = std::min<int>(4, static_cast<int>(panels.size()));
-      write_learning_curve_panels(panels, options, columns,
-                                  sweep.folder / ("compare_" + c.key + (success ? "_success.png" : "_return.png")));
+      write_panels(sweep, std::move(panels), success,
+                   sweep.folder / ("settings_by_" + by.key + (success ? "_success.png" : "_return.png")), 800);
     }
   }
 }
@@ -359,6 +386,30 @@ std::vector<PairComparison> compare_variants(const Sweep& sweep, const std::vect
   return pairs;
 }
 
+std::vector<SettingsPanel> settings_panels(const Sweep& sweep, const ComparePair& by) {
+  std::vector<SettingsPanel> panels;
+  if (sweep.compare.size() < 2) return panels;
+  for (const auto& variant : sweep.variants) {
+    // The panel is what is left of the variant without the other compared keys; the curve
+    // is named by them.
+    std::string title = variant, setting;
+    for (const ComparePair& other : sweep.compare) {
+      if (other.key == by.key) continue;
+      for (const std::string& value : {other.a, other.b}) {
+        const std::string part = other.key + "=" + value;
+        const std::size_t at = find_part(title, part);
+        if (at == std::string::npos) continue;
+        title = without_part(title, at, part.size());
+        setting += (setting.empty() ? "" : ",") + part;
+      }
+    }
+    auto panel = std::find_if(panels.begin(), panels.end(), [&](const SettingsPanel& p) { return p.title == title; });
+    if (panel == panels.end()) panel = panels.insert(panels.end(), SettingsPanel{title, {}});
+    panel->curves.emplace_back(variant, label_of(setting.empty() ? "-" : setting));
+  }
+  return panels;
+}
+
 void write_report(const Sweep& sweep) {
   const auto summaries = summarize_sweep(sweep);
   int unfinished = 0;
@@ -383,6 +434,7 @@ void write_report(const Sweep& sweep) {
     if (!curve.runs.empty()) curves.push_back(std::move(curve));
   }
   write_compared_figures(sweep, pairs);
+  write_settings_figures(sweep);
   PlotOptions options = plot_options(sweep.report);
   options.title = "sweep " + sweep.name + ": mean across " + std::to_string(sweep.seeds.size()) + " seed(s)";
   put_on_axis(curves, sweep.report, options);

@@ -46,6 +46,16 @@ struct PairComparison {
   Difference final_return, success, eval_success, episodes_to_half;
 };
 
+// The paper's Figures 9 and 10 (settings_by_<key>_*.png): per value of one compared key
+// (agent=td3), a panel with a curve for each setting of the other compared keys (buffer ×
+// depth), the rest of the variant (its world) the same. None with fewer than two compared
+// keys. Each curve is (variant, its legend label).
+struct SettingsPanel {
+  std::string title;
+  std::vector<std::pair<std::string, std::string>> curves;
+};
+std::vector<SettingsPanel> settings_panels(const Sweep& sweep, const ComparePair& by);
+
 std::vector<PairComparison> compare_variants(const Sweep& sweep, const std::vector<VariantSummary>& summaries);
 
 // Writes summary.csv, summary.md, comparisons.csv (with `compare:`) and learning_curves.png

@@ -209,6 +209,34 @@ TEST_F(SweepFiles, ComparedPairsGetTheirDifferenceWithAConfidenceIntervalAndWelc
   EXPECT_EQ(again.compare[0].b, "er");
 }
 
+// Figures 9 and 10's layout: by one compared key, a panel per value of it and of what the
+// variants do not vary in the compared keys (here run.max_steps), a curve per setting of the
+// other compared keys.
+TEST_F(SweepFiles, SettingsFiguresHaveAPanelPerValueOfTheKeyAndACurvePerOtherSetting) {
+  Sweep s = vn::host::plan_sweep(write(
+      "config: experiment.yaml\noutput: " + dir_.string() +
+      "\ngrid: {buffer.plugin: [per, er], exploration.noise_sigma: [0.1, 0.3], run.max_steps: [5, 6]}\n"
+      "compare: {buffer: [per, er], exploration.noise_sigma: [0.1, 0.3]}\n"));
+  ASSERT_EQ(s.compare.size(), 2u);
+  const auto panels = vn::host::settings_panels(s, s.compare[0]);
+  ASSERT_EQ(panels.size(), 4u);
+  EXPECT_EQ(panels[0].title, "buffer=per,run.max_steps=5");
+  EXPECT_EQ(panels[1].title, "buffer=per,run.max_steps=6");
+  EXPECT_EQ(panels[2].title, "buffer=er,run.max_steps=5");
+  EXPECT_EQ(panels[3].title, "buffer=er,run.max_steps=6");
+  using Curves = std::vector<std::pair<std::string, std::string>>;
+  EXPECT_EQ(panels[2].curves, (Curves{{"buffer=er,exploration.noise_sigma=0.1,run.max_steps=5", "noise_sigma=0.1"},
+                                      {"buffer=er,exploration.noise_sigma=0.3,run.max_steps=5", "noise_sigma=0.3"}}));
+  const auto by_sigma = vn::host::settings_panels(s, s.compare[1]);
+  ASSERT_EQ(by_sigma.size(), 4u);
+  EXPECT_EQ(by_sigma[0].title, "exploration.noise_sigma=0.1,run.max_steps=5");
+  EXPECT_EQ(by_sigma[0].curves.size(), 2u);
+  EXPECT_EQ(by_sigma[0].curves[1].second, "buffer=er");
+  // With one compared key there are no other settings to draw.
+  s.compare.pop_back();
+  EXPECT_TRUE(vn::host::settings_panels(s, s.compare[0]).empty());
+}
+
 // Episodes to 50% count from where ε reaches its final value: before it, the successes are
 // the exploration's (a guide's flights), not the policy's.
 TEST_F(SweepFiles, EpisodesToHalfCountOnceEpsilonHasEnded) {
