@@ -30,7 +30,11 @@ vn_add_test(unit_tests
   unit/checkpoint_io_test.cpp unit/checkpoint_test.cpp)
 vn_add_test(plot_tests unit/plot_test.cpp)
 
-# End to end: the vnhost executable as a user runs it, good input and bad.
+# End to end: the vnhost executable as a user runs it, good input and bad. The sanitize
+# preset leaves them (and the SDK test below) to the release build: they run the same code
+# through vnhost, and building and running them again under ASan would double CI's time.
+option(VN_E2E_TESTS "Build the e2e tests and the SDK test" ON)
+if(VN_E2E_TESTS)
 vn_add_test(e2e_tests e2e/run_test.cpp e2e/bad_input_test.cpp e2e/cli_test.cpp e2e/resume_test.cpp
   e2e/sweep_test.cpp e2e/pictures_test.cpp e2e/paper_configs_test.cpp e2e/plugins_show_test.cpp
   e2e/run_folder_test.cpp e2e/non_finite_test.cpp e2e/run_vnhost.cpp)
@@ -38,6 +42,7 @@ target_include_directories(e2e_tests PRIVATE e2e)
 target_link_libraries(e2e_tests PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(e2e_tests PRIVATE VNHOST="$<TARGET_FILE:vnhost>" VN_CONFORM="$<TARGET_FILE:vn-conform>")
 add_dependencies(e2e_tests vnhost vn-conform)
+endif()
 
 # The conformance suite on every shipped plugin and on broken ones.
 add_subdirectory(conformance)
@@ -53,6 +58,8 @@ add_subdirectory(fuzz)
 
 # The SDK: a plugin built outside the tree against the installed SDK, used by the
 # installed vnhost.
-add_test(NAME sdk.out_of_tree_plugin
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sdk/out_of_tree.sh ${PROJECT_BINARY_DIR})
-set_tests_properties(sdk.out_of_tree_plugin PROPERTIES TIMEOUT 300)
+if(VN_E2E_TESTS)
+  add_test(NAME sdk.out_of_tree_plugin
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sdk/out_of_tree.sh ${PROJECT_BINARY_DIR})
+  set_tests_properties(sdk.out_of_tree_plugin PROPERTIES TIMEOUT 300)
+endif()
