@@ -34,9 +34,10 @@ int out_extent(int in, const ConvSpec& s) { return (in + 2 * s.padding - s.kerne
 
 }  // namespace
 
-Conv2d::Conv2d(Shape input, ConvSpec spec)
+Conv2d::Conv2d(Shape input, ConvSpec spec, ConvOutput output)
     : input_(input),
       spec_(spec),
+      activation_(output),
       patch_(spec.kernel * spec.kernel * input.channels),
       positions_(0),
       weight_(spec.out_channels, patch_, patch_),
@@ -121,6 +122,7 @@ void Conv2d::size_per_thread() {
   if (columns_.size() < team) {
     columns_.resize(team);
     dcolumns_.resize(team);
+    masked_.resize(team);
   }
   while (weight_grads_.size() < team) {
     weight_grads_.emplace_back(weight_.value.rows(), weight_.value.cols());
@@ -145,6 +147,7 @@ View Conv2d::forward(View x) {
     MutableView out(y.data() + first * out_size, spec_.out_channels, positions_ * count);
     out.colwise() = bias_.value.col(0);
     out.noalias() += weight_.value * columns;
+    if (activation_ == ConvOutput::relu) out = out.cwiseMax(0.0f);
   });
   return y_.view();
 }
@@ -163,10 +166,17 @@ View Conv2d::backward(View dy, bool param_grads, bool input_grad) {
   const int chunks = static_cast<int>((n + per_chunk - 1) / per_chunk);
   parallel_for(chunks, [&](int task, int thread) {
     const Eigen::Index first = Eigen::Index(task) * per_chunk, count = std::min<Eigen::Index>(per_chunk, n - first);
-    const View dout(dy.data() + first * out_size, spec_.out_channels, positions_ * count);
+    View dout(dy.data() + first * out_size, spec_.out_channels, positions_ * count);
+    if (activation_ == ConvOutput::relu) {  // through ReLU: 0 where the output is 0, as PyTorch takes it at the kink
+      const View out(y_.view().data() + first * out_size, spec_.out_channels, positions_ * count);
+      MutableView masked = masked_[thread].resize(spec_.out_channels, positions_ * count);
+      masked = (out.array() > 0.0f).select(dout, 0.0f);
+      rebind(dout, View(masked.data(), masked.rows(), masked.cols()));
+    }
     if (param_grads) {
-      // The patches are built again, in cache, rather than kept from forward for the whole
-      // batch (11 MB for the paper's first RGB layer at a batch of 64).
+      // The patches are built again, in cache: keeping the forward's for the whole batch
+      // (11 MB for the paper's first RGB layer at a batch of 64) was measured slower, as
+      // they go out to memory and come back.
       MutableView columns = columns_[thread].resize(patch_, positions_ * count);
       for (Eigen::Index j = 0; j < count; ++j) {
         im2col(x_.data() + (first + j) * in_size, columns.data() + j * positions_ * patch_);

@@ -21,11 +21,10 @@ Sequential image_stream(const char* name, Shape image, const Architecture& arch)
   Sequential s(image);
   for (std::size_t i = 0; i < arch.conv.size(); ++i) {
     try {
-      s.add(std::make_unique<Conv2d>(s.output_shape(), arch.conv[i]));
+      s.add(std::make_unique<Conv2d>(s.output_shape(), arch.conv[i], ConvOutput::relu));
     } catch (const Error& e) {
       throw Error(std::string("conv layer ") + std::to_string(i + 1) + " of the " + name + " stream: " + e.what());
     }
-    s.add(std::make_unique<ReLU>(s.output_shape()));
   }
   s.add(std::make_unique<Flatten>(s.output_shape()));
   add_fc(s, arch.image_fc);

@@ -2,6 +2,8 @@
 // parameter and input gradients), and Linear and Conv2d forward against direct formulas.
 #include <gtest/gtest.h>
 
+#include <memory>
+
 #include <vn/nn/activations.hpp>
 #include <vn/nn/concat_linear.hpp>
 #include <vn/nn/conv2d.hpp>
@@ -119,6 +121,32 @@ INSTANTIATE_TEST_SUITE_P(Shapes, Conv2dCases,
                                   "_stride" + std::to_string(c.spec.stride) + "_padding" +
                                   std::to_string(c.spec.padding);
                          });
+
+// The fused ReLU is exactly a Conv2d and a ReLU layer one after the other, each checked
+// above against its formula and finite differences: the same outputs and, through the
+// mask, the same gradients, bit for bit, on inputs where about half the outputs are cut.
+TEST(Conv2d, AFusedReluIsTheConvolutionThenTheReluLayer) {
+  vn::Rng rng(5);
+  const vn::nn::Shape in{3, 11, 11};
+  const vn::nn::ConvSpec spec{6, 4, 2, 1};
+  vn::nn::Conv2d fused(in, spec, vn::nn::ConvOutput::relu);
+  vn::nn::Sequential apart(in);
+  apart.add(std::make_unique<vn::nn::Conv2d>(in, spec));
+  apart.add(std::make_unique<vn::nn::ReLU>(apart.output_shape()));
+  vn::nn::init_default(fused.parameters(), rng);
+  for (std::size_t i = 0; i < 2; ++i) apart.parameters()[i]->value = fused.parameters()[i]->value;
+  const Matrix x = random_matrix(in.size(), 5, rng);
+  const Matrix y = fused.forward(vn::nn::view(x));
+  EXPECT_EQ(y, Matrix(apart.forward(vn::nn::view(x))));
+  const double cut = (y.array() == 0.0f).cast<double>().mean();
+  EXPECT_GT(cut, 0.2);
+  EXPECT_LT(cut, 0.8);
+  const Matrix c = random_matrix(y.rows(), y.cols(), rng);
+  const Matrix dx = fused.backward(vn::nn::view(c), true, true);
+  EXPECT_EQ(dx, Matrix(apart.backward(vn::nn::view(c), true, true)));
+  for (std::size_t i = 0; i < 2; ++i) EXPECT_EQ(fused.parameters()[i]->grad, apart.parameters()[i]->grad);
+  EXPECT_GT(dx.cwiseAbs().maxCoeff(), 0.0f);
+}
 
 TEST(Conv2d, AKernelLargerThanItsInputIsAnErrorThatSaysSo) {
   const std::string message = vn::test::error_of([] { vn::nn::Conv2d({3, 4, 4}, {8, 5, 1, 0}); });

@@ -1,7 +1,9 @@
 // vn::nn::Conv2d: a 2-D convolution (kernel, stride, zero padding) over HWC images, as
 // GEMMs: each sample's patches are laid out as columns (im2col) and multiplied by the
 // weights, a few samples at a time so the patch matrix stays in cache, with the batch's
-// chunks spread over the threads.
+// chunks spread over the threads. A ReLU after it is best fused in (ConvOutput::relu): it
+// runs on each chunk's outputs while they are still in cache, and its mask on each chunk of
+// the gradient, where a ReLU layer would read and write the whole batch once more.
 #pragma once
 
 #include <vector>
@@ -17,10 +19,12 @@ struct ConvSpec {
   int padding = 0;  // zeros on every side
 };
 
+enum class ConvOutput { linear, relu };
+
 class Conv2d final : public Layer {
  public:
   // Throws vn::Error when the kernel does not fit the (padded) input.
-  Conv2d(Shape input, ConvSpec spec);
+  Conv2d(Shape input, ConvSpec spec, ConvOutput output = ConvOutput::linear);
 
   Shape output_shape() const override { return output_; }
   View forward(View x) override;
@@ -38,12 +42,13 @@ class Conv2d final : public Layer {
 
   Shape input_, output_;
   ConvSpec spec_;
+  ConvOutput activation_;
   int patch_;      // rows of the patch matrix: kernel·kernel·in_channels
   int positions_;  // output pixels per sample
   Parameter weight_, bias_;
   View x_{nullptr, 0, 0};
   Buffer y_, dx_;
-  std::vector<Buffer> columns_, dcolumns_;         // per thread
+  std::vector<Buffer> columns_, dcolumns_, masked_;  // per thread
   std::vector<Matrix> weight_grads_, bias_grads_;  // per-thread partial sums
 };
 
