@@ -4,6 +4,7 @@
 #include <string>
 #include <vn/error.hpp>
 
+#include "conv_product.hpp"
 #include "vn/nn/parallel.hpp"
 
 namespace vn::nn {
@@ -145,9 +146,11 @@ View Conv2d::forward(View x) {
     }
     // The chunk's outputs, out_channels × pixels: exactly its HWC columns of y.
     MutableView out(y.data() + first * out_size, spec_.out_channels, positions_ * count);
-    out.colwise() = bias_.value.col(0);
-    out.noalias() += weight_.value * columns;
-    if (activation_ == ConvOutput::relu) out = out.cwiseMax(0.0f);
+    detail::product({.rows = spec_.out_channels, .cols = static_cast<int>(out.cols()), .depth = patch_,
+                     .a = weight_.value.data(), .lda = spec_.out_channels,
+                     .b = columns.data(), .b_col = patch_, .b_row = 1,
+                     .c = out.data(), .ldc = spec_.out_channels},
+                    {.bias = bias_.value.data(), .relu = activation_ == ConvOutput::relu});  // y = relu(b + W·patches)
   });
   return y_.view();
 }
@@ -162,6 +165,9 @@ View Conv2d::backward(View dy, bool param_grads, bool input_grad) {
       bias_grads_[t].setZero();
     }
   }
+  // Wᵀ stored column-major: dL/dpatches' product reads its A one column at a time.
+  if (input_grad) weight_t_.resize(patch_, spec_.out_channels) = weight_.value.transpose();
+  const float* weight_t = weight_t_.view().data();
   const int per_chunk = chunk(n);
   const int chunks = static_cast<int>((n + per_chunk - 1) / per_chunk);
   parallel_for(chunks, [&](int task, int thread) {
@@ -181,12 +187,20 @@ View Conv2d::backward(View dy, bool param_grads, bool input_grad) {
       for (Eigen::Index j = 0; j < count; ++j) {
         im2col(x_.data() + (first + j) * in_size, columns.data() + j * positions_ * patch_);
       }
-      weight_grads_[thread].noalias() += dout * columns.transpose();  // dL/dW = dy·patchesᵀ
+      detail::product({.rows = spec_.out_channels, .cols = patch_, .depth = static_cast<int>(dout.cols()),
+                       .a = dout.data(), .lda = spec_.out_channels,
+                       .b = columns.data(), .b_col = 1, .b_row = patch_,
+                       .c = weight_grads_[thread].data(), .ldc = spec_.out_channels},
+                      {.accumulate = true});  // dL/dW += dy·patchesᵀ
       bias_grads_[thread] += dout.rowwise().sum();
     }
     if (input_grad) {
       MutableView dcolumns = dcolumns_[thread].resize(patch_, positions_ * count);
-      dcolumns.noalias() = weight_.value.transpose() * dout;  // dL/dpatches = Wᵀ·dy
+      detail::product({.rows = patch_, .cols = static_cast<int>(dout.cols()), .depth = spec_.out_channels,
+                       .a = weight_t, .lda = patch_,
+                       .b = dout.data(), .b_col = spec_.out_channels, .b_row = 1,
+                       .c = dcolumns.data(), .ldc = patch_},
+                      {});  // dL/dpatches = Wᵀ·dy
       dx.middleCols(first, count).setZero();
       for (Eigen::Index j = 0; j < count; ++j) {
         col2im(dcolumns.data() + j * positions_ * patch_, dx.data() + (first + j) * in_size);

@@ -113,7 +113,12 @@ INSTANTIATE_TEST_SUITE_P(Shapes, Conv2dCases,
                                            ConvCase{{2, 6, 7}, {3, 3, 1, 1}},  // padding 1, not square
                                            ConvCase{{1, 10, 10},
                                                     {2, 4, 3, 2}},              // depth-like, padding beyond the stride
-                                           ConvCase{{5, 4, 4}, {6, 4, 1, 0}}),  // kernel as large as the image
+                                           ConvCase{{5, 4, 4}, {6, 4, 1, 0}},  // kernel as large as the image
+                                           // 32 and 64 output channels and patches of 32: the
+                                           // register tiles of conv_product (75 columns: six
+                                           // tiles of 12 and one of 3), not Eigen's product
+                                           ConvCase{{2, 8, 8}, {64, 4, 1, 0}},
+                                           ConvCase{{8, 5, 5}, {32, 2, 2, 1}}),
                          [](const ::testing::TestParamInfo<ConvCase>& info) {
                            const ConvCase& c = info.param;
                            return std::to_string(c.input.channels) + "x" + std::to_string(c.input.height) + "x" +

@@ -47,7 +47,7 @@ class Conv2d final : public Layer {
   int positions_;  // output pixels per sample
   Parameter weight_, bias_;
   View x_{nullptr, 0, 0};
-  Buffer y_, dx_;
+  Buffer y_, dx_, weight_t_;
   std::vector<Buffer> columns_, dcolumns_, masked_;  // per thread
   std::vector<Matrix> weight_grads_, bias_grads_;  // per-thread partial sums
 };

@@ -1,0 +1,41 @@
+// The conv layer's three products, C = A·B over strided operands, computed by a register
+// tile of our own rather than Eigen's general product.
+//
+// Why: a conv layer's products have one short side, the 32 or 64 output channels, and
+// Eigen's kernel (48-row tiles, with both operands packed first) reaches 40-60% of this
+// AVX-512 core's FMA peak on them. Here a tile is 32 rows × 12 columns of C held in 24
+// vector registers for the whole of the sum; A's column for each step of the sum is two
+// vector loads and B's entries are broadcast where they lie, so neither operand is packed:
+// the part of B a tile reads (depth × 12 floats) and A's 32 rows stay in the L1 and L2
+// caches. Measured on the paper network's shapes: 1.3-2.3× Eigen's speed (the note of
+// issue 13 has the figures).
+//
+// Without AVX-512, or when the rows are not a multiple of 32, it is Eigen's product on the
+// same operands.
+#pragma once
+
+namespace vn::nn::detail {
+
+// Operands as pointers and strides: A(i, r) = a[i + r·lda], B(r, j) = b[j·b_col + r·b_row],
+// C(i, j) = c[i + j·ldc]; i < rows, j < cols, r < depth.
+struct StridedProduct {
+  int rows, cols, depth;
+  const float* a;
+  long lda;
+  const float* b;
+  long b_col, b_row;
+  float* c;
+  long ldc;
+};
+
+// What is stored: C = A·B, or C += A·B (accumulate), or C = max(0, bias + A·B) (a conv
+// layer's forward with its ReLU: bias per row, relu optional).
+struct Epilogue {
+  bool accumulate = false;
+  const float* bias = nullptr;
+  bool relu = false;
+};
+
+void product(const StridedProduct& p, Epilogue e);
+
+}  // namespace vn::nn::detail
