@@ -54,6 +54,23 @@ Conv2d::Conv2d(Shape input, ConvSpec spec, ConvOutput output)
   }
   output_ = {spec.out_channels, out_extent(input.height, spec), out_extent(input.width, spec)};
   positions_ = output_.height * output_.width;
+  in_place_ = spec.padding == 0 && detail::gathered_product_runs(spec.out_channels);
+  for (int ky = 0; ky < spec.kernel; ++ky) {
+    for (int kx = 0; kx < spec.kernel; ++kx) {
+      for (int c = 0; c < input.channels; ++c) offsets_.push_back((ky * input.width + kx) * input.channels + c);
+    }
+  }
+}
+
+// starts_ for `samples` samples (a prefix of the table for more): grown outside parallel_for.
+const int* Conv2d::patch_starts(Eigen::Index samples) {
+  const auto wanted = static_cast<std::size_t>(samples * positions_);
+  for (std::size_t j = starts_.size(); j < wanted; ++j) {
+    const int sample = static_cast<int>(j) / positions_, p = static_cast<int>(j) % positions_;
+    const int oy = p / output_.width, ox = p % output_.width;
+    starts_.push_back(sample * input_.size() + (oy * spec_.stride * input_.width + ox * spec_.stride) * input_.channels);
+  }
+  return starts_.data();
 }
 
 // Column p of a sample's patch matrix is the patch under output pixel p, in (ky, kx, c)
@@ -138,19 +155,29 @@ View Conv2d::forward(View x) {
   MutableView y = y_.resize(out_size, n);
   const int per_chunk = chunk(n);
   const int chunks = static_cast<int>((n + per_chunk - 1) / per_chunk);
+  const int* starts = in_place_ ? patch_starts(per_chunk) : nullptr;
   parallel_for(chunks, [&](int task, int thread) {
     const Eigen::Index first = Eigen::Index(task) * per_chunk, count = std::min<Eigen::Index>(per_chunk, n - first);
+    // The chunk's outputs, out_channels × pixels: exactly its HWC columns of y.
+    MutableView out(y.data() + first * out_size, spec_.out_channels, positions_ * count);
+    const detail::Epilogue bias_relu{.bias = bias_.value.data(), .relu = activation_ == ConvOutput::relu};
+    if (in_place_) {  // y = relu(b + W·patches), the patches read in the image
+      detail::product({.rows = spec_.out_channels, .cols = static_cast<int>(out.cols()), .depth = patch_,
+                       .a = weight_.value.data(), .lda = spec_.out_channels,
+                       .b = x.data() + first * in_size, .column = starts, .row = offsets_.data(),
+                       .c = out.data(), .ldc = spec_.out_channels},
+                      bias_relu);
+      return;
+    }
     MutableView columns = columns_[thread].resize(patch_, positions_ * count);
     for (Eigen::Index j = 0; j < count; ++j) {
       im2col(x.data() + (first + j) * in_size, columns.data() + j * positions_ * patch_);
     }
-    // The chunk's outputs, out_channels × pixels: exactly its HWC columns of y.
-    MutableView out(y.data() + first * out_size, spec_.out_channels, positions_ * count);
     detail::product({.rows = spec_.out_channels, .cols = static_cast<int>(out.cols()), .depth = patch_,
                      .a = weight_.value.data(), .lda = spec_.out_channels,
                      .b = columns.data(), .b_col = patch_, .b_row = 1,
                      .c = out.data(), .ldc = spec_.out_channels},
-                    {.bias = bias_.value.data(), .relu = activation_ == ConvOutput::relu});  // y = relu(b + W·patches)
+                    bias_relu);  // y = relu(b + W·patches)
   });
   return y_.view();
 }
@@ -170,6 +197,7 @@ View Conv2d::backward(View dy, bool param_grads, bool input_grad) {
   const float* weight_t = weight_t_.view().data();
   const int per_chunk = chunk(n);
   const int chunks = static_cast<int>((n + per_chunk - 1) / per_chunk);
+  const int* starts = in_place_ && param_grads ? patch_starts(per_chunk) : nullptr;
   parallel_for(chunks, [&](int task, int thread) {
     const Eigen::Index first = Eigen::Index(task) * per_chunk, count = std::min<Eigen::Index>(per_chunk, n - first);
     View dout(dy.data() + first * out_size, spec_.out_channels, positions_ * count);
@@ -179,7 +207,14 @@ View Conv2d::backward(View dy, bool param_grads, bool input_grad) {
       masked = (out.array() > 0.0f).select(dout, 0.0f);
       rebind(dout, View(masked.data(), masked.rows(), masked.cols()));
     }
-    if (param_grads) {
+    if (param_grads && in_place_) {  // dL/dW += dy·patchesᵀ, the patches read in the image
+      detail::product({.rows = spec_.out_channels, .cols = patch_, .depth = static_cast<int>(dout.cols()),
+                       .a = dout.data(), .lda = spec_.out_channels,
+                       .b = x_.data() + first * in_size, .column = offsets_.data(), .row = starts,
+                       .c = weight_grads_[thread].data(), .ldc = spec_.out_channels},
+                      {.accumulate = true});
+      bias_grads_[thread] += dout.rowwise().sum();
+    } else if (param_grads) {
       // The patches are built again, in cache: keeping the forward's for the whole batch
       // (11 MB for the paper's first RGB layer at a batch of 64) was measured slower, as
       // they go out to memory and come back.

@@ -38,62 +38,80 @@ void eigen_product(const StridedProduct& p, Epilogue e) {
 constexpr int kTileRows = 32;     // two 16-float vectors
 constexpr int kTileColumns = 12;  // 24 accumulators of the 32 vector registers
 
-// One 32 × Columns tile of C, whose A rows start at a and B columns at b.
-template <int Columns>
-void tile(const StridedProduct& p, const float* a, const float* b, float* c, const float* bias, Epilogue e) {
+// B's two kinds: column(j) points at B(0, j), offset(r) is how far B(r, j) lies from it.
+struct StridedB {
+  const float* b;
+  long col, row;
+  const float* column(int j) const { return b + j * col; }
+  long offset(int r) const { return r * row; }
+};
+struct GatheredB {
+  const float* b;
+  const int* col;
+  const int* row;
+  const float* column(int j) const { return b + col[j]; }
+  long offset(int r) const { return row[r]; }
+};
+
+// One 32 × Columns tile of C: rows from a, columns from j of B.
+template <int Columns, class B>
+void tile(int depth, const float* a, long lda, const B& b, int j, float* c, long ldc, const float* bias, Epilogue e) {
   __m512 top[Columns], bottom[Columns];
+  const float* column[Columns];
   const __m512 top_init = bias ? _mm512_loadu_ps(bias) : _mm512_setzero_ps();
   const __m512 bottom_init = bias ? _mm512_loadu_ps(bias + 16) : _mm512_setzero_ps();
-  for (int j = 0; j < Columns; ++j) {
-    top[j] = top_init;
-    bottom[j] = bottom_init;
+  for (int k = 0; k < Columns; ++k) {
+    top[k] = top_init;
+    bottom[k] = bottom_init;
+    column[k] = b.column(j + k);
   }
-  for (int r = 0; r < p.depth; ++r) {
-    const float* a_r = a + r * p.lda;
+  for (int r = 0; r < depth; ++r) {
+    const float* a_r = a + r * lda;
     const __m512 a_top = _mm512_loadu_ps(a_r), a_bottom = _mm512_loadu_ps(a_r + 16);
-    const float* b_r = b + r * p.b_row;
+    const long at = b.offset(r);
 #pragma GCC unroll 12
-    for (int j = 0; j < Columns; ++j) {
-      const __m512 bj = _mm512_set1_ps(b_r[j * p.b_col]);
-      top[j] = _mm512_fmadd_ps(a_top, bj, top[j]);
-      bottom[j] = _mm512_fmadd_ps(a_bottom, bj, bottom[j]);
+    for (int k = 0; k < Columns; ++k) {
+      const __m512 b_rk = _mm512_set1_ps(column[k][at]);
+      top[k] = _mm512_fmadd_ps(a_top, b_rk, top[k]);
+      bottom[k] = _mm512_fmadd_ps(a_bottom, b_rk, bottom[k]);
     }
   }
   const __m512 zero = _mm512_setzero_ps();
-  for (int j = 0; j < Columns; ++j) {
-    float* c_j = c + j * p.ldc;
+  for (int k = 0; k < Columns; ++k) {
+    float* c_k = c + k * ldc;
     if (e.accumulate) {
-      top[j] = _mm512_add_ps(top[j], _mm512_loadu_ps(c_j));
-      bottom[j] = _mm512_add_ps(bottom[j], _mm512_loadu_ps(c_j + 16));
+      top[k] = _mm512_add_ps(top[k], _mm512_loadu_ps(c_k));
+      bottom[k] = _mm512_add_ps(bottom[k], _mm512_loadu_ps(c_k + 16));
     }
     if (e.relu) {
-      top[j] = _mm512_max_ps(top[j], zero);
-      bottom[j] = _mm512_max_ps(bottom[j], zero);
+      top[k] = _mm512_max_ps(top[k], zero);
+      bottom[k] = _mm512_max_ps(bottom[k], zero);
     }
-    _mm512_storeu_ps(c_j, top[j]);
-    _mm512_storeu_ps(c_j + 16, bottom[j]);
+    _mm512_storeu_ps(c_k, top[k]);
+    _mm512_storeu_ps(c_k + 16, bottom[k]);
   }
 }
 
 // The last, narrower tile of a row of tiles: Columns, then Columns − 1, … down to the one that fits.
-template <int Columns>
-void last_tile(int columns, const StridedProduct& p, const float* a, const float* b, float* c, const float* bias,
-               Epilogue e) {
+template <int Columns, class B>
+void last_tile(int columns, int depth, const float* a, long lda, const B& b, int j, float* c, long ldc,
+               const float* bias, Epilogue e) {
   if constexpr (Columns > 0) {
-    if (columns == Columns) return tile<Columns>(p, a, b, c, bias, e);
-    last_tile<Columns - 1>(columns, p, a, b, c, bias, e);
+    if (columns == Columns) return tile<Columns>(depth, a, lda, b, j, c, ldc, bias, e);
+    last_tile<Columns - 1>(columns, depth, a, lda, b, j, c, ldc, bias, e);
   }
 }
 
-void tiled_product(const StridedProduct& p, Epilogue e) {
-  for (int i = 0; i < p.rows; i += kTileRows) {
-    const float* a = p.a + i;
+template <class B>
+void tiled_product(int rows, int cols, int depth, const float* a, long lda, const B& b, float* c, long ldc,
+                   Epilogue e) {
+  for (int i = 0; i < rows; i += kTileRows) {
     const float* bias = e.bias ? e.bias + i : nullptr;
     int j = 0;
-    for (; j + kTileColumns <= p.cols; j += kTileColumns) {
-      tile<kTileColumns>(p, a, p.b + j * p.b_col, p.c + i + j * p.ldc, bias, e);
+    for (; j + kTileColumns <= cols; j += kTileColumns) {
+      tile<kTileColumns>(depth, a + i, lda, b, j, c + i + j * ldc, ldc, bias, e);
     }
-    if (j < p.cols) last_tile<kTileColumns - 1>(p.cols - j, p, a, p.b + j * p.b_col, p.c + i + j * p.ldc, bias, e);
+    if (j < cols) last_tile<kTileColumns - 1>(cols - j, depth, a + i, lda, b, j, c + i + j * ldc, ldc, bias, e);
   }
 }
 
@@ -103,9 +121,29 @@ void tiled_product(const StridedProduct& p, Epilogue e) {
 
 void product(const StridedProduct& p, Epilogue e) {
 #if defined(__AVX512F__)
-  if (p.rows % kTileRows == 0) return tiled_product(p, e);
+  if (p.rows % kTileRows == 0) {
+    return tiled_product(p.rows, p.cols, p.depth, p.a, p.lda, StridedB{p.b, p.b_col, p.b_row}, p.c, p.ldc, e);
+  }
 #endif
   eigen_product(p, e);
+}
+
+bool gathered_product_runs(int rows) {
+#if defined(__AVX512F__)
+  return rows % kTileRows == 0;
+#else
+  (void)rows;
+  return false;
+#endif
+}
+
+void product(const GatheredProduct& p, Epilogue e) {
+#if defined(__AVX512F__)
+  tiled_product(p.rows, p.cols, p.depth, p.a, p.lda, GatheredB{p.b, p.column, p.row}, p.c, p.ldc, e);
+#else
+  (void)p;
+  (void)e;
+#endif
 }
 
 }  // namespace vn::nn::detail

@@ -158,9 +158,12 @@ TEST(Conv2d, AKernelLargerThanItsInputIsAnErrorThatSaysSo) {
   EXPECT_NE(message.find("a kernel of 5 does not fit its 4×4 input"), std::string::npos) << message;
 }
 
-TEST(Conv2d, ManySamplesOnTwoThreadsGiveTheOneThreadResult) {
+// Eigen's product on a padded input, and the tiled one reading its patches in the image.
+class Conv2dThreads : public ::testing::TestWithParam<vn::nn::ConvSpec> {};
+
+TEST_P(Conv2dThreads, ManySamplesOnTwoThreadsGiveTheOneThreadResult) {
   vn::Rng rng(3);
-  vn::nn::Conv2d layer({3, 16, 16}, {8, 4, 2, 1});
+  vn::nn::Conv2d layer({3, 16, 16}, GetParam());
   vn::nn::init_default(layer.parameters(), rng);
   const Matrix x = random_matrix(16 * 16 * 3, 37, rng);
   const Matrix c = random_matrix(layer.output_shape().size(), 37, rng);
@@ -178,6 +181,13 @@ TEST(Conv2d, ManySamplesOnTwoThreadsGiveTheOneThreadResult) {
   EXPECT_LT((dw1 - dw2).cwiseAbs().maxCoeff() / dw1.cwiseAbs().maxCoeff(), 1e-5);
   EXPECT_LT((db1 - db2).cwiseAbs().maxCoeff() / db1.cwiseAbs().maxCoeff(), 1e-5);
 }
+
+INSTANTIATE_TEST_SUITE_P(Layers, Conv2dThreads,
+                         ::testing::Values(vn::nn::ConvSpec{8, 4, 2, 1}, vn::nn::ConvSpec{32, 4, 2, 0}),
+                         [](const ::testing::TestParamInfo<vn::nn::ConvSpec>& info) {
+                           return std::to_string(info.param.out_channels) + "_channels_padding" +
+                                  std::to_string(info.param.padding);
+                         });
 
 TEST(Activations, ReluAndTanhMatchTheirFormulasAndFiniteDifferences) {
   vn::Rng rng(4);

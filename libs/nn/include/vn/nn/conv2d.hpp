@@ -38,6 +38,7 @@ class Conv2d final : public Layer {
   void im2col(const float* image, float* columns) const;
   void col2im(const float* columns, float* image) const;
   int chunk(Eigen::Index samples) const;
+  const int* patch_starts(Eigen::Index samples);
   void size_per_thread();
 
   Shape input_, output_;
@@ -48,6 +49,12 @@ class Conv2d final : public Layer {
   Parameter weight_, bias_;
   View x_{nullptr, 0, 0};
   Buffer y_, dx_, weight_t_;
+  // Without padding every patch lies inside its image, and where the tiled product runs
+  // (conv_product.hpp) it reads the patches straight from the image instead of a patch
+  // matrix: entry r of patch p of sample s is at s·input size + starts_[p] + offsets_[r].
+  bool in_place_;
+  std::vector<int> offsets_;  // patch_ entries, in the patch matrix's (ky, kx, c) order
+  std::vector<int> starts_;   // per sample and output pixel, grown to the largest chunk
   std::vector<Buffer> columns_, dcolumns_, masked_;  // per thread
   std::vector<Matrix> weight_grads_, bias_grads_;  // per-thread partial sums
 };
