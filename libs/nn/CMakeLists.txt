@@ -5,7 +5,7 @@
 find_package(OpenMP REQUIRED)
 
 add_library(vn_nn STATIC
-  src/parallel.cpp src/linear.cpp src/activations.cpp src/conv2d.cpp src/conv_product.cpp src/sequential.cpp
+  src/parallel.cpp src/linear.cpp src/activations.cpp src/conv2d.cpp src/tiled_product.cpp src/sequential.cpp
   src/concat_linear.cpp src/multi_stream.cpp src/init.cpp src/adam.cpp src/polyak.cpp src/serialize.cpp)
 add_library(VizNav::nn ALIAS vn_nn)
 target_include_directories(vn_nn PUBLIC

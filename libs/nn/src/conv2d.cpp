@@ -4,7 +4,7 @@
 #include <string>
 #include <vn/error.hpp>
 
-#include "conv_product.hpp"
+#include "tiled_product.hpp"
 #include "vn/nn/parallel.hpp"
 
 namespace vn::nn {
@@ -54,7 +54,7 @@ Conv2d::Conv2d(Shape input, ConvSpec spec, ConvOutput output)
   }
   output_ = {spec.out_channels, out_extent(input.height, spec), out_extent(input.width, spec)};
   positions_ = output_.height * output_.width;
-  in_place_ = spec.padding == 0 && detail::gathered_product_runs(spec.out_channels);
+  in_place_ = spec.padding == 0 && detail::tiled_product_runs(spec.out_channels);
   for (int ky = 0; ky < spec.kernel; ++ky) {
     for (int kx = 0; kx < spec.kernel; ++kx) {
       for (int c = 0; c < input.channels; ++c) offsets_.push_back((ky * input.width + kx) * input.channels + c);

@@ -43,21 +43,35 @@ void expect_exact_gradients(vn::nn::Layer& layer, Matrix& x, vn::Rng& rng) {
   EXPECT_EQ(r.mismatches, 0) << "of " << r.entries << " input entries; worst " << r.worst;
 }
 
-TEST(Linear, ForwardIsWxPlusBAndGradientsMatchFiniteDifferences) {
+struct LinearCase {
+  int inputs, outputs, samples;
+};
+
+class LinearCases : public ::testing::TestWithParam<LinearCase> {};
+
+TEST_P(LinearCases, ForwardIsWxPlusBAndGradientsMatchFiniteDifferences) {
+  const LinearCase c = GetParam();
   vn::Rng rng(1);
-  vn::nn::Linear layer(5, 3);
+  vn::nn::Linear layer(c.inputs, c.outputs);
   vn::nn::init_default(layer.parameters(), rng);
-  Matrix x = random_matrix(5, 4, rng);
+  Matrix x = random_matrix(c.inputs, c.samples, rng);
   const Matrix y = layer.forward(vn::nn::view(x));
-  for (int j = 0; j < 4; ++j) {
-    for (int o = 0; o < 3; ++o) {
+  for (int j = 0; j < c.samples; ++j) {
+    for (int o = 0; o < c.outputs; ++o) {
       double sum = layer.bias().value(o);
-      for (int i = 0; i < 5; ++i) sum += double(layer.weight().value(o, i)) * x(i, j);
+      for (int i = 0; i < c.inputs; ++i) sum += double(layer.weight().value(o, i)) * x(i, j);
       EXPECT_NEAR(y(o, j), sum, 1e-5);
     }
   }
   expect_exact_gradients(layer, x, rng);
 }
+
+// A narrow layer and one as wide as a conv layer's channels, over a batch and inputs that
+// are no multiple of the register tile's 12 columns (were the layer to use tiled_product).
+INSTANTIATE_TEST_SUITE_P(Sizes, LinearCases, ::testing::Values(LinearCase{5, 3, 4}, LinearCase{40, 64, 7}),
+                         [](const ::testing::TestParamInfo<LinearCase>& info) {
+                           return std::to_string(info.param.inputs) + "_to_" + std::to_string(info.param.outputs);
+                         });
 
 // Direct convolution, one output at a time, with zero padding by bounds checks.
 Matrix naive_conv(const Matrix& x, vn::nn::Shape in, vn::nn::ConvSpec s, const Matrix& w, const Matrix& b) {
@@ -115,7 +129,7 @@ INSTANTIATE_TEST_SUITE_P(Shapes, Conv2dCases,
                                                     {2, 4, 3, 2}},              // depth-like, padding beyond the stride
                                            ConvCase{{5, 4, 4}, {6, 4, 1, 0}},  // kernel as large as the image
                                            // 32 and 64 output channels and patches of 32: the
-                                           // register tiles of conv_product (75 columns: six
+                                           // register tiles of tiled_product (75 columns: six
                                            // tiles of 12 and one of 3), not Eigen's product
                                            ConvCase{{2, 8, 8}, {64, 4, 1, 0}},
                                            ConvCase{{8, 5, 5}, {32, 2, 2, 1}}),

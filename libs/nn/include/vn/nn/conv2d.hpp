@@ -50,7 +50,7 @@ class Conv2d final : public Layer {
   View x_{nullptr, 0, 0};
   Buffer y_, dx_, weight_t_;
   // Without padding every patch lies inside its image, and where the tiled product runs
-  // (conv_product.hpp) it reads the patches straight from the image instead of a patch
+  // (tiled_product.hpp) it reads the patches straight from the image instead of a patch
   // matrix: entry r of patch p of sample s is at s·input size + starts_[p] + offsets_[r].
   bool in_place_;
   std::vector<int> offsets_;  // patch_ entries, in the patch matrix's (ky, kx, c) order

@@ -41,7 +41,7 @@ void product(const StridedProduct& p, Epilogue e);
 // The same with B gathered rather than strided: B(r, j) = b[column[j] + row[r]]. A conv
 // layer's patch matrix read straight from its input image (column: where patch j starts,
 // row: entry r's place in a patch), so that no patch matrix is built; or its transpose, with
-// the two tables swapped. Rows a multiple of 32 and AVX-512 only (gathered_product_runs).
+// the two tables swapped. Rows a multiple of 32 and AVX-512 only (tiled_product_runs).
 struct GatheredProduct {
   int rows, cols, depth;
   const float* a;
@@ -53,7 +53,7 @@ struct GatheredProduct {
   long ldc;
 };
 
-bool gathered_product_runs(int rows);
+bool tiled_product_runs(int rows);
 void product(const GatheredProduct& p, Epilogue e);
 
 }  // namespace vn::nn::detail

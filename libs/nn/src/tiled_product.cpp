@@ -1,4 +1,4 @@
-#include "conv_product.hpp"
+#include "tiled_product.hpp"
 
 #include <Eigen/Core>
 
@@ -128,7 +128,7 @@ void product(const StridedProduct& p, Epilogue e) {
   eigen_product(p, e);
 }
 
-bool gathered_product_runs(int rows) {
+bool tiled_product_runs(int rows) {
 #if defined(__AVX512F__)
   return rows % kTileRows == 0;
 #else
