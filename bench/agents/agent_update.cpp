@@ -10,7 +10,9 @@
 
 #include <numeric>
 #include <vn/loader.hpp>
+#include <vn/nn/conv2d.hpp>
 #include <vn/nn/gemm.hpp>
+#include <vn/nn/init.hpp>
 #include <vn/nn/parallel.hpp>
 #include <vn/plugin.hpp>
 
@@ -223,6 +225,36 @@ BENCHMARK(BM_EigenGemm)
     ->Args({256, 256, 256, 2})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+// One conv layer of the paper network's RGB stream (Figure 5; its ReLU fused), forward and
+// the whole backward (dL/dW and dL/dx) over a batch of 64, on one thread: what the products
+// of its tiled_product reach, against BM_EigenGemm's figures for Eigen's product on the
+// same shapes. Layer 1 reads its patches in the image; dL/dx is not counted for it, as the
+// network never asks for it.
+void BM_Conv2dPaperLayer(benchmark::State& state) {
+  struct Layer {
+    vn::nn::Shape input;
+    vn::nn::ConvSpec spec;
+  };
+  const Layer layers[] = {{{3, 64, 64}, {32, 8, 4}}, {{32, 15, 15}, {64, 4, 2}}, {{64, 6, 6}, {64, 3, 1}}};
+  const Layer& l = layers[state.range(0) - 1];
+  vn::nn::set_threads(1);
+  vn::nn::Conv2d conv(l.input, l.spec, vn::nn::ConvOutput::relu);
+  vn::Rng rng(5);
+  vn::nn::init_default(conv.parameters(), rng);
+  const Eigen::MatrixXf x = Eigen::MatrixXf::Random(l.input.size(), 64);
+  const Eigen::MatrixXf dy = Eigen::MatrixXf::Random(conv.output_shape().size(), 64);
+  const bool input_grad = state.range(0) > 1;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(conv.forward(vn::nn::view(x)).data());
+    benchmark::DoNotOptimize(conv.backward(vn::nn::view(dy), true, input_grad).data());
+  }
+  const double macs = double(conv.output_shape().size()) * l.spec.kernel * l.spec.kernel * l.input.channels * 64;
+  state.counters["GFLOP/s"] = benchmark::Counter(2e-9 * macs * (input_grad ? 3 : 2) * double(state.iterations()),
+                                                 benchmark::Counter::kIsRate);
+}
+
+BENCHMARK(BM_Conv2dPaperLayer)->ArgName("layer")->DenseRange(1, 3)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 
