@@ -12,7 +12,7 @@ target_compile_definitions(vn_test_support INTERFACE
 
 # vn_add_test(NAME SOURCES...): a gtest program that runs after the plugins are built. Its
 # tests are labelled with the folder under tests/ that holds its first source (unit, e2e,
-# plugins), so that a test preset can pick folders (ctest -L, -LE).
+# libs, plugins), so that a test preset can pick folders (ctest -L, -LE).
 function(vn_add_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE vn_test_support)
@@ -27,7 +27,7 @@ endfunction()
 vn_add_test(unit_tests
   unit/rng_test.cpp unit/params_test.cpp unit/config_test.cpp unit/exploration_test.cpp
   unit/trainer_test.cpp unit/plugin_loader_test.cpp unit/sweep_test.cpp unit/file_writes_test.cpp
-  unit/checkpoint_io_test.cpp unit/checkpoint_test.cpp)
+  unit/checkpoint_io_test.cpp unit/checkpoint_test.cpp unit/transition_store_test.cpp)
 vn_add_test(plot_tests unit/plot_test.cpp)
 
 # End to end: the vnhost executable as a user runs it, good input and bad. The sanitize
@@ -46,6 +46,9 @@ endif()
 
 # The conformance suite on every shipped plugin and on broken ones.
 add_subdirectory(conformance)
+
+# The libraries the plugins share, one folder each as under libs/.
+add_subdirectory(libs)
 
 # What is special to each shipped plugin, one folder per kind.
 add_subdirectory(plugins/envs)

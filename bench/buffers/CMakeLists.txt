@@ -1,5 +1,4 @@
 # Benchmarks of the buffer plugins: per and er at 2^20 small transitions, er at 64x64
 # RGB + depth, the priority tree's parts, and bytes per transition.
 vn_add_bench(bench_buffers per_bench.cpp er_bench.cpp memory_bench.cpp)
-target_include_directories(bench_buffers PRIVATE ${PROJECT_SOURCE_DIR}/plugins/buffers/per)
-target_link_libraries(bench_buffers PRIVATE benchmark::benchmark_main)
+target_link_libraries(bench_buffers PRIVATE vn_per_parts benchmark::benchmark_main)

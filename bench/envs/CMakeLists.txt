@@ -1,3 +1,3 @@
 # Benchmarks of the drone worlds (neighborhood, city).
 vn_add_bench(bench_envs drone_worlds.cpp)
-target_link_libraries(bench_envs PRIVATE vn_uav)
+target_link_libraries(bench_envs PRIVATE VizNav::uav)

@@ -14,11 +14,11 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <uav/attitude_controller.hpp>
-#include <uav/camera.hpp>
-#include <uav/physics.hpp>
-#include <uav/quadrotor.hpp>
-#include <uav/world_file.hpp>
+#include <vn/uav/attitude_controller.hpp>
+#include <vn/uav/camera.hpp>
+#include <vn/uav/physics.hpp>
+#include <vn/uav/quadrotor.hpp>
+#include <vn/uav/world_file.hpp>
 #include <vn/loader.hpp>
 
 namespace {
@@ -50,17 +50,17 @@ std::shared_ptr<vn::Environment> make_env(const std::string& name, bool traffic,
   return vn::create<vn::Environment>(plugin, params, vn::Context{quiet, 1, {}, {}});
 }
 
-// That env's world as a uav::World, through its world file.
-uav::World world_of(const std::string& name, bool traffic) {
+// That env's world as a vn::uav::World, through its world file.
+vn::uav::World world_of(const std::string& name, bool traffic) {
   const auto file =
       std::filesystem::temp_directory_path() / ("vn_bench_" + name + "_" + std::to_string(::getpid()) + ".yaml");
   make_env(name, traffic, file.string());
-  uav::World w = uav::read_world(file);
+  vn::uav::World w = vn::uav::read_world(file);
   std::filesystem::remove(file);
   return w;
 }
 
-double count_if(const uav::World& w, const auto& predicate) {
+double count_if(const vn::uav::World& w, const auto& predicate) {
   return static_cast<double>(std::count_if(w.bodies.begin(), w.bodies.end(), predicate));
 }
 
@@ -79,13 +79,13 @@ void random_steps(benchmark::State& state, const std::string& name, bool traffic
     if (step.terminated) env->reset(++episode, step);
     benchmark::DoNotOptimize(step.obs.rgb.data.data());
   }
-  const uav::World world = world_of(name, traffic);
+  const vn::uav::World world = world_of(name, traffic);
   const std::string building = name == "city" ? "building" : "house";
   state.counters["steps_per_s"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["episodes"] = static_cast<double>(episode + 1);
-  state.counters["buildings"] = count_if(world, [&](const uav::Body& b) { return b.kind == building; });
-  state.counters["moving"] = count_if(world, [](const uav::Body& b) { return b.moving(); });
+  state.counters["buildings"] = count_if(world, [&](const vn::uav::Body& b) { return b.kind == building; });
+  state.counters["moving"] = count_if(world, [](const vn::uav::Body& b) { return b.moving(); });
 }
 
 void BM_NeighborhoodRandomSteps(benchmark::State& state) { random_steps(state, "neighborhood", false); }
@@ -95,12 +95,12 @@ BENCHMARK(BM_NeighborhoodRandomSteps)->Unit(benchmark::kMillisecond)->UseRealTim
 BENCHMARK(BM_CityRandomSteps)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3);
 BENCHMARK(BM_CityRandomStepsNoTraffic)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3);
 
-void physics_per_step(benchmark::State& state, const uav::World& world) {
-  uav::Physics physics(world);
-  uav::Quadrotor drone(physics, {});
-  const uav::AttitudeController controller({}, drone.inertia(), drone.max_thrust());
-  const uav::CommandLimits limits;
-  uav::Command command{0, 0, 0, drone.hover_throttle()};
+void physics_per_step(benchmark::State& state, const vn::uav::World& world) {
+  vn::uav::Physics physics(world);
+  vn::uav::Quadrotor drone(physics, {});
+  const vn::uav::AttitudeController controller({}, drone.inertia(), drone.max_thrust());
+  const vn::uav::CommandLimits limits;
+  vn::uav::Command command{0, 0, 0, drone.hover_throttle()};
   physics.restart();
   drone.place(world.start, world.start_yaw);
   vn::Rng rng(4);
@@ -108,9 +108,9 @@ void physics_per_step(benchmark::State& state, const uav::World& world) {
   for (auto _ : state) {
     const Eigen::Vector4d action(rng.uniform(-0.785, 0.785), rng.uniform(-0.785, 0.785), rng.uniform(-0.785, 0.785),
                                  rng.uniform(-0.5, 0.5));
-    command = uav::advance(command, action, limits);
+    command = vn::uav::advance(command, action, limits);
     for (int tick = 0; tick < 240; ++tick) {
-      const uav::Wrench w = controller(command, world.start_yaw, drone.orientation(), drone.body_rates());
+      const vn::uav::Wrench w = controller(command, world.start_yaw, drone.orientation(), drone.body_rates());
       drone.apply(w.thrust, w.torque);
       physics.step(dt);
       if (drone.touching() || !world.contains(drone.position()) || drone.position().z() < -10) {
@@ -124,8 +124,8 @@ void physics_per_step(benchmark::State& state, const uav::World& world) {
 }
 
 // One 64×64 RGB + depth frame from the start along the route, any traffic moving on.
-void render_frame(benchmark::State& state, const uav::World& world) {
-  uav::Camera camera(world, {}, quiet);
+void render_frame(benchmark::State& state, const vn::uav::World& world) {
+  vn::uav::Camera camera(world, {}, quiet);
   std::vector<std::uint8_t> rgb(64 * 64 * 3);
   std::vector<float> range(64 * 64);
   const Eigen::Quaterniond facing(Eigen::AngleAxisd(world.start_yaw, Eigen::Vector3d::UnitZ()));

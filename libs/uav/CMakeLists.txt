@@ -1,7 +1,7 @@
 # vn_uav: the drone simulation every drone world links (neighborhood, city): the world
 # description and its file format, Bullet physics, the quadrotor and its attitude
 # controller, the headless EGL camera, the top-down map (drawn with OpenCV), and
-# uav::DroneEnv, the vn::Environment on top.
+# vn::uav::DroneEnv, the vn::Environment on top.
 #
 # Bullet comes in double precision (PkgConfig::BULLET, found at the top): Debian's
 # bullet-float64 libraries with the BT_USE_DOUBLE_PRECISION their headers need (the plain
@@ -12,6 +12,7 @@ add_library(vn_uav STATIC
   src/world.cpp src/world_file.cpp src/world_builder.cpp src/physics.cpp src/quadrotor.cpp src/flight_command.cpp
   src/attitude_controller.cpp src/egl_context.cpp src/meshes.cpp src/camera.cpp src/navigation.cpp
   src/top_down_map.cpp src/drone_env.cpp)
+add_library(VizNav::uav ALIAS vn_uav)
 target_include_directories(vn_uav PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(vn_uav PUBLIC VizNav::plugin_api PkgConfig::BULLET
   PRIVATE PkgConfig::EGL yaml-cpp opencv_core opencv_imgproc)

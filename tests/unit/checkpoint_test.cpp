@@ -12,7 +12,7 @@
 #include <fstream>
 #include <vn/checkpoint_io.hpp>
 
-#include "../plugins/buffers/buffer_test_support.hpp"
+#include "buffer_test_support.hpp"
 #include "plugin_test_support.hpp"
 
 namespace {

@@ -1,6 +1,6 @@
-#include "uav/attitude_controller.hpp"
+#include <vn/uav/attitude_controller.hpp>
 
-namespace uav {
+namespace vn::uav {
 
 Eigen::Quaterniond commanded_attitude(const Command& command, double start_heading) {
   using Eigen::AngleAxisd;
@@ -26,4 +26,4 @@ Wrench AttitudeController::operator()(const Command& command, double start_headi
   return {command.throttle * max_thrust_, -(kp_.cwiseProduct(e) + kd_.cwiseProduct(body_rates))};
 }
 
-}  // namespace uav
+}  // namespace vn::uav

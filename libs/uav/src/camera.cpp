@@ -1,4 +1,4 @@
-#include "uav/camera.hpp"
+#include <vn/uav/camera.hpp>
 
 #include <GLES3/gl3.h>
 #include <malloc.h>
@@ -10,9 +10,9 @@
 #include <string>
 #include <vn/error.hpp>
 
-#include "uav/meshes.hpp"
+#include <vn/uav/meshes.hpp>
 
-namespace uav {
+namespace vn::uav {
 namespace {
 
 // Per instance: the model matrix's three rows (12 floats), the normal matrix's three rows
@@ -362,4 +362,4 @@ void Camera::render(double t, const Eigen::Vector3d& position, const Eigen::Quat
   }
 }
 
-}  // namespace uav
+}  // namespace vn::uav

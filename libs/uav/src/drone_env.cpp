@@ -1,14 +1,14 @@
-#include "uav/drone_env.hpp"
+#include <vn/uav/drone_env.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
 
-#include "uav/navigation.hpp"
-#include "uav/top_down_map.hpp"
+#include <vn/uav/navigation.hpp>
+#include <vn/uav/top_down_map.hpp>
 
-namespace uav {
+namespace vn::uav {
 namespace {
 
 constexpr int kPaperFeatures = 18;  // Eq. (5)
@@ -275,4 +275,4 @@ void DroneEnv::observe(vn::EnvStep& out) {
   out.terminated = ended_;
 }
 
-}  // namespace uav
+}  // namespace vn::uav

@@ -1,4 +1,4 @@
-#include "uav/egl_context.hpp"
+#include <vn/uav/egl_context.hpp>
 
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
@@ -9,7 +9,7 @@
 #include <vector>
 #include <vn/error.hpp>
 
-namespace uav {
+namespace vn::uav {
 namespace {
 
 bool has_extension(const char* list, const std::string& name) {
@@ -103,4 +103,4 @@ void EglContext::make_current() {
   if (eglGetCurrentContext() != context_) eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_);
 }
 
-}  // namespace uav
+}  // namespace vn::uav

@@ -1,8 +1,8 @@
-#include "uav/flight_command.hpp"
+#include <vn/uav/flight_command.hpp>
 
 #include <algorithm>
 
-namespace uav {
+namespace vn::uav {
 
 Command advance(const Command& previous, const Eigen::Vector4d& action, const CommandLimits& limits) {
   // Eq. (7)
@@ -12,4 +12,4 @@ Command advance(const Command& previous, const Eigen::Vector4d& action, const Co
           std::clamp(previous.throttle + action[3], 0.0, 1.0)};
 }
 
-}  // namespace uav
+}  // namespace vn::uav

@@ -1,10 +1,10 @@
-#include "uav/meshes.hpp"
+#include <vn/uav/meshes.hpp>
 
 #include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
 
-namespace uav {
+namespace vn::uav {
 namespace {
 
 // Coarse on purpose: at the camera's resolutions a tree a few metres away covers a few
@@ -136,4 +136,4 @@ Mesh unit_mesh(Shape shape) {
   return {};
 }
 
-}  // namespace uav
+}  // namespace vn::uav

@@ -1,9 +1,9 @@
-#include "uav/navigation.hpp"
+#include <vn/uav/navigation.hpp>
 
 #include <algorithm>
 #include <cmath>
 
-namespace uav {
+namespace vn::uav {
 
 Eigen::Vector3d facing(const Eigen::Quaterniond& orientation) { return orientation * Eigen::Vector3d::UnitX(); }
 
@@ -16,4 +16,4 @@ double angle_to_destination(const Eigen::Vector3d& position, const Eigen::Quater
   return std::acos(std::clamp((v1 / norm).dot(facing(orientation).normalized()), -1.0, 1.0));
 }
 
-}  // namespace uav
+}  // namespace vn::uav

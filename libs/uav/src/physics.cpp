@@ -1,4 +1,4 @@
-#include "uav/physics.hpp"
+#include <vn/uav/physics.hpp>
 
 #include <btBulletDynamicsCommon.h>
 
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-namespace uav {
+namespace vn::uav {
 namespace {
 
 // m: how far beyond its bounding sphere a dynamic body is looked for. One physics step
@@ -249,4 +249,4 @@ bool Physics::clear(const Eigen::Vector3d& point, double radius) const {
   return !contact.found;
 }
 
-}  // namespace uav
+}  // namespace vn::uav

@@ -1,8 +1,8 @@
-#include "uav/quadrotor.hpp"
+#include <vn/uav/quadrotor.hpp>
 
 #include <btBulletDynamicsCommon.h>
 
-namespace uav {
+namespace vn::uav {
 namespace {
 
 btVector3 bt(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
@@ -59,4 +59,4 @@ bool Quadrotor::touching() const { return physics_.touching(*body_); }
 
 Eigen::Vector3d Quadrotor::body_rates() const { return orientation().conjugate() * angular_velocity(); }
 
-}  // namespace uav
+}  // namespace vn::uav

@@ -1,4 +1,4 @@
-#include "uav/top_down_map.hpp"
+#include <vn/uav/top_down_map.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 #include <string>
 #include <vn/error.hpp>
 
-namespace uav {
+namespace vn::uav {
 namespace {
 
 // Sub-pixel vertex positions, so that footprints a few pixels wide keep their shape.
@@ -184,4 +184,4 @@ void draw_top_down_map(const World& world, double t, const MapMarks& marks, int 
   out.legend.push_back(kDestination);
 }
 
-}  // namespace uav
+}  // namespace vn::uav

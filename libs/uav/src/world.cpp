@@ -1,9 +1,9 @@
-#include "uav/world.hpp"
+#include <vn/uav/world.hpp>
 
 #include <cmath>
 #include <utility>
 
-namespace uav {
+namespace vn::uav {
 
 std::string_view to_string(Shape shape) {
   switch (shape) {
@@ -55,4 +55,4 @@ double heading(const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
   return std::atan2(to.y() - from.y(), to.x() - from.x());
 }
 
-}  // namespace uav
+}  // namespace vn::uav

@@ -1,13 +1,13 @@
-#include <uav/world_builder.hpp>
+#include <vn/uav/world_builder.hpp>
 
 #include <cmath>
 #include <filesystem>
 #include <numbers>
-#include <uav/physics.hpp>
-#include <uav/world_file.hpp>
+#include <vn/uav/physics.hpp>
+#include <vn/uav/world_file.hpp>
 #include <vn/error.hpp>
 
-namespace uav {
+namespace vn::uav {
 namespace {
 
 constexpr double kRouteMargin = 10;  // m between the route's ends and the world's edge
@@ -83,4 +83,4 @@ World world_from(const vn::Params& p, vn::Logger& log, const std::function<World
   return world;
 }
 
-}  // namespace uav
+}  // namespace vn::uav

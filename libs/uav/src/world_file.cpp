@@ -1,4 +1,4 @@
-#include "uav/world_file.hpp"
+#include <vn/uav/world_file.hpp>
 
 #include <yaml-cpp/yaml.h>
 
@@ -9,7 +9,7 @@
 #include <vn/error.hpp>
 #include <vn/params.hpp>
 
-namespace uav {
+namespace vn::uav {
 namespace {
 
 class Reader {
@@ -206,4 +206,4 @@ void write_world(const World& world, const std::filesystem::path& file) {
   if (!stream) throw vn::Error("could not write the world file " + file.string() + "; check that its folder exists");
 }
 
-}  // namespace uav
+}  // namespace vn::uav

@@ -1,16 +1,16 @@
 // ddpg: Deep Deterministic Policy Gradient as the TD3 paper's "our DDPG" (sfujim/TD3's
 // OurDDPG.py): Algorithm 2 with one critic, the target actor's action as it is, and the
 // actor and targets updated on every step.
-#include "actor_critic.hpp"
+#include <vn/actor_critic/actor_critic.hpp>
 
 namespace {
 
-using vn::agents::ActorCritic;
+using vn::actor_critic::ActorCritic;
 namespace nn = vn::nn;
 
 class Ddpg final : public ActorCritic {
  public:
-  static vn::Schema schema() { return vn::agents::actor_critic_schema(); }
+  static vn::Schema schema() { return vn::actor_critic::actor_critic_schema(); }
 
   Ddpg(const vn::Params& p, const vn::Context& context) : ActorCritic(p, context, 1, "ddpg") {}
 
@@ -21,7 +21,7 @@ class Ddpg final : public ActorCritic {
   void learn(vn::ReplayBuffer& buffer, vn::Rng& rng, std::span<double> stats) override {
     if (!sample(buffer, rng)) return;  // lines 2-7
     ++total_it_;
-    vn::agents::Learner& q = critic(0);
+    vn::actor_critic::Learner& q = critic(0);
 
     // Lines 8 and 11, without smoothing noise or a second critic: q̃′ = Q′(s′, μ′(s′)).
     const nn::View next_action = actor().target.forward(next_state());

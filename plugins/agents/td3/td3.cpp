@@ -4,17 +4,17 @@
 // as sfujim/TD3.
 #include <algorithm>
 
-#include "actor_critic.hpp"
+#include <vn/actor_critic/actor_critic.hpp>
 
 namespace {
 
-using vn::agents::ActorCritic;
+using vn::actor_critic::ActorCritic;
 namespace nn = vn::nn;
 
 class Td3 final : public ActorCritic {
  public:
   static vn::Schema schema() {
-    return vn::agents::actor_critic_schema()
+    return vn::actor_critic::actor_critic_schema()
         .number("policy_noise", 0.2, "std of the target policy smoothing noise, as a fraction of half the action range",
                 {.min = 0})
         .number("noise_clip", 0.5, "the smoothing noise is clipped to ±noise_clip (same units)", {.min = 0})
@@ -34,8 +34,8 @@ class Td3 final : public ActorCritic {
   void learn(vn::ReplayBuffer& buffer, vn::Rng& rng, std::span<double> stats) override {
     if (!sample(buffer, rng)) return;  // lines 2-7
     ++total_it_;
-    vn::agents::Learner& critic1 = critic(0);
-    vn::agents::Learner& critic2 = critic(1);
+    vn::actor_critic::Learner& critic1 = critic(0);
+    vn::actor_critic::Learner& critic2 = critic(1);
 
     // Lines 8-10: ã = clip(μ′(s′) + clip(N(0, policy_noise), −noise_clip, noise_clip), −1, 1).
     nn::MutableView next_action = next_action_.resize(action_size(), batch_size());
@@ -46,14 +46,14 @@ class Td3 final : public ActorCritic {
     }
 
     // Line 11: q̃′ = min(Q′1(s′, ã), Q′2(s′, ã)).
-    const vn::agents::State next_sa = with_action(next_state(), next_action_.view(), next_state_action_);
+    const vn::actor_critic::State next_sa = with_action(next_state(), next_action_.view(), next_state_action_);
     next_q_.resize(1, batch_size()) = critic1.target.forward(next_sa).cwiseMin(critic2.target.forward(next_sa));
 
     // Line 12: q′* = r + γ·(1 − terminated)·q̃′.
     const nn::View y = td_target(next_q_.view());
 
     // Line 13: q̃1 = Q1(s, a), q̃2 = Q2(s, a).
-    const vn::agents::State sa = with_action(state(), actions(), state_action_);
+    const vn::actor_critic::State sa = with_action(state(), actions(), state_action_);
     const nn::View q1 = critic1.net.forward(sa);
     const nn::View q2 = critic2.net.forward(sa);
 

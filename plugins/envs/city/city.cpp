@@ -3,14 +3,14 @@
 // a start to a destination 100 m away (Section 6.1.3).
 //
 // The world is generated from world_seed and the layout parameters, or read from a world
-// file (see uav/world_file.hpp); save_world writes the world in use to start such a file
+// file (see vn/uav/world_file.hpp); save_world writes the world in use to start such a file
 // from. Cars and pedestrians are kinematic bodies on closed loops: they are seen in RGB and
 // depth and a drone that touches one has collided. Each episode restarts them from the
 // moment its seed draws (vary_traffic), so the same seed gives the same episode. The
-// drone, camera, features, signals and the end of an episode are uav::DroneEnv's, with the
+// drone, camera, features, signals and the end of an episode are vn::uav::DroneEnv's, with the
 // same parameters as the neighborhood env, so one base config serves both.
-#include <uav/drone_env.hpp>
-#include <uav/world_builder.hpp>
+#include <vn/uav/drone_env.hpp>
+#include <vn/uav/world_builder.hpp>
 #include <vn/plugin.hpp>
 
 #include "city_world.hpp"
@@ -39,12 +39,12 @@ city::Layout layout_of(const vn::Params& p) {
   return layout;
 }
 
-class City final : public uav::DroneEnv {
+class City final : public vn::uav::DroneEnv {
  public:
   static vn::Schema schema() {
     const city::Layout d;
-    vn::Schema s = uav::DroneEnv::schema();
-    uav::add_world_source(s, "its buildings, route and traffic");
+    vn::Schema s = vn::uav::DroneEnv::schema();
+    vn::uav::add_world_source(s, "its buildings, route and traffic");
     s.number("size", d.size, "side of the square world (m)", {.min = 50, .max = 5000})
         .number("block", d.block, "distance between the centre lines of neighbouring roads (m)", {.min = 10})
         .number("road_width", d.road_width, "road width (m): two lanes", {.min = 4})
@@ -71,7 +71,7 @@ class City final : public uav::DroneEnv {
 
   City(const vn::Params& p, const vn::Context& context)
       : DroneEnv(p, context,
-                 uav::world_from(p, context.log,
+                 vn::uav::world_from(p, context.log,
                                  [&](std::uint64_t seed) { return city::generate(layout_of(p), seed); }),
                  "city"), vary_traffic_(p.boolean("vary_traffic")) {}
 

@@ -3,7 +3,7 @@
 #include <array>
 #include <cmath>
 #include <string>
-#include <uav/world_builder.hpp>
+#include <vn/uav/world_builder.hpp>
 #include <vn/error.hpp>
 #include <vn/params.hpp>
 #include <vn/rng.hpp>
@@ -11,10 +11,10 @@
 namespace city {
 namespace {
 
-using uav::add_body;
-using uav::kRoadTop;
-using uav::kRouteClearance;
-using uav::metres;
+using vn::uav::add_body;
+using vn::uav::kRoadTop;
+using vn::uav::kRouteClearance;
+using vn::uav::metres;
 
 constexpr double kKerb = 0.15;         // m: the pavement stands this high above the road
 constexpr double kAlley = 2;           // m between the lots of a block
@@ -56,9 +56,9 @@ struct Rect {
   Loop anticlockwise(double z) const { return {{{{n0, e0, z}, {n0, e1, z}, {n1, e1, z}, {n1, e0, z}}}}; }
 };
 
-void fill_block(uav::World& w, vn::Rng& rng, const Rect& block, const Layout& layout) {
+void fill_block(vn::uav::World& w, vn::Rng& rng, const Rect& block, const Layout& layout) {
   const double n_mid = (block.n0 + block.n1) / 2, e_mid = (block.e0 + block.e1) / 2;
-  add_body(w, uav::Shape::box, "sidewalk", {n_mid, e_mid, -kKerb / 2}, {block.n1 - block.n0, block.e1 - block.e0, kKerb});
+  add_body(w, vn::uav::Shape::box, "sidewalk", {n_mid, e_mid, -kKerb / 2}, {block.n1 - block.n0, block.e1 - block.e0, kKerb});
   const Rect inner = block.grown(-layout.sidewalk_width);
   const double lot_n = (inner.n1 - inner.n0 - kAlley) / 2, lot_e = (inner.e1 - inner.e0 - kAlley) / 2;
   for (int i = 0; i < 2; ++i) {
@@ -70,7 +70,7 @@ void fill_block(uav::World& w, vn::Rng& rng, const Rect& block, const Layout& la
       const double height = rng.uniform(layout.min_height, layout.max_height);
       const double n = n0 + kLotMargin + length / 2 + rng.uniform() * (room_n - length);
       const double e = e0 + kLotMargin + width / 2 + rng.uniform() * (room_e - width);
-      add_body(w, uav::Shape::box, "building", {n, e, -height / 2}, {length, width, height});
+      add_body(w, vn::uav::Shape::box, "building", {n, e, -height / 2}, {length, width, height});
     }
   }
 }
@@ -78,7 +78,7 @@ void fill_block(uav::World& w, vn::Rng& rng, const Rect& block, const Layout& la
 
 // Cars spread over the blocks' loops, a few to a loop, evenly spaced so none drives into
 // another; each loop at its own speed.
-void add_cars(uav::World& w, vn::Rng& rng, const std::vector<Rect>& blocks, const Layout& layout) {
+void add_cars(vn::uav::World& w, vn::Rng& rng, const std::vector<Rect>& blocks, const Layout& layout) {
   if (layout.cars == 0) return;
   const double lane = layout.road_width / 4;  // from the kerb to the middle of its lane
   std::vector<Loop> loops;
@@ -100,7 +100,7 @@ void add_cars(uav::World& w, vn::Rng& rng, const std::vector<Rect>& blocks, cons
     const double speed = layout.car_speed * rng.uniform(0.75, 1.25);
     const double first = rng.uniform(0, loops[i].perimeter()), spacing = loops[i].perimeter() / on_loop[i];
     for (int k = 0; k < on_loop[i]; ++k) {
-      uav::Body& car = add_body(w, uav::Shape::box, "car", Eigen::Vector3d::Zero(), car_size);
+      vn::uav::Body& car = add_body(w, vn::uav::Shape::box, "car", Eigen::Vector3d::Zero(), car_size);
       car.path = {loops[i].entered_at(first + k * spacing), speed};
       car.pose.position = car.path.waypoints.front();
     }
@@ -109,7 +109,7 @@ void add_cars(uav::World& w, vn::Rng& rng, const std::vector<Rect>& blocks, cons
 
 // Pedestrians on the sidewalks, each round its block either way: those walking clockwise
 // nearer the road, the others nearer the buildings, so that they pass each other.
-void add_pedestrians(uav::World& w, vn::Rng& rng, const std::vector<Rect>& blocks, const Layout& layout) {
+void add_pedestrians(vn::uav::World& w, vn::Rng& rng, const std::vector<Rect>& blocks, const Layout& layout) {
   const double z = -kKerb - pedestrian_size.z() / 2;
   for (int k = 0; k < layout.pedestrians; ++k) {
     const Rect& b = blocks[rng.below(blocks.size())];
@@ -117,7 +117,7 @@ void add_pedestrians(uav::World& w, vn::Rng& rng, const std::vector<Rect>& block
     const Loop loop = clockwise ? b.grown(-layout.sidewalk_width / 3).clockwise(z)
                                 : b.grown(-2 * layout.sidewalk_width / 3).anticlockwise(z);
     const double speed = layout.pedestrian_speed * rng.uniform(0.8, 1.2);
-    uav::Body& walker = add_body(w, uav::Shape::box, "pedestrian", Eigen::Vector3d::Zero(), pedestrian_size);
+    vn::uav::Body& walker = add_body(w, vn::uav::Shape::box, "pedestrian", Eigen::Vector3d::Zero(), pedestrian_size);
     walker.path = {loop.entered_at(rng.uniform(0, loop.perimeter())), speed};
     walker.pose.position = walker.path.waypoints.front();
   }
@@ -125,7 +125,7 @@ void add_pedestrians(uav::World& w, vn::Rng& rng, const std::vector<Rect>& block
 
 }  // namespace
 
-uav::World generate(const Layout& layout, std::uint64_t seed) {
+vn::uav::World generate(const Layout& layout, std::uint64_t seed) {
   const double least_block = layout.road_width + 2 * layout.sidewalk_width + kAlley + 2 * (kMinLot + 2 * kLotMargin);
   if (layout.block < least_block) {
     throw vn::Error("city: block (" + metres(layout.block) + ") leaves no room for buildings beside " +
@@ -145,8 +145,8 @@ uav::World generate(const Layout& layout, std::uint64_t seed) {
                     metres(kMinAltitude) + " or higher");
   }
   vn::Rng rng(seed);
-  uav::World w;
-  const std::vector<double> roads = uav::lay_roads(w, layout.size, layout.block, layout.road_width);
+  vn::uav::World w;
+  const std::vector<double> roads = vn::uav::lay_roads(w, layout.size, layout.block, layout.road_width);
   const double half_road = layout.road_width / 2;
   std::vector<Rect> blocks;
   for (std::size_t i = 0; i + 1 < roads.size(); ++i)

@@ -12,7 +12,7 @@
 #pragma once
 
 #include <cstdint>
-#include <uav/world.hpp>
+#include <vn/uav/world.hpp>
 
 namespace city {
 
@@ -40,6 +40,6 @@ inline const Eigen::Vector3d pedestrian_size{0.5, 0.5, 1.75};
 
 // The same layout and seed give the same world, bit for bit. Throws vn::Error when the
 // layout leaves no room for its lots, cars or route.
-uav::World generate(const Layout& layout, std::uint64_t seed);
+vn::uav::World generate(const Layout& layout, std::uint64_t seed);
 
 }  // namespace city

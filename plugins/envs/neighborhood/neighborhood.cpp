@@ -2,11 +2,11 @@
 // — with a drone that must fly from a start to a destination 100 m away (Section 6.1.3).
 //
 // The world is generated from world_seed and the layout parameters, or read from a world
-// file (see uav/world_file.hpp) that a researcher can edit; save_world writes the world in
+// file (see vn/uav/world_file.hpp) that a researcher can edit; save_world writes the world in
 // use, generated or read, to start such a file from. The drone, camera, features, signals
-// and the end of an episode are uav::DroneEnv's.
-#include <uav/drone_env.hpp>
-#include <uav/world_builder.hpp>
+// and the end of an episode are vn::uav::DroneEnv's.
+#include <vn/uav/drone_env.hpp>
+#include <vn/uav/world_builder.hpp>
 #include <vn/plugin.hpp>
 
 #include "neighborhood_world.hpp"
@@ -18,11 +18,11 @@ neighborhood::Layout layout_of(const vn::Params& p) {
           p.number("trees"), p.number("route_length"), p.number("altitude")};
 }
 
-class Neighborhood final : public uav::DroneEnv {
+class Neighborhood final : public vn::uav::DroneEnv {
  public:
   static vn::Schema schema() {
-    vn::Schema s = uav::DroneEnv::schema();
-    uav::add_world_source(s, "its houses, trees and route");
+    vn::Schema s = vn::uav::DroneEnv::schema();
+    vn::uav::add_world_source(s, "its houses, trees and route");
     s.number("size", 200, "side of the square world (m)", {.min = 50})
         .number("block", 50, "distance between roads (m)", {.min = 10})
         .number("road_width", 8, "road width (m)", {.min = 1})
@@ -35,7 +35,7 @@ class Neighborhood final : public uav::DroneEnv {
 
   Neighborhood(const vn::Params& p, const vn::Context& context)
       : DroneEnv(p, context,
-                 uav::world_from(p, context.log,
+                 vn::uav::world_from(p, context.log,
                                  [&](std::uint64_t seed) { return neighborhood::generate(layout_of(p), seed); }),
                  "neighborhood") {}
 };

@@ -2,7 +2,7 @@
 
 #include <cmath>
 #include <string>
-#include <uav/world_builder.hpp>
+#include <vn/uav/world_builder.hpp>
 #include <vn/error.hpp>
 #include <vn/params.hpp>
 #include <vn/rng.hpp>
@@ -10,8 +10,8 @@
 namespace neighborhood {
 namespace {
 
-using uav::add_body;
-using uav::metres;
+using vn::uav::add_body;
+using vn::uav::metres;
 
 constexpr double kLotMargin = 1.5;  // m kept free along a lot's edges
 
@@ -24,7 +24,7 @@ struct Footprint {
 };
 
 // A house near the lot's middle, then trees where they fit around it.
-void fill_lot(uav::World& w, vn::Rng& rng, const Rect& lot, const Layout& layout) {
+void fill_lot(vn::uav::World& w, vn::Rng& rng, const Rect& lot, const Layout& layout) {
   std::vector<Footprint> taken;
   const double side_n = lot.n1 - lot.n0, side_e = lot.e1 - lot.e0;
   if (rng.uniform() < layout.house_probability) {
@@ -33,8 +33,8 @@ void fill_lot(uav::World& w, vn::Rng& rng, const Rect& lot, const Layout& layout
     const double n = lot.n0 + kLotMargin + length / 2 + rng.uniform() * (side_n - length - 2 * kLotMargin);
     const double e = lot.e0 + kLotMargin + width / 2 + rng.uniform() * (side_e - width - 2 * kLotMargin);
     const double yaw = rng.uniform(-0.15, 0.15);
-    add_body(w, uav::Shape::box, "house", {n, e, -height / 2}, {length, width, height}, yaw);
-    add_body(w, uav::Shape::box, "roof", {n, e, -height - 0.25}, {length + 0.6, width + 0.6, 0.5}, yaw);
+    add_body(w, vn::uav::Shape::box, "house", {n, e, -height / 2}, {length, width, height}, yaw);
+    add_body(w, vn::uav::Shape::box, "roof", {n, e, -height - 0.25}, {length + 0.6, width + 0.6, 0.5}, yaw);
     taken.push_back({n, e, std::hypot(length, width) / 2 + 0.5});
   }
   const auto count = static_cast<int>(rng.below(static_cast<std::uint64_t>(2 * layout.trees) + 1));
@@ -49,8 +49,8 @@ void fill_lot(uav::World& w, vn::Rng& rng, const Rect& lot, const Layout& layout
       bool fits = true;
       for (const Footprint& f : taken) fits = fits && std::hypot(n - f.n, e - f.e) > f.radius + r;
       if (!fits) continue;
-      add_body(w, uav::Shape::cylinder, "trunk", {n, e, -trunk / 2}, {0.4, 0.4, trunk});
-      add_body(w, conifer ? uav::Shape::cone : uav::Shape::sphere, "foliage", {n, e, -trunk - crown_height / 2 + 0.2},
+      add_body(w, vn::uav::Shape::cylinder, "trunk", {n, e, -trunk / 2}, {0.4, 0.4, trunk});
+      add_body(w, conifer ? vn::uav::Shape::cone : vn::uav::Shape::sphere, "foliage", {n, e, -trunk - crown_height / 2 + 0.2},
           {crown, crown, crown_height});
       taken.push_back({n, e, r});
       break;
@@ -61,14 +61,14 @@ void fill_lot(uav::World& w, vn::Rng& rng, const Rect& lot, const Layout& layout
 
 }  // namespace
 
-uav::World generate(const Layout& layout, std::uint64_t seed) {
+vn::uav::World generate(const Layout& layout, std::uint64_t seed) {
   if (layout.block < layout.road_width + 4 * kLotMargin + 6) {
     throw vn::Error("neighborhood: block (" + metres(layout.block) + ") leaves no room for lots beside " +
                     metres(layout.road_width) + " roads; make block at least road_width + 12");
   }
   vn::Rng rng(seed);
-  uav::World w;
-  const std::vector<double> roads = uav::lay_roads(w, layout.size, layout.block, layout.road_width);
+  vn::uav::World w;
+  const std::vector<double> roads = vn::uav::lay_roads(w, layout.size, layout.block, layout.road_width);
   const double half_road = layout.road_width / 2;
   for (std::size_t i = 0; i + 1 < roads.size(); ++i) {
     for (std::size_t j = 0; j + 1 < roads.size(); ++j) {

@@ -9,7 +9,7 @@
 #pragma once
 
 #include <cstdint>
-#include <uav/world.hpp>
+#include <vn/uav/world.hpp>
 
 namespace neighborhood {
 
@@ -25,6 +25,6 @@ struct Layout {
 
 // The same layout and seed give the same world, bit for bit. Throws vn::Error when no
 // route fits the layout.
-uav::World generate(const Layout& layout, std::uint64_t seed);
+vn::uav::World generate(const Layout& layout, std::uint64_t seed);
 
 }  // namespace neighborhood

@@ -6,7 +6,7 @@
 
 #include <cmath>
 #include <cstring>
-#include <uav/world_file.hpp>
+#include <vn/uav/world_file.hpp>
 
 #include "drone_test_support.hpp"
 
@@ -28,13 +28,13 @@ std::shared_ptr<vn::Environment> city_world(const std::string& name, const std::
 }
 
 // The world a generated city uses, read back from the file it saves.
-uav::World generated(const std::function<void(vn::Params&)>& set = {}) {
+vn::uav::World generated(const std::function<void(vn::Params&)>& set = {}) {
   const auto file = vn::test::fresh_dir("city") / "world.yaml";
   city([&](vn::Params& p) {
     p.set("save_world", file.string());
     if (set) set(p);
   });
-  return uav::read_world(file);
+  return vn::uav::read_world(file);
 }
 
 TEST(City, KeepsTheNeighborhoodsParameterNamesSoOneBaseConfigServesBoth) {
@@ -93,9 +93,9 @@ double from_road(double x) {
 }
 
 TEST(City, BuildingsStandOffTheRoadsCarsKeepRightInTheirLanesPedestriansWalkTheSidewalks) {
-  const uav::World w = generated();
+  const vn::uav::World w = generated();
   int buildings = 0, cars = 0, pedestrians = 0;
-  for (const uav::Body& b : w.bodies) {
+  for (const vn::uav::Body& b : w.bodies) {
     if (b.kind == "building") {
       ++buildings;
       EXPECT_FALSE(b.moving());
@@ -145,13 +145,13 @@ TEST(City, BuildingsStandOffTheRoadsCarsKeepRightInTheirLanesPedestriansWalkTheS
 }
 
 TEST(City, TheTrafficChangesNothingElseOfTheWorld) {
-  const uav::World busy = generated();
-  const uav::World empty = generated([](vn::Params& p) {
+  const vn::uav::World busy = generated();
+  const vn::uav::World empty = generated([](vn::Params& p) {
     p.set("cars", std::int64_t{0});
     p.set("pedestrians", std::int64_t{0});
   });
-  std::vector<const uav::Body*> still;
-  for (const uav::Body& b : busy.bodies)
+  std::vector<const vn::uav::Body*> still;
+  for (const vn::uav::Body& b : busy.bodies)
     if (!b.moving()) still.push_back(&b);
   ASSERT_EQ(still.size(), empty.bodies.size());
   for (std::size_t i = 0; i < still.size(); ++i) {
@@ -229,7 +229,7 @@ TEST(City, ACarDrivingIntoTheDroneIsACollision) {
 }
 
 TEST(City, ACarTurningInFromFarAwayHitsTheDroneToo) {
-  // Far from the drone the van is not simulated (uav::Physics): it must be where its path
+  // Far from the drone the van is not simulated (vn::uav::Physics): it must be where its path
   // says once it turns into the drone's road.
   Flight f(city_world("city_car_turning"));
   f.hold(6);

@@ -5,8 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <uav/camera.hpp>
-#include <uav/world_file.hpp>
+#include <vn/uav/camera.hpp>
+#include <vn/uav/world_file.hpp>
 
 #include "drone_test_support.hpp"
 
@@ -133,8 +133,8 @@ TEST(DroneCamera, LogsTheEglPlatformItRendersOn) {
     std::string text;
     void log(Level, std::string_view m) override { text += std::string(m) + "\n"; }
   } capture;
-  const uav::World world = uav::read_world(vn::test::world_path("wall_ahead"));
-  uav::Camera camera(world, {}, capture);
+  const vn::uav::World world = vn::uav::read_world(vn::test::world_path("wall_ahead"));
+  vn::uav::Camera camera(world, {}, capture);
   EXPECT_NE(capture.text.find("64x64 RGB and depth on EGL "), std::string::npos) << capture.text;
   EXPECT_TRUE(capture.text.find("device platform") != std::string::npos ||
               capture.text.find("surfaceless platform") != std::string::npos)

@@ -4,7 +4,7 @@
 // legend names what shows and nothing hidden.
 #include <gtest/gtest.h>
 
-#include <uav/world.hpp>
+#include <vn/uav/world.hpp>
 
 #include "drone_test_support.hpp"
 
@@ -21,7 +21,7 @@ std::ostream& operator<<(std::ostream& os, const Colour& c) {
 }
 
 Colour class_colour(const char* kind) {
-  const Eigen::Vector3f c = uav::class_colour(kind) * 255.0f;
+  const Eigen::Vector3f c = vn::uav::class_colour(kind) * 255.0f;
   return {int(std::lround(c.x())), int(std::lround(c.y())), int(std::lround(c.z()))};
 }
 

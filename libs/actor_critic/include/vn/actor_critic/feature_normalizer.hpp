@@ -14,7 +14,7 @@
 #include <vn/nn/matrix.hpp>
 #include <vn/nn/serialize.hpp>
 
-namespace vn::agents {
+namespace vn::actor_critic {
 
 class FeatureNormalizer {
  public:
@@ -78,4 +78,4 @@ class FeatureNormalizer {
   Eigen::VectorXf shift_, scale_;  // what apply() uses: the mean and 1 / (std + 1e-3)
 };
 
-}  // namespace vn::agents
+}  // namespace vn::actor_critic

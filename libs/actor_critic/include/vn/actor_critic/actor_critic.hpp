@@ -11,14 +11,13 @@
 #include <optional>
 #include <string>
 #include <vector>
+#include <vn/actor_critic/feature_normalizer.hpp>
+#include <vn/actor_critic/random_shift.hpp>
 #include <vn/nn/adam.hpp>
 #include <vn/nn/multi_stream.hpp>
 #include <vn/plugin.hpp>
 
-#include "feature_normalizer.hpp"
-#include "random_shift.hpp"
-
-namespace vn::agents {
+namespace vn::actor_critic {
 
 // The params both agents take, with sfujim/TD3's defaults.
 Schema actor_critic_schema();
@@ -125,4 +124,4 @@ class ActorCritic : public Agent {
   nn::Buffer obs_rgb_, obs_depth_, obs_features_;
 };
 
-}  // namespace vn::agents
+}  // namespace vn::actor_critic

@@ -1,6 +1,6 @@
 // image_shift: every shifted image is its original moved by one (dx, dy) within ±pad with
 // the edges repeated, the RGB and depth of a sample by the same one, and every shift drawn.
-#include "random_shift.hpp"
+#include <vn/actor_critic/random_shift.hpp>
 
 #include <gtest/gtest.h>
 
@@ -23,7 +23,7 @@ TEST(RandomShift, MovesRgbAndDepthOfASampleTogetherByUpToPad) {
   const vn::ImageSpec rgb{w, h, 3}, depth{w, h, 1};
   Eigen::MatrixXf images = Eigen::MatrixXf::Random(w * h * 3, n), ranges = Eigen::MatrixXf::Random(w * h, n);
   const Eigen::MatrixXf rgb0 = images, depth0 = ranges;
-  vn::agents::RandomShift shift(pad, rgb, depth);
+  vn::actor_critic::RandomShift shift(pad, rgb, depth);
   ASSERT_TRUE(shift.active());
   vn::Rng rng(3);
   shift.apply(images, ranges, rng);
@@ -43,7 +43,7 @@ TEST(RandomShift, MovesRgbAndDepthOfASampleTogetherByUpToPad) {
 }
 
 TEST(RandomShift, PadZeroLeavesImagesAlone) {
-  vn::agents::RandomShift shift(0, {4, 4, 3}, {});
+  vn::actor_critic::RandomShift shift(0, {4, 4, 3}, {});
   EXPECT_FALSE(shift.active());
 }
 

@@ -11,9 +11,9 @@
 #include <Eigen/Core>
 #include <vn/environment.hpp>
 
-#include "uav/world.hpp"
+#include <vn/uav/world.hpp>
 
-namespace uav {
+namespace vn::uav {
 
 struct MapMarks {
   Eigen::Vector3d start = Eigen::Vector3d::Zero();  // NED, m
@@ -27,4 +27,4 @@ struct MapMarks {
 // destination last. Throws vn::Error for a size outside 16..8192 pixels.
 void draw_top_down_map(const World& world, double t, const MapMarks& marks, int width, int height, vn::TopDownMap& out);
 
-}  // namespace uav
+}  // namespace vn::uav

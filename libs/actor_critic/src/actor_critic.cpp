@@ -1,4 +1,4 @@
-#include "actor_critic.hpp"
+#include <vn/actor_critic/actor_critic.hpp>
 
 #include <algorithm>
 #include <vn/nn/init.hpp>
@@ -6,7 +6,7 @@
 #include <vn/nn/polyak.hpp>
 #include <vn/nn/serialize.hpp>
 
-namespace vn::agents {
+namespace vn::actor_critic {
 namespace {
 
 // 2: actor_saturation_ kept, so a resumed run reports what an uninterrupted one does.
@@ -364,4 +364,4 @@ void ActorCritic::load(std::istream& in) {
   r.finish();
 }
 
-}  // namespace vn::agents
+}  // namespace vn::actor_critic

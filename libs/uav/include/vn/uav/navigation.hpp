@@ -5,7 +5,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-namespace uav {
+namespace vn::uav {
 
 // The unit vector the drone faces: its body x axis in NED.
 Eigen::Vector3d facing(const Eigen::Quaterniond& orientation);
@@ -15,4 +15,4 @@ Eigen::Vector3d facing(const Eigen::Quaterniond& orientation);
 double angle_to_destination(const Eigen::Vector3d& position, const Eigen::Quaterniond& orientation,
                             const Eigen::Vector3d& destination);
 
-}  // namespace uav
+}  // namespace vn::uav

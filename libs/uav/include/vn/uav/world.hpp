@@ -1,7 +1,7 @@
-// uav::World: what a drone flies through, as plain data — the bounds, the bodies (static,
+// vn::uav::World: what a drone flies through, as plain data — the bounds, the bodies (static,
 // or moving along a path) with their shapes and colours, and the route of a flight.
 //
-// Physics (uav::Physics) and the camera (uav::Camera) are both built from a World, so a
+// Physics (vn::uav::Physics) and the camera (vn::uav::Camera) are both built from a World, so a
 // drone world (neighborhood, city) is a function that fills one in, or a world file.
 //
 // Frame: NED as in the paper — x north, y east, z down, metres — with the origin on the
@@ -13,7 +13,7 @@
 #include <string_view>
 #include <vector>
 
-namespace uav {
+namespace vn::uav {
 
 enum class Shape { box, cylinder, sphere, cone };
 
@@ -67,4 +67,4 @@ Eigen::Vector3f class_colour(std::string_view kind);
 // The heading from `from` to `to` in the horizontal plane.
 double heading(const Eigen::Vector3d& from, const Eigen::Vector3d& to);
 
-}  // namespace uav
+}  // namespace vn::uav

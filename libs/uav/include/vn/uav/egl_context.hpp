@@ -1,4 +1,4 @@
-// uav::EglContext: an OpenGL ES 3 context with no window and no X server, for rendering
+// vn::uav::EglContext: an OpenGL ES 3 context with no window and no X server, for rendering
 // into framebuffer objects.
 //
 // It picks the platform by itself: a GPU through the EGL device platform when there is one
@@ -8,7 +8,7 @@
 
 #include <string>
 
-namespace uav {
+namespace vn::uav {
 
 class EglContext {
  public:
@@ -30,4 +30,4 @@ class EglContext {
   std::string description_;
 };
 
-}  // namespace uav
+}  // namespace vn::uav

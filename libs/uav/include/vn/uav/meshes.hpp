@@ -9,9 +9,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "uav/world.hpp"
+#include <vn/uav/world.hpp>
 
-namespace uav {
+namespace vn::uav {
 
 struct Mesh {
   std::vector<float> vertices;         // x, y, z, nx, ny, nz per vertex
@@ -20,4 +20,4 @@ struct Mesh {
 
 Mesh unit_mesh(Shape shape);
 
-}  // namespace uav
+}  // namespace vn::uav

@@ -1,4 +1,4 @@
-// World files: a uav::World as YAML, so a researcher can change a world without code.
+// World files: a vn::uav::World as YAML, so a researcher can change a world without code.
 //
 //   size: [200, 200]              # north × east extent around the origin (m)
 //   start: [0, 0, -5]             # NED (m): 5 m above the ground
@@ -17,9 +17,9 @@
 
 #include <filesystem>
 
-#include "uav/world.hpp"
+#include <vn/uav/world.hpp>
 
-namespace uav {
+namespace vn::uav {
 
 // Throws vn::Error naming the file, the line and what to write instead.
 World read_world(const std::filesystem::path& file);
@@ -27,4 +27,4 @@ World read_world(const std::filesystem::path& file);
 // Writes every number so that read_world() gives back exactly the same world.
 void write_world(const World& world, const std::filesystem::path& file);
 
-}  // namespace uav
+}  // namespace vn::uav

@@ -1,4 +1,4 @@
-// uav::Quadrotor: the drone as a Bullet rigid body — a box frame of a given mass, whose
+// vn::uav::Quadrotor: the drone as a Bullet rigid body — a box frame of a given mass, whose
 // inertia is the box's, pushed by a collective thrust along its up axis and turned by body
 // torques, with linear and angular drag. The rotors are not modelled one by one: thrust
 // and torques act at once, as the attitude controller asks.
@@ -11,11 +11,11 @@
 #include <Eigen/Geometry>
 #include <memory>
 
-#include "uav/physics.hpp"
+#include <vn/uav/physics.hpp>
 
 class btBoxShape;
 
-namespace uav {
+namespace vn::uav {
 
 struct QuadrotorParams {
   double mass = 1.0;                        // kg
@@ -61,4 +61,4 @@ class Quadrotor {
   bool placed_ = false;
 };
 
-}  // namespace uav
+}  // namespace vn::uav

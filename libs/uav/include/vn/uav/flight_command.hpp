@@ -10,7 +10,7 @@
 
 #include <Eigen/Core>
 
-namespace uav {
+namespace vn::uav {
 
 struct Command {
   double pitch = 0;     // rad
@@ -30,4 +30,4 @@ struct CommandLimits {
 // clamped to its limits.
 Command advance(const Command& previous, const Eigen::Vector4d& action, const CommandLimits& limits);
 
-}  // namespace uav
+}  // namespace vn::uav

@@ -11,7 +11,7 @@
 #include <vn/rng.hpp>
 #include <vn/spaces.hpp>
 
-namespace vn::agents {
+namespace vn::actor_critic {
 
 class RandomShift {
  public:
@@ -52,4 +52,4 @@ class RandomShift {
   Eigen::VectorXf rgb_scratch_, depth_scratch_;
 };
 
-}  // namespace vn::agents
+}  // namespace vn::actor_critic

@@ -1,4 +1,4 @@
-// uav::Physics: the Bullet world a drone flies in — a uav::World's bodies, static or moved
+// vn::uav::Physics: the Bullet world a drone flies in — a vn::uav::World's bodies, static or moved
 // along their paths as kinematic bodies, plus the dynamic bodies added to it (the drone),
 // stepped at a fixed rate, with the contact and ray queries the envs and world generators
 // need. Gravity points down: +z in NED.
@@ -17,7 +17,7 @@
 #include <optional>
 #include <vector>
 
-#include "uav/world.hpp"
+#include <vn/uav/world.hpp>
 
 class btBroadphaseInterface;
 class btCollisionConfiguration;
@@ -28,7 +28,7 @@ class btDiscreteDynamicsWorld;
 class btRigidBody;
 class btSequentialImpulseConstraintSolver;
 
-namespace uav {
+namespace vn::uav {
 
 inline constexpr double gravity = 9.81;  // m/s²
 
@@ -103,4 +103,4 @@ class Physics {
   double time_ = 0;
 };
 
-}  // namespace uav
+}  // namespace vn::uav

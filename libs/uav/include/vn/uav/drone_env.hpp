@@ -1,5 +1,5 @@
-// uav::DroneEnv: the vn::Environment every drone world shares. A world plugin derives from
-// it, adds its own parameters to schema() and hands it the uav::World it built; the
+// vn::uav::DroneEnv: the vn::Environment every drone world shares. A world plugin derives from
+// it, adds its own parameters to schema() and hands it the vn::uav::World it built; the
 // drone, its control, the camera, the state and the episode's end are all here.
 //
 // Action, Eq. (7): (Δpitch, Δroll, Δyaw, Δthrottle), added to the flight command, which is
@@ -32,14 +32,14 @@
 #include <vector>
 #include <vn/plugin.hpp>
 
-#include "uav/attitude_controller.hpp"
-#include "uav/camera.hpp"
-#include "uav/flight_command.hpp"
-#include "uav/physics.hpp"
-#include "uav/quadrotor.hpp"
-#include "uav/world.hpp"
+#include <vn/uav/attitude_controller.hpp>
+#include <vn/uav/camera.hpp>
+#include <vn/uav/flight_command.hpp>
+#include <vn/uav/physics.hpp>
+#include <vn/uav/quadrotor.hpp>
+#include <vn/uav/world.hpp>
 
-namespace uav {
+namespace vn::uav {
 
 class DroneEnv : public vn::Environment {
  public:
@@ -99,4 +99,4 @@ class DroneEnv : public vn::Environment {
   Eigen::Vector3d acceleration_ = Eigen::Vector3d::Zero();
 };
 
-}  // namespace uav
+}  // namespace vn::uav

@@ -1,4 +1,4 @@
-// uav::Camera: the drone's front camera, rendered headless through EGL and OpenGL ES 3.
+// vn::uav::Camera: the drone's front camera, rendered headless through EGL and OpenGL ES 3.
 //
 // One render pass gives both images: RGB, each body in its class colour with directional
 // shading, and the depth map of the paper (its DMI) as the Euclidean distance from the
@@ -13,10 +13,10 @@
 #include <vector>
 #include <vn/logger.hpp>
 
-#include "uav/egl_context.hpp"
-#include "uav/world.hpp"
+#include <vn/uav/egl_context.hpp>
+#include <vn/uav/world.hpp>
 
-namespace uav {
+namespace vn::uav {
 
 struct CameraParams {
   int width = 64;
@@ -56,4 +56,4 @@ class Camera {
   int view_projection_ = -1, camera_position_ = -1;
 };
 
-}  // namespace uav
+}  // namespace vn::uav

@@ -1,6 +1,6 @@
 // normalize_features: the running statistics against a direct computation over all the
 // columns seen, the scaling and its clip, and a checkpoint round trip.
-#include "feature_normalizer.hpp"
+#include <vn/actor_critic/feature_normalizer.hpp>
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 
 namespace {
 
-using vn::agents::FeatureNormalizer;
+using vn::actor_critic::FeatureNormalizer;
 
 TEST(FeatureNormalizer, BatchesAddUpToTheMeanAndStdOfEveryColumnSeen) {
   vn::nn::Matrix a(2, 3), b(2, 2);

@@ -6,17 +6,17 @@
 #include <cmath>
 #include <fstream>
 #include <numbers>
-#include <uav/attitude_controller.hpp>
-#include <uav/physics.hpp>
-#include <uav/quadrotor.hpp>
-#include <uav/world_file.hpp>
+#include <vn/uav/attitude_controller.hpp>
+#include <vn/uav/physics.hpp>
+#include <vn/uav/quadrotor.hpp>
+#include <vn/uav/world_file.hpp>
 
-#include "drone_test_support.hpp"
+#include "plugin_test_support.hpp"
 
 namespace {
 
-uav::Body body_on_triangle() {
-  uav::Body b;
+vn::uav::Body body_on_triangle() {
+  vn::uav::Body b;
   b.kind = "car";
   b.path.speed = 2;
   b.path.waypoints = {{0, 0, -1}, {10, 0, -1}, {10, 10, -1}};
@@ -25,7 +25,7 @@ uav::Body body_on_triangle() {
 }
 
 TEST(UavWorld, AMovingBodyGoesRoundItsClosedPathAtItsSpeedFacingItsWay) {
-  const uav::Body b = body_on_triangle();
+  const vn::uav::Body b = body_on_triangle();
   const double perimeter = 20 + std::sqrt(200.0);
   struct Expect {
     double t;
@@ -35,35 +35,35 @@ TEST(UavWorld, AMovingBodyGoesRoundItsClosedPathAtItsSpeedFacingItsWay) {
   for (const Expect& e : {Expect{2.5, {5, 0, -1}, 0}, Expect{7.5, {10, 5, -1}, std::numbers::pi / 2},
                           Expect{(20 + std::sqrt(200.0) / 2) / 2, {5, 5, -1}, -3 * std::numbers::pi / 4},
                           Expect{2.5 + perimeter / 2, {5, 0, -1}, 0}}) {
-    const uav::Pose p = b.pose_at(e.t);
+    const vn::uav::Pose p = b.pose_at(e.t);
     EXPECT_NEAR((p.position - e.position).norm(), 0, 1e-9) << "t = " << e.t;
     EXPECT_NEAR(p.yaw, e.yaw, 1e-9) << "t = " << e.t;
   }
 }
 
 TEST(UavWorld, AWorldFileReadsBackExactlyWhatWasWritten) {
-  uav::World w;
+  vn::uav::World w;
   w.size = {123.25, 98.5};
   w.start = {1.0 / 3, -2.0 / 7, -4.1};
   w.destination = {50.1, 0.3, -5};
   w.start_yaw = 0.1;
   int i = 0;
-  for (uav::Shape s : {uav::Shape::box, uav::Shape::cylinder, uav::Shape::sphere, uav::Shape::cone}) {
-    uav::Body b;
+  for (vn::uav::Shape s : {vn::uav::Shape::box, vn::uav::Shape::cylinder, vn::uav::Shape::sphere, vn::uav::Shape::cone}) {
+    vn::uav::Body b;
     b.shape = s;
     b.kind = i % 2 ? "house" : "tree_of_my_own";
-    b.size = s == uav::Shape::sphere ? Eigen::Vector3d::Constant(2.2) : Eigen::Vector3d(1.1, 1.1, 3.3 + i);
+    b.size = s == vn::uav::Shape::sphere ? Eigen::Vector3d::Constant(2.2) : Eigen::Vector3d(1.1, 1.1, 3.3 + i);
     b.pose = {{10.0 / (i + 3), 1e-7 * i, -std::sqrt(2.0)}, 0.7 * i};
     b.colour = {0.1f * i, 0.2f, 1.0f / 3};
     w.bodies.push_back(b);
     ++i;
   }
   w.bodies.push_back(body_on_triangle());
-  w.bodies.back().colour = uav::class_colour("car");
+  w.bodies.back().colour = vn::uav::class_colour("car");
 
   const auto file = vn::test::fresh_dir("world") / "w.yaml";
-  uav::write_world(w, file);
-  const uav::World r = uav::read_world(file);
+  vn::uav::write_world(w, file);
+  const vn::uav::World r = vn::uav::read_world(file);
   EXPECT_EQ(r.size, w.size);
   EXPECT_EQ(r.start, w.start);
   EXPECT_EQ(r.destination, w.destination);
@@ -86,7 +86,7 @@ TEST(UavWorld, WorldFileMistakesNameTheFileTheLineAndTheFix) {
   auto read = [&](const std::string& text) {
     const auto file = dir / "bad.yaml";
     std::ofstream(file) << text;
-    return vn::test::error_of([&] { uav::read_world(file); });
+    return vn::test::error_of([&] { vn::uav::read_world(file); });
   };
   const std::string head = "size: [100, 100]\nstart: [0, 0, -5]\ndestination: [40, 0, -5]\nbodies:\n";
 
@@ -103,7 +103,7 @@ TEST(UavWorld, WorldFileMistakesNameTheFileTheLineAndTheFix) {
   m = read("size: [100, 100]\nstart: [0, 0, -5]\ndestination: [400, 0, -5]\n");
   EXPECT_NE(m.find("line 3: destination lies outside the world's size"), std::string::npos) << m;
 
-  m = vn::test::error_of([&] { uav::read_world(dir / "missing.yaml"); });
+  m = vn::test::error_of([&] { vn::uav::read_world(dir / "missing.yaml"); });
   EXPECT_NE(m.find("missing.yaml could not be opened"), std::string::npos) << m;
 }
 
@@ -125,16 +125,16 @@ Eigen::Vector3d euler(const Eigen::Quaterniond& q) {
 
 // Holds `command` from level hover for `seconds`, returning the Z-Y-X angles at every
 // physics step.
-std::vector<Eigen::Vector3d> respond(const uav::Command& command, double seconds) {
-  uav::World world;
+std::vector<Eigen::Vector3d> respond(const vn::uav::Command& command, double seconds) {
+  vn::uav::World world;
   world.bodies.clear();
-  uav::Physics physics(world);
-  uav::Quadrotor drone(physics, {});
-  const uav::AttitudeController controller({}, drone.inertia(), drone.max_thrust());
+  vn::uav::Physics physics(world);
+  vn::uav::Quadrotor drone(physics, {});
+  const vn::uav::AttitudeController controller({}, drone.inertia(), drone.max_thrust());
   drone.place({0, 0, -50}, 0);
   std::vector<Eigen::Vector3d> angles;
   for (int k = 0; k < seconds * 240; ++k) {
-    const uav::Wrench w = controller(command, 0, drone.orientation(), drone.body_rates());
+    const vn::uav::Wrench w = controller(command, 0, drone.orientation(), drone.body_rates());
     drone.apply(w.thrust, w.torque);
     physics.step(1.0 / 240);
     angles.push_back(euler(drone.orientation()));
@@ -144,7 +144,7 @@ std::vector<Eigen::Vector3d> respond(const uav::Command& command, double seconds
 
 TEST(UavControl, RollAndPitchSettleWithin2PercentIn0Point35SecondsWithoutOvershoot) {
   for (int axis : {0, 1}) {
-    uav::Command command{0, 0, 0, 1 / 1.7};
+    vn::uav::Command command{0, 0, 0, 1 / 1.7};
     (axis == 0 ? command.roll : command.pitch) = 0.3;
     // The paper's positive pitch is nose down: aerospace pitch −0.3.
     const double target = axis == 0 ? 0.3 : -0.3;

@@ -7,12 +7,12 @@
 #include <functional>
 #include <string>
 #include <vector>
-#include <uav/world.hpp>
+#include <vn/uav/world.hpp>
 #include <vn/logger.hpp>
 #include <vn/params.hpp>
 #include <vn/rng.hpp>
 
-namespace uav {
+namespace vn::uav {
 
 // m kept clear of every body round the start and the destination.
 inline constexpr double kRouteClearance = 3;
@@ -45,4 +45,4 @@ void add_world_source(vn::Schema& s, const std::string& seed_draws);
 // save_world when that is set.
 World world_from(const vn::Params& p, vn::Logger& log, const std::function<World(std::uint64_t seed)>& generate);
 
-}  // namespace uav
+}  // namespace vn::uav

@@ -1,4 +1,4 @@
-// uav::AttitudeController: what the rotors are asked for at every physics step so the drone
+// vn::uav::AttitudeController: what the rotors are asked for at every physics step so the drone
 // holds a flight command — a collective thrust and body torques.
 //
 // Thrust is the throttle times the maximum thrust, as a raw throttle: tilting without
@@ -16,9 +16,9 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "uav/flight_command.hpp"
+#include <vn/uav/flight_command.hpp>
 
-namespace uav {
+namespace vn::uav {
 
 struct AttitudeGains {
   double frequency = 15;     // rad/s, roll and pitch
@@ -49,4 +49,4 @@ class AttitudeController {
   double max_thrust_;
 };
 
-}  // namespace uav
+}  // namespace vn::uav
