@@ -2,7 +2,11 @@
 // with their 64×64 RGB + depth camera, 240 Hz physics and 1 s steps under random actions
 // (resets included, as in training); then the two parts on their own on the same worlds:
 // one agent step's physics (240 physics steps with the attitude controller) and one camera
-// frame.
+// frame. And a world per episode (run.train_worlds): what select_world costs — generating
+// the world, its Bullet bodies and the camera's upload of them — beside a 10-step episode
+// (issue: under 10% of it):
+//   build/bin/bench_envs --benchmark_filter='NewWorld|TenStepEpisode' --benchmark_repetitions=5 \
+//     --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true
 //
 // The city is built with the neighbourhood's lot probability, so both hold about the same
 // number of buildings (the `buildings` counter), once with its default traffic and once
@@ -122,6 +126,40 @@ void physics_per_step(benchmark::State& state, const vn::uav::World& world) {
     }
   }
 }
+
+// select_world of a new seed at every iteration: the world generated, its bodies into the
+// Bullet world and the camera.
+void new_world(benchmark::State& state, const std::string& name) {
+  auto env = make_env(name, true);
+  std::uint64_t seed = 1000;
+  for (auto _ : state) benchmark::DoNotOptimize(env->select_world(++seed));
+}
+
+// A reset and the paper's ten 1 s steps with the 64×64 RGB + depth camera, holding the
+// hover command (a zero delta) so that no episode ends early.
+void ten_step_episode(benchmark::State& state, const std::string& name) {
+  auto env = make_env(name, true);
+  vn::EnvStep step;
+  env->prepare_step(step);
+  const Eigen::VectorXf hover = Eigen::VectorXf::Zero(env->action_spec().size());
+  std::uint64_t episode = 0;
+  double steps = 0;
+  for (auto _ : state) {
+    env->reset(++episode, step);
+    for (int t = 0; t < 10 && !step.terminated; ++t, ++steps) env->step(hover, step);
+    benchmark::DoNotOptimize(step.obs.rgb.data.data());
+  }
+  state.counters["steps_per_episode"] = steps / static_cast<double>(state.iterations());
+}
+
+void BM_NeighborhoodNewWorld(benchmark::State& state) { new_world(state, "neighborhood"); }
+void BM_CityNewWorld(benchmark::State& state) { new_world(state, "city"); }
+void BM_NeighborhoodTenStepEpisode(benchmark::State& state) { ten_step_episode(state, "neighborhood"); }
+void BM_CityTenStepEpisode(benchmark::State& state) { ten_step_episode(state, "city"); }
+BENCHMARK(BM_NeighborhoodNewWorld)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2);
+BENCHMARK(BM_CityNewWorld)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2);
+BENCHMARK(BM_NeighborhoodTenStepEpisode)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2);
+BENCHMARK(BM_CityTenStepEpisode)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2);
 
 // One 64×64 RGB + depth frame from the start along the route, any traffic moving on.
 void render_frame(benchmark::State& state, const vn::uav::World& world) {

@@ -60,10 +60,11 @@ struct SnapshotOptions {
   std::filesystem::path out;
   int scale = 0;  // picture pixels per camera pixel; 0: the longer side at least 512
   std::string map_size = "900x700";
+  std::optional<std::uint64_t> world_seed;  // that world; none: the first training episode's
 };
 
 // vnhost snapshot: rgb.png, depth.png and map.png of the env at the start of the run's
-// first training episode, in options.out.
+// first training episode (of the world options.world_seed when set), in options.out.
 void snapshot_command(const SnapshotOptions& options);
 
 struct TrajectoriesOptions {

@@ -120,6 +120,9 @@ struct SnapshotCommand {
     cmd->add_option("--scale", options.scale, "picture pixels per camera pixel (default: 512 px or more)")
         ->check(CLI::Range(1, 8192));
     cmd->add_option("--map-size", options.map_size, "map.png size, WIDTHxHEIGHT (default 900x700)");
+    cmd->add_option("--world-seed", options.world_seed,
+                    "picture the world of this seed, as a run with run.train_worlds or run.eval_worlds flies it "
+                    "(default: the world of the first training episode)");
   }
   void execute() { vn::host::snapshot_command(options); }
 };

@@ -145,10 +145,9 @@ std::string draw_flight_paths(const fs::path& folder, Experiment& ex, const Traj
     }
     return "";
   }
-  const std::vector<Trajectory> flights = paths.trajectories();
-  const bool drawn = draw_trajectories(*ex.env, train_episode_seed(ex.run.seed, 0), flights,
-                                       trajectories_title(ex.run.name, flights), 900, 700,
-                                       folder / "trajectories.png", log);
+  const FlightMap m = flight_map(ex.run, paths.trajectories());
+  const bool drawn =
+      draw_trajectories(*ex.env, m, trajectories_title(ex.run.name, m), 900, 700, folder / "trajectories.png", log);
   return drawn ? " trajectories.csv trajectories.png" : " trajectories.csv";
 }
 

@@ -28,7 +28,13 @@ void snapshot_command(const SnapshotOptions& options) {
   RunLog log;
   const std::shared_ptr<Environment> env = build_env(config, log);
   const std::string name = env_name(config);
-  const std::uint64_t seed = read_run(config).seed;
+  const RunSettings run = read_run(config);
+  const std::uint64_t seed = run.seed;
+  const std::optional<std::uint64_t> world = options.world_seed ? options.world_seed : train_world(run, 0);
+  if (world && !env->select_world(*world)) {
+    throw Error("env '" + name + "' has one world: --world-seed needs an env that generates its world from a seed " +
+                "(neighborhood, city) with no world_file");
+  }
 
   EnvStep step;
   env->prepare_step(step);
@@ -70,8 +76,9 @@ void snapshot_command(const SnapshotOptions& options) {
     log.info("env '" + name + "' observes no depth map (with the drone envs: env.params.depth is false): no depth.png");
   }
   if (has_map) {
-    write_map_picture(map, fmt::format("{}: the world at the start of training (run.seed {})", name, seed), size.width,
-                      size.height, options.out / "map.png");
+    const std::string title = world ? fmt::format("{}: world {} (run.seed {})", name, *world, seed)
+                                    : fmt::format("{}: the world at the start of training (run.seed {})", name, seed);
+    write_map_picture(map, title, size.width, size.height, options.out / "map.png");
     written += " map.png";
   } else {
     log.info("env '" + name + "' draws no top-down map: no map.png");

@@ -36,9 +36,9 @@ void trajectories_command(const TrajectoriesOptions& options) {
   RunLog log;
   const std::shared_ptr<Environment> env = build_env(config, log);
   const fs::path png = options.out ? *options.out : options.run / "trajectories.png";
-  if (draw_trajectories(*env, train_episode_seed(run.seed, 0), paths, trajectories_title(run.name, paths), size.width, size.height, png,
-                        log)) {
-    log.info(fmt::format("flight paths of {} episode(s) in {}", paths.size(), png.string()));
+  const FlightMap m = flight_map(run, std::move(paths));
+  if (draw_trajectories(*env, m, trajectories_title(run.name, m), size.width, size.height, png, log)) {
+    log.info(fmt::format("flight paths of {} episode(s) in {}", m.flights.size(), png.string()));
   }
 }
 

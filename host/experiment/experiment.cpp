@@ -242,6 +242,12 @@ Experiment build_experiment(const Config& config, Logger& log) {
     throw Error("env '" + std::string(p.env.plugin->descriptor->name) +
                 "' declares invalid action bounds (each low must be below its high)");
   }
+  if (!ex.run.train_worlds.empty() && !ex.env->select_world(ex.run.train_worlds.first)) {
+    throw Error(config.where("run.train_worlds") + ": env '" + p.env.plugin->descriptor->name +
+                "' has one world, and run.train_worlds asks for a world per episode: use an env that generates its "
+                "world from a seed (neighborhood, city) with no world_file, or leave train_worlds and eval_worlds "
+                "empty");
+  }
   ex.agent = make<Agent>(p.agent, log, derive_seed(seed, 2), obs, action, "agent");
   ex.buffer = make<ReplayBuffer>(p.buffer, log, derive_seed(seed, 3), obs, action, "buffer");
   if (p.guided) ex.guide = make<Agent>(p.guide, log, derive_seed(seed, 9), obs, action, "exploration.guide");

@@ -25,6 +25,22 @@ YAML::Node lookup(const Config& config, const std::string& key_path) {
   return node;
 }
 
+// run.train_worlds or run.eval_worlds: [] or [first, last].
+WorldRange read_worlds(const Config& config, const Params& p, const std::string& key) {
+  const IntList& list = p.integer_list(key);
+  if (list.empty()) return {};
+  if (list.size() != 2 || list[0] > list[1]) {
+    const std::string path = "run." + key;
+    throw Error(config.where(path) + ": " + path +
+                " must be [first, last], two world seeds with first <= last, e.g. [1, 10000]; [] flies the env's "
+                "own world");
+  }
+  const auto first = static_cast<std::uint64_t>(list[0]);
+  return {first, static_cast<std::uint64_t>(list[1]) - first + 1};
+}
+
+std::string range_text(const WorldRange& r) { return "[" + std::to_string(r.first) + ", " + std::to_string(r.last()) + "]"; }
+
 }  // namespace
 
 void check_keys(const Config& config, const std::string& key_path, const std::vector<std::string>& allowed) {
@@ -87,7 +103,19 @@ const Schema& run_schema() {
                   "a NaN or infinite feature, depth, signal, action, reward term or learn statistic: error stops "
                   "the run with a line naming it (finished episodes and the last checkpoint are kept); warn says "
                   "so and goes on",
-                  {"error", "warn"});
+                  {"error", "warn"})
+          // A world per episode, as Aerial Gym, NavRL and VisFly train, and held-out worlds
+          // for evaluation: what a policy learns must then be navigation, not one route.
+          .integer_list("train_worlds", {},
+                       "[first, last]: each training episode flies a world the env generates from a seed drawn in "
+                       "this range (by the run's seed and the episode's index), set with eval_worlds; empty: every "
+                       "episode flies the env's own world (env.params.world_seed or world_file), the paper's setting",
+                       {.min = 0})
+          .integer_list("eval_worlds", {},
+                       "[first, last]: evaluation episode i (run.eval_episodes, and those of run.eval_every) flies "
+                       "world first + i mod (last - first + 1), so N episodes fly N distinct worlds while N fits; "
+                       "disjoint from train_worlds, and set with it",
+                       {.min = 0});
   return schema;
 }
 
@@ -156,7 +184,22 @@ RunSettings read_run(const Config& config) {
       .trajectories = p.integer("trajectories"),
       .video_every = p.integer("video_every"),
       .stop_on_non_finite = p.string("on_non_finite") == "error",
+      .train_worlds = read_worlds(config, p, "train_worlds"),
+      .eval_worlds = read_worlds(config, p, "eval_worlds"),
   };
+  const WorldRange &train = run.train_worlds, &eval = run.eval_worlds;
+  // One without the other would fly whichever world the other left the env in.
+  if (train.empty() != eval.empty()) {
+    const char* set = train.empty() ? "run.eval_worlds" : "run.train_worlds";
+    const char* unset = train.empty() ? "run.train_worlds" : "run.eval_worlds";
+    throw Error(config.where(set) + ": " + set + " needs " + unset +
+                " too (a world per episode in training and held-out worlds for evaluation), e.g. train_worlds: [1, "
+                "10000], eval_worlds: [100001, 100100]");
+  }
+  if (!train.empty() && !eval.empty() && train.first <= eval.last() && eval.first <= train.last()) {
+    throw Error(config.where("run.eval_worlds") + ": run.train_worlds " + range_text(train) + " and run.eval_worlds " +
+                range_text(eval) + " overlap: evaluation must fly worlds no training episode saw");
+  }
   if (run.name.empty()) run.name = config.file().stem().string();
   if (run.eval_every > 0 && run.eval_episodes == 0) {
     throw Error(config.where("run.eval_every") +

@@ -24,6 +24,15 @@ Params read_params(const Config& config, const std::string& key_path, const Sche
 // Throws unless every key of the map at `key_path` is one of `allowed`.
 void check_keys(const Config& config, const std::string& key_path, const std::vector<std::string>& allowed);
 
+// World seeds first, first + 1, ..., first + count - 1; count 0: none, the env's own world.
+struct WorldRange {
+  std::uint64_t first = 0;
+  std::uint64_t count = 0;
+
+  bool empty() const { return count == 0; }
+  std::uint64_t last() const { return first + count - 1; }
+};
+
 struct RunSettings {
   std::string name;
   std::string output;
@@ -41,6 +50,8 @@ struct RunSettings {
   std::int64_t trajectories;      // the last N training episodes' flight paths kept; 0: none
   std::int64_t video_every;       // film every N-th training episode; 0: none
   bool stop_on_non_finite;        // run.on_non_finite: error (true) or warn
+  WorldRange train_worlds;        // a world per training episode, drawn from these
+  WorldRange eval_worlds;         // evaluation episode i flies first + i mod count
 };
 
 struct ExplorationSettings {

@@ -263,25 +263,27 @@ void write_trajectories_picture(const TopDownMap& map, const std::vector<Traject
   write_png(framed(img, map, title, legend, width, height), png, png.string());
 }
 
-std::string trajectories_title(const std::string& run_name, const std::vector<Trajectory>& trajectories) {
-  if (trajectories.empty()) return "run " + run_name + ": no flight paths";
-  const std::int64_t first = trajectories.front().episode, last = trajectories.back().episode;
-  return first == last ? fmt::format("run {}: flight path of training episode {}", run_name, first)
-                       : fmt::format("run {}: flight paths of training episodes {} to {}", run_name, first, last);
+std::string trajectories_title(const std::string& run_name, const FlightMap& m) {
+  if (m.flights.empty()) return "run " + run_name + ": no flight paths";
+  const std::int64_t first = m.flights.front().episode, last = m.flights.back().episode;
+  const std::string world = m.world ? fmt::format(" (world {})", *m.world) : "";
+  return first == last ? fmt::format("run {}: flight path of training episode {}{}", run_name, first, world)
+                       : fmt::format("run {}: flight paths of training episodes {} to {}{}", run_name, first, last, world);
 }
 
-bool draw_trajectories(Environment& env, std::uint64_t map_seed, const std::vector<Trajectory>& trajectories,
-                       const std::string& title, int width, int height, const std::filesystem::path& png, Logger& log) {
-  if (trajectories.empty()) {
+bool draw_trajectories(Environment& env, const FlightMap& m, const std::string& title, int width, int height,
+                       const std::filesystem::path& png, Logger& log) {
+  if (m.flights.empty()) {
     log.info("no flight paths were recorded: no " + png.filename().string());
     return false;
   }
+  if (m.world) env.select_world(*m.world);
   TopDownMap map;
-  if (!env_map(env, map_seed, width, height, map)) {
+  if (!env_map(env, m.map_seed, width, height, map)) {
     log.info("the env draws no top-down map: no " + png.filename().string() + " (the paths are in trajectories.csv)");
     return false;
   }
-  write_trajectories_picture(map, trajectories, title, width, height, png);
+  write_trajectories_picture(map, m.flights, title, width, height, png);
   return true;
 }
 

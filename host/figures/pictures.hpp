@@ -64,14 +64,13 @@ void write_trajectories_picture(const TopDownMap& map, const std::vector<Traject
                                 const std::string& title, int width, int height, const std::filesystem::path& png);
 
 // "run NAME: flight paths of training episodes A to B", the title of trajectories.png.
-std::string trajectories_title(const std::string& run_name, const std::vector<Trajectory>& trajectories);
+std::string trajectories_title(const std::string& run_name, const FlightMap& m);
 
-// trajectories.png: `trajectories` over the map of `env` after reset(map_seed) (a run's
-// first training episode: train_episode_seed(run_seed, 0)), a figure of width × height
-// pixels. When there is no path to draw or the env has no map, says so in `log` instead
-// and returns false.
-bool draw_trajectories(Environment& env, std::uint64_t map_seed, const std::vector<Trajectory>& trajectories,
-                       const std::string& title, int width, int height, const std::filesystem::path& png, Logger& log);
+// trajectories.png: the flights of `m` over the map of `env` after select_world(m.world)
+// and reset(m.map_seed) (see flight_map), a figure of width × height pixels. When there is
+// no path to draw or the env has no map, says so in `log` instead and returns false.
+bool draw_trajectories(Environment& env, const FlightMap& m, const std::string& title, int width, int height,
+                       const std::filesystem::path& png, Logger& log);
 
 // The colour of an outcome's paths: green reached, red collided, purple out of bounds,
 // grey ended otherwise, blue timed out.

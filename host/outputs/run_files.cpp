@@ -149,7 +149,7 @@ void write_config(const fs::path& file, const YAML::Node& resolved, const std::s
 EpisodeCsv::EpisodeCsv(const fs::path& file, const std::vector<std::string>& term_names, bool append)
     : file_(file, append) {
   if (!append) {
-    std::string header = "episode,steps,return,discounted_return,success,collided,epsilon,wall_time_s";
+    std::string header = "episode,steps,return,discounted_return,success,collided,epsilon,wall_time_s,world_seed";
     for (const auto& name : term_names) header += ",r_" + name;
     file_.write(header + "\n");
   }
@@ -165,8 +165,9 @@ void keep_first_rows(const fs::path& file, std::size_t rows) {
 
 void EpisodeCsv::on_episode(const EpisodeResult& e) {
   // {:.9g}: enough digits to tell rewards apart, short enough to read.
-  std::string row = fmt::format("{},{},{:.9g},{:.9g},{},{},{:.6g},{:.6g}", e.episode, e.steps, e.total_return,
-                                e.discounted_return, int(e.success), int(e.collided), e.epsilon, e.wall_time_s);
+  std::string row = fmt::format("{},{},{:.9g},{:.9g},{},{},{:.6g},{:.6g},{}", e.episode, e.steps, e.total_return,
+                                e.discounted_return, int(e.success), int(e.collided), e.epsilon, e.wall_time_s,
+                                e.world_seed ? std::to_string(*e.world_seed) : "");
   for (double term : e.terms) row += fmt::format(",{:.9g}", term);
   file_.write(row + "\n");
 }
@@ -188,6 +189,9 @@ void LearnCsv::on_episode(const EpisodeResult& e) {
 
 namespace {
 constexpr const char* kEvalPointHeader =
+    "step,episode,return_mean,return_std,success_rate,collision_rate,out_of_bounds_rate,world_seed";
+// A file of a vnhost from before world_seed, which a resumed run goes on with.
+constexpr const char* kEvalPointHeaderWithoutWorlds =
     "step,episode,return_mean,return_std,success_rate,collision_rate,out_of_bounds_rate";
 }  // namespace
 
@@ -196,14 +200,14 @@ EvalDuringTrainingCsv::EvalDuringTrainingCsv(const fs::path& file, bool append) 
 }
 
 void EvalDuringTrainingCsv::write(const EvalPoint& p) {
-  file_.write(fmt::format("{},{},{:.9g},{:.9g},{:.6g},{:.6g},{:.6g}\n", p.step, p.episode, p.return_mean, p.return_std,
-                          p.success_rate, p.collision_rate, p.out_of_bounds_rate));
+  file_.write(fmt::format("{},{},{:.9g},{:.9g},{:.6g},{:.6g},{:.6g},{}\n", p.step, p.episode, p.return_mean,
+                          p.return_std, p.success_rate, p.collision_rate, p.out_of_bounds_rate, p.world_seed));
 }
 
 std::vector<EvalPoint> read_evals_during_training(const fs::path& file) {
   std::ifstream in(file);
   std::string line;
-  if (!in || !std::getline(in, line) || line != kEvalPointHeader) {
+  if (!in || !std::getline(in, line) || (line != kEvalPointHeader && line != kEvalPointHeaderWithoutWorlds)) {
     throw Error(file.string() + " is not an eval_during_training.csv written by vnhost run");
   }
   std::vector<EvalPoint> points;
@@ -214,6 +218,7 @@ std::vector<EvalPoint> read_evals_during_training(const fs::path& file) {
     row >> p.step >> comma >> p.episode >> comma >> p.return_mean >> comma >> p.return_std >> comma >> p.success_rate >>
         comma >> p.collision_rate >> comma >> p.out_of_bounds_rate;
     if (!row) throw Error(file.string() + ": row '" + shorten(line) + "' is not step,episode and five numbers");
+    if (row >> comma) std::getline(row, p.world_seed);
     points.push_back(p);
   }
   return points;
@@ -226,12 +231,20 @@ std::vector<EpisodeResult> read_episodes(const fs::path& file) {
     throw Error(file.string() + " is not an episodes file written by vnhost run");
   }
   const auto columns = static_cast<std::size_t>(std::count(line.begin(), line.end(), ',') + 1);
+  // world_seed, empty where the run flew the env's own world, came after the first files.
+  const bool has_world = line.starts_with(
+      "episode,steps,return,discounted_return,success,collided,epsilon,wall_time_s,world_seed");
   std::vector<EpisodeResult> rows;
   for (int number = 2; std::getline(in, line); ++number) {
     std::vector<double> f;
+    std::optional<std::uint64_t> world;
     std::stringstream cells(line);
     try {
-      for (std::string cell; std::getline(cells, cell, ',');) f.push_back(std::stod(cell));
+      for (std::string cell; std::getline(cells, cell, ',');) {
+        if (has_world && f.size() == 8 && !cell.empty()) world = std::stoull(cell);
+        // world_seed keeps its place, so that the columns count as the header's.
+        f.push_back(has_world && f.size() == 8 ? 0 : std::stod(cell));
+      }
     } catch (const std::exception&) {
       throw Error(file.string() + ":" + std::to_string(number) + ": not a row of numbers");
     }
@@ -249,7 +262,8 @@ std::vector<EpisodeResult> read_episodes(const fs::path& file) {
     e.collided = f[5] != 0;
     e.epsilon = f[6];
     e.wall_time_s = f[7];
-    e.terms.assign(f.begin() + 8, f.end());
+    e.world_seed = world;
+    e.terms.assign(f.begin() + (has_world ? 9 : 8), f.end());
     rows.push_back(std::move(e));
   }
   return rows;

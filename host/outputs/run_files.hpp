@@ -56,7 +56,8 @@ void write_config(const std::filesystem::path& file, const YAML::Node& resolved,
 
 // episodes.csv (and eval.csv): a row per episode, flushed as it is written, so a killed
 // run keeps its rows. The header is a contract:
-//   episode,steps,return,discounted_return,success,collided,epsilon,wall_time_s,r_<term>...
+//   episode,steps,return,discounted_return,success,collided,epsilon,wall_time_s,world_seed,r_<term>...
+// world_seed is empty where the run flies the env's own world (no run.train_worlds).
 class EpisodeCsv final : public RunObserver {
  public:
   // append: continue a file that holds a header already (a resumed run).
@@ -91,9 +92,11 @@ struct EvalPoint {
   std::int64_t step = 0, episode = 0;
   double return_mean = 0, return_std = 0;
   double success_rate = 0, collision_rate = 0, out_of_bounds_rate = 0;
+  std::string world_seed;  // the worlds its episodes flew, "first-last" (run.eval_worlds); empty: the env's own
 };
 
-// eval_during_training.csv: a row per evaluation during training.
+// eval_during_training.csv: a row per evaluation during training. The header:
+//   step,episode,return_mean,return_std,success_rate,collision_rate,out_of_bounds_rate,world_seed
 class EvalDuringTrainingCsv {
  public:
   EvalDuringTrainingCsv(const std::filesystem::path& file, bool append);

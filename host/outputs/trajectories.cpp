@@ -143,4 +143,10 @@ std::vector<Trajectory> read_trajectories(const std::filesystem::path& csv) {
   return out;
 }
 
+FlightMap flight_map(const RunSettings& run, std::vector<Trajectory> flights) {
+  if (run.train_worlds.empty() || flights.empty()) return {train_episode_seed(run.seed, 0), std::nullopt, std::move(flights)};
+  const std::int64_t index = flights.back().episode - 1;
+  return {train_episode_seed(run.seed, index), train_world(run, index), {flights.back()}};
+}
+
 }  // namespace vn::host

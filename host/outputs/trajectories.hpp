@@ -15,6 +15,7 @@
 #include <vn/environment.hpp>
 
 #include "train/run_observer.hpp"
+#include "train/trainer.hpp"
 
 namespace vn::host {
 
@@ -62,6 +63,16 @@ class TrajectoryRecorder final : public RunObserver {
 };
 
 void write_trajectories(const std::filesystem::path& csv, const std::vector<Trajectory>& trajectories);
+
+// What trajectories.png shows: `flights` over the world of the run's first training
+// episode (reset with map_seed); with a world per episode (run.train_worlds), the last
+// flight alone over its own world, since each flew another.
+struct FlightMap {
+  std::uint64_t map_seed;
+  std::optional<std::uint64_t> world;
+  std::vector<Trajectory> flights;
+};
+FlightMap flight_map(const RunSettings& run, std::vector<Trajectory> flights);
 
 // Throws vn::Error naming the file and line when it is not a trajectories.csv.
 std::vector<Trajectory> read_trajectories(const std::filesystem::path& csv);

@@ -5,6 +5,16 @@
 #include "outputs/run_summary.hpp"
 
 namespace vn::host {
+namespace {
+
+// "first-last" of the eval worlds run.eval_episodes episodes fly (eval_world); empty: the env's own.
+std::string worlds_flown(const RunSettings& run) {
+  const WorldRange& r = run.eval_worlds;
+  if (r.empty()) return "";
+  return fmt::format("{}-{}", r.first, r.first + std::min<std::uint64_t>(r.count, run.eval_episodes) - 1);
+}
+
+}  // namespace
 
 EvaluationDuringTraining::EvaluationDuringTraining(Trainer& trainer, const RunSettings& run,
                                                    const std::filesystem::path& csv, std::vector<EvalPoint> earlier,
@@ -12,6 +22,7 @@ EvaluationDuringTraining::EvaluationDuringTraining(Trainer& trainer, const RunSe
     : trainer_(trainer),
       every_(run.eval_every),
       episodes_(run.eval_episodes),
+      worlds_(worlds_flown(run)),
       csv_(csv, !earlier.empty()),
       points_(std::move(earlier)),
       log_(log) {}
@@ -20,7 +31,8 @@ void EvaluationDuringTraining::on_episode(const EpisodeResult& e) {
   if (e.episode % every_ != 0) return;
   const EpisodeStats s = episode_stats(trainer_.evaluate(episodes_));
   points_.push_back(
-      {e.total_steps, e.episode, s.return_mean, s.return_std, s.success_rate, s.collision_rate, s.out_of_bounds_rate});
+      {e.total_steps, e.episode, s.return_mean, s.return_std, s.success_rate, s.collision_rate, s.out_of_bounds_rate,
+       worlds_});
   csv_.write(points_.back());
   log_.info(fmt::format("episode {}: evaluated {} episodes: return {:.2f} ± {:.2f}, success {:.0f}%", e.episode,
                         episodes_, s.return_mean, s.return_std, 100 * s.success_rate));

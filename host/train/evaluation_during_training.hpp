@@ -24,6 +24,7 @@ class EvaluationDuringTraining final : public RunObserver {
  private:
   Trainer& trainer_;
   std::int64_t every_, episodes_;
+  std::string worlds_;  // the world_seed column: the eval worlds its episodes fly
   EvalDuringTrainingCsv csv_;
   std::vector<EvalPoint> points_;
   Logger& log_;

@@ -8,8 +8,8 @@
 namespace vn::host {
 namespace {
 
-// Seed streams of a run (see vn::derive_seed); 1-4 are the plugins' (experiment.cpp).
-constexpr std::uint64_t kTrainEpisodes = 5, kEvalEpisodes = 6, kExplore = 7, kLearn = 8;
+// Seed streams of a run (see vn::derive_seed); 1-4 and 9 are the plugins' (experiment.cpp).
+constexpr std::uint64_t kTrainEpisodes = 5, kEvalEpisodes = 6, kExplore = 7, kLearn = 8, kTrainWorlds = 10;
 
 std::ptrdiff_t position(const std::vector<std::string>& names, const std::string& name) {
   auto it = std::find(names.begin(), names.end(), name);
@@ -35,6 +35,18 @@ void poison([[maybe_unused]] EnvStep& out) {
 
 std::uint64_t train_episode_seed(std::uint64_t run_seed, std::int64_t index) {
   return derive_seed(run_seed, kTrainEpisodes, static_cast<std::uint64_t>(index));
+}
+
+std::optional<std::uint64_t> train_world(const RunSettings& run, std::int64_t index) {
+  const WorldRange& r = run.train_worlds;
+  if (r.empty()) return std::nullopt;
+  return r.first + derive_seed(run.seed, kTrainWorlds, static_cast<std::uint64_t>(index)) % r.count;
+}
+
+std::optional<std::uint64_t> eval_world(const RunSettings& run, std::int64_t index) {
+  const WorldRange& r = run.eval_worlds;
+  if (r.empty()) return std::nullopt;
+  return r.first + static_cast<std::uint64_t>(index) % r.count;
 }
 
 Trainer::Trainer(Experiment& experiment)
@@ -81,20 +93,24 @@ double Trainer::reward(const Signals& now, const Signals& before, std::vector<do
   return r;
 }
 
-EpisodeResult Trainer::run_episode(std::int64_t episode, std::uint64_t seed, double epsilon, Mode mode,
-                                   std::int64_t step_budget, const RunObservers& observers) {
+EpisodeResult Trainer::run_episode(std::int64_t episode, std::uint64_t seed, std::optional<std::uint64_t> world,
+                                   double epsilon, Mode mode, std::int64_t step_budget,
+                                   const RunObservers& observers) {
   Environment& env = *ex_.env;
   Agent& agent = *ex_.agent;
   const bool training = mode == Mode::train;
   EpisodeResult result;
   result.episode = episode;
   result.epsilon = epsilon;
+  result.world_seed = world;
   result.terms.assign(ex_.rewards.size(), 0.0);
   result.learn_stats.assign(stats_.size(), 0.0);
 
   EnvStep* now = &steps_[0];
   EnvStep* next = &steps_[1];
   checks_.at(episode, 0, !training);
+  // build_experiment made sure the env draws worlds when the run asks for them.
+  if (world) env.select_world(*world);
   poison(*now);
   env.reset(seed, *now);  // lines 10-12
   checks_.env_wrote(*now, "reset");
@@ -171,8 +187,8 @@ TrainingTotals Trainer::train(const RunObservers& observers) {
   while (more_episodes() && more_steps()) {  // line 9
     const std::int64_t budget = run.total_steps == 0 ? run.max_steps : run.total_steps - totals_.steps;
     const std::int64_t index = totals_.episodes++;
-    run_episode(index + 1, train_episode_seed(run.seed, index), exploration_.epsilon(index), Mode::train, budget,
-                observers);
+    run_episode(index + 1, train_episode_seed(run.seed, index), train_world(run, index), exploration_.epsilon(index),
+                Mode::train, budget, observers);
   }
   totals_.wall_time_s = elapsed();
   for (RunObserver* o : observers) o->on_training_end();
@@ -188,8 +204,8 @@ std::vector<EpisodeResult> Trainer::evaluate(std::int64_t episodes, const RunObs
   elapsed_before_ = 0;
   std::vector<EpisodeResult> results;
   for (std::int64_t i = 0; i < episodes; ++i) {
-    results.push_back(run_episode(i + 1, derive_seed(ex_.run.seed, kEvalEpisodes, static_cast<std::uint64_t>(i)), 0,
-                                  Mode::evaluate, ex_.run.max_steps, observers));
+    results.push_back(run_episode(i + 1, derive_seed(ex_.run.seed, kEvalEpisodes, static_cast<std::uint64_t>(i)),
+                                  eval_world(ex_.run, i), 0, Mode::evaluate, ex_.run.max_steps, observers));
   }
   start_ = training_start;
   elapsed_before_ = training_before;

@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <chrono>
 #include <cstdint>
+#include <optional>
 #include <vector>
 #include <vn/plugin.hpp>
 
@@ -25,6 +26,7 @@ struct EpisodeResult {
   bool out_of_bounds = false;    // the env's `out_of_bounds` signal at the last step, if it has one
   double epsilon = 0;
   double wall_time_s = 0;        // since training started
+  std::optional<std::uint64_t> world_seed;  // the world it flew (run.train_worlds, run.eval_worlds); none: the env's own
   std::vector<double> terms;     // Σ_t term_i, unweighted, in the config's order
   std::int64_t learn_calls = 0;     // learn() calls in this episode
   std::vector<double> learn_stats;  // agent.stat_names(): mean over the episode's learn() calls, NaN if none
@@ -49,6 +51,15 @@ struct TrainerState {
 // The env seed of training episode `index` (0-based) of a run seeded `run_seed`.
 std::uint64_t train_episode_seed(std::uint64_t run_seed, std::int64_t index);
 
+// The world of training episode `index` (0-based): drawn from run.train_worlds by the run's
+// seed and the index, so a resumed run flies the worlds an uninterrupted one does; none
+// when the run flies the env's own world.
+std::optional<std::uint64_t> train_world(const RunSettings& run, std::int64_t index);
+
+// The world of evaluation episode `index` (0-based): run.eval_worlds in turn, so N episodes
+// fly N distinct worlds while N fits the range, the same at every evaluation.
+std::optional<std::uint64_t> eval_world(const RunSettings& run, std::int64_t index);
+
 class Trainer {
  public:
   explicit Trainer(Experiment& experiment);
@@ -70,8 +81,8 @@ class Trainer {
 
  private:
   enum class Mode { train, evaluate };
-  EpisodeResult run_episode(std::int64_t episode, std::uint64_t seed, double epsilon, Mode mode,
-                            std::int64_t step_budget, const RunObservers& observers);
+  EpisodeResult run_episode(std::int64_t episode, std::uint64_t seed, std::optional<std::uint64_t> world,
+                            double epsilon, Mode mode, std::int64_t step_budget, const RunObservers& observers);
   double reward(const Signals& now, const Signals& before, std::vector<double>& term_sums);
   double elapsed() const;
 

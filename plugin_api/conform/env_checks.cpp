@@ -1,7 +1,7 @@
 // Checks of an environment, after Gymnasium's check_env and OpenSpiel's RandomSimTest:
 // specs agree with what reset and step write, reset and step write every field whatever
-// the EnvStep held, a seed decides an episode, random episodes run, and a terminated
-// episode cannot be stepped.
+// the EnvStep held, a seed decides an episode (and a world seed its world, for an env
+// that draws worlds), random episodes run, and a terminated episode cannot be stepped.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -239,6 +239,34 @@ TEST(Env, TheSameSeedGivesTheSameEpisode) {
   for (std::size_t t = 0; t < a.observations.size(); ++t) {
     ASSERT_TRUE(same(a.observations[t], c.observations[t])) << "a new instance differs at step " << t;
   }
+}
+
+// For an env that draws its world from a seed (select_world true): the world is its seed's
+// alone, whatever world came before and in any instance, and another seed is another world.
+TEST(Env, AWorldIsItsSeedsAlone) {
+  auto env = make_env();
+  if (!env->select_world(101)) GTEST_SKIP() << "the env has one world (select_world returns false)";
+  const int k = options().max_steps;
+  const Rollout a = rollout(*env, 11, 1, k);
+  ASSERT_TRUE(env->select_world(102)) << "select_world(101) returned true, select_world(102) false";
+  const Rollout other = rollout(*env, 11, 1, k);
+  ASSERT_TRUE(env->select_world(101));
+  const Rollout again = rollout(*env, 11, 1, k);
+  auto fresh = make_env();
+  ASSERT_TRUE(fresh->select_world(101));
+  const Rollout first = rollout(*fresh, 11, 1, k);
+  for (const auto& [b, what] : {std::pair{&again, "after world 102"}, std::pair{&first, "in a new instance"}}) {
+    ASSERT_EQ(a.observations.size(), b->observations.size()) << "world 101 " << what << " ended at another step";
+    for (std::size_t t = 0; t < a.observations.size(); ++t) {
+      ASSERT_TRUE(same(a.observations[t], b->observations[t]))
+          << "world 101 " << what << " gives other observations at step " << t
+          << ": a world must be its seed's alone, whatever the env flew before";
+      ASSERT_EQ(a.signals[t], b->signals[t]) << "world 101 " << what << " gives other signals at step " << t;
+    }
+  }
+  EXPECT_FALSE(same(a.observations.front(), other.observations.front()) && a.signals.front() == other.signals.front())
+      << "worlds 101 and 102 begin with the same observation and signals: select_world returned true but the world "
+         "did not change";
 }
 
 TEST(Env, DifferentSeedsGiveDifferentEpisodes) {

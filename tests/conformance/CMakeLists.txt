@@ -48,6 +48,8 @@ endfunction()
 
 vn_conform_must_fail(env ignores_seed Env.TheSameSeedGivesTheSameEpisode)
 vn_conform_must_fail(env returns_nan Env.ResetAndStepWriteWhatTheSpecsDeclare)
+vn_conform_must_say(world_keeps_history env world_keeps_history Env.AWorldIsItsSeedsAlone
+  "world 101 after world 102 gives other observations at step 0: a world must be its seed's alone" --never-terminates)
 vn_conform_must_say(sticky_terminated env sticky_terminated Env.ResetAndStepOverwriteEveryField
   "after reset, `terminated` is true when the EnvStep handed in had it set, false when not")
 vn_conform_must_say(unwritten_feature env unwritten_feature Env.ResetAndStepOverwriteEveryField

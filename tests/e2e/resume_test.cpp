@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <fstream>
+#include <set>
 #include <thread>
 
 #include "run_vnhost.hpp"
@@ -45,13 +46,9 @@ std::vector<std::string> rows_without_time(const fs::path& csv) {
   return rows;
 }
 
-TEST(Resume, AKilledRunResumesToTheRowsOfAnUninterruptedOne) {
-  const fs::path dir = vn::test::test_dir();
-  const fs::path config = dir / "experiment.yaml";
-  std::ofstream(config) << kConfig;
-  const fs::path killed = dir / "killed";
-
-  // Start the run and kill it once it has checkpointed and written rows past the checkpoint.
+// Runs `config` into `killed` and kills it with SIGKILL once it has checkpointed (every
+// `checkpoint_every` episodes) and written 3 or more rows past the checkpoint.
+void kill_past_a_checkpoint(const fs::path& config, const fs::path& killed, std::size_t checkpoint_every) {
   const std::string out = killed.string();
   std::vector<std::string> args{VNHOST, "run", config.string(), "--out", out};
   std::vector<char*> argv;
@@ -66,7 +63,7 @@ TEST(Resume, AKilledRunResumesToTheRowsOfAnUninterruptedOne) {
   for (int i = 0; i < 4000 && !past_checkpoint; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
     past_checkpoint = fs::exists(killed / "checkpoint.bin") &&
-                      lines_of(read_file(killed / "episodes.csv")).size() % 10 >= 3;
+                      lines_of(read_file(killed / "episodes.csv")).size() % checkpoint_every >= 3;
   }
   ::kill(pid, SIGKILL);
   int status = 0;
@@ -75,6 +72,15 @@ TEST(Resume, AKilledRunResumesToTheRowsOfAnUninterruptedOne) {
   ASSERT_TRUE(past_checkpoint) << "the run never got past a checkpoint";
   ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be killed";
   ASSERT_FALSE(fs::exists(killed / "summary.json"));
+}
+
+TEST(Resume, AKilledRunResumesToTheRowsOfAnUninterruptedOne) {
+  const fs::path dir = vn::test::test_dir();
+  const fs::path config = dir / "experiment.yaml";
+  std::ofstream(config) << kConfig;
+  const fs::path killed = dir / "killed";
+  kill_past_a_checkpoint(config, killed, 10);
+  if (HasFatalFailure()) return;
 
   const auto resumed = run_vnhost("run " + killed.string() + " --resume");
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
@@ -110,6 +116,50 @@ TEST(Resume, AKilledRunResumesToTheRowsOfAnUninterruptedOne) {
   EXPECT_EQ(again.exit_code, 0);
   EXPECT_NE(again.out.find("finished already"), std::string::npos) << again.out;
   EXPECT_EQ(read_file(killed / "episodes.csv"), before);
+}
+
+// A world per episode (run.train_worlds): the resumed run flies the worlds the uninterrupted
+// one flies, episode for episode, and so ends with its rows; evaluation flies the held-out
+// worlds in turn.
+TEST(Resume, AKilledRunOnAWorldPerEpisodeResumesToTheRowsOfAnUninterruptedOne) {
+  const fs::path dir = vn::test::test_dir();
+  const fs::path config = dir / "worlds.yaml";
+  std::ofstream(config) << "plugin_path: [" VN_FIXTURE_DIR "]\n"
+                           "run: {name: worlds, seed: 3, episodes: 40, max_steps: 10, learn_start: 1,"
+                           " checkpoint_every: 10, eval_episodes: 3, eval_every: 20, trajectories: 5,"
+                           " train_worlds: [1, 1000], eval_worlds: [5001, 5010]}\n"
+                           "env: {plugin: neighborhood, params: {images: false, start_jitter: 5}}\n"
+                           "agent: {plugin: slow, params: {learn_ms: 3}}\n"
+                           "buffer: {plugin: er, params: {capacity: 5000}}\n"
+                           "rewards: [{plugin: collision}, {plugin: distance}]\n";
+  const fs::path killed = dir / "killed";
+  kill_past_a_checkpoint(config, killed, 10);
+  if (HasFatalFailure()) return;
+  const auto resumed = run_vnhost("run " + killed.string() + " --resume");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  const auto reference = run_vnhost("run " + config.string() + " --set agent.params.learn_ms=0 --out " +
+                                    (dir / "reference").string());
+  ASSERT_EQ(reference.exit_code, 0) << reference.err;
+
+  const auto rows = rows_without_time(killed / "episodes.csv");
+  ASSERT_EQ(rows.size(), 41u);
+  EXPECT_EQ(rows, rows_without_time(dir / "reference/episodes.csv"));
+  EXPECT_EQ(rows_without_time(killed / "eval.csv"), rows_without_time(dir / "reference/eval.csv"));
+  EXPECT_EQ(read_file(killed / "eval_during_training.csv"), read_file(dir / "reference/eval_during_training.csv"));
+  EXPECT_EQ(read_file(killed / "trajectories.csv"), read_file(dir / "reference/trajectories.csv"));
+  // world_seed, the 9th column (the 8th once wall_time_s is cut): a training world each,
+  // from the training range, not all one; the held-out worlds in turn at evaluation.
+  std::set<std::uint64_t> worlds;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const std::uint64_t w = std::stoull(split(rows[i], ',')[7]);
+    EXPECT_TRUE(w >= 1 && w <= 1000) << rows[i];
+    worlds.insert(w);
+  }
+  EXPECT_GE(worlds.size(), 35u);
+  const auto evals = lines_of(read_file(killed / "eval.csv"));
+  ASSERT_EQ(evals.size(), 4u);
+  for (std::size_t i = 1; i < evals.size(); ++i) EXPECT_EQ(split(evals[i], ',')[8], std::to_string(5000 + i));
+  EXPECT_EQ(split(lines_of(read_file(killed / "eval_during_training.csv"))[1], ',').back(), "5001-5003");
 }
 
 TEST(Resume, ADamagedCheckpointIsAClearError) {

@@ -236,7 +236,7 @@ TEST(RunFolder, EveryCsvOfARunReadsBackWithItsReader) {
                 .exit_code,
             0);
   EXPECT_EQ(lines_of(read_file(out / "episodes.csv"))[0],
-            "episode,steps,return,discounted_return,success,collided,epsilon,wall_time_s,r_swing_up_2,r_again");
+            "episode,steps,return,discounted_return,success,collided,epsilon,wall_time_s,world_seed,r_swing_up_2,r_again");
   const auto train = vn::host::read_episodes(out / "episodes.csv");
   ASSERT_EQ(train.size(), 3u);
   EXPECT_EQ(train[2].episode, 3);

@@ -37,11 +37,12 @@ TEST(PendulumRun, WritesEveryOutputWithSaneNumbers) {
 
   const auto rows = lines_of(read_file(dir / "episodes.csv"));
   ASSERT_EQ(rows.size(), 51u);  // header + 50 episodes
-  EXPECT_EQ(rows[0], "episode,steps,return,discounted_return,success,collided,epsilon,wall_time_s,r_env_reward");
+  EXPECT_EQ(rows[0], "episode,steps,return,discounted_return,success,collided,epsilon,wall_time_s,world_seed,r_env_reward");
   std::vector<double> returns;
   for (std::size_t i = 1; i < rows.size(); ++i) {
     const auto f = split(rows[i], ',');
-    ASSERT_EQ(f.size(), 9u) << rows[i];
+    ASSERT_EQ(f.size(), 10u) << rows[i];
+    EXPECT_EQ(f[8], "") << "the pendulum flies no world: world_seed is empty";
     EXPECT_EQ(std::stoi(f[0]), static_cast<int>(i));
     EXPECT_EQ(std::stoi(f[1]), 200);
     const double ret = std::stod(f[2]), discounted = std::stod(f[3]);
@@ -50,7 +51,7 @@ TEST(PendulumRun, WritesEveryOutputWithSaneNumbers) {
     // Discounted with γ = 0.99 over 200 negative rewards: between the return and 0.
     EXPECT_GE(discounted, ret);
     EXPECT_LE(discounted, 0.0);
-    EXPECT_DOUBLE_EQ(std::stod(f[8]), ret);  // one term, weight 1
+    EXPECT_DOUBLE_EQ(std::stod(f[9]), ret);  // one term, weight 1
     // Linear ε from 1 to 0.05 over 40 episodes.
     EXPECT_NEAR(std::stod(f[6]), std::max(0.05, 1.0 - 0.95 * (i - 1) / 40.0), 1e-6);
     returns.push_back(ret);
@@ -168,7 +169,7 @@ TEST(PendulumRun, EvaluationDuringTrainingLeavesTrainingAsItWas) {
   }
   const auto evals = lines_of(read_file(dir / "evaluated/eval_during_training.csv"));
   ASSERT_EQ(evals.size(), 4u);
-  EXPECT_EQ(evals[0], "step,episode,return_mean,return_std,success_rate,collision_rate,out_of_bounds_rate");
+  EXPECT_EQ(evals[0], "step,episode,return_mean,return_std,success_rate,collision_rate,out_of_bounds_rate,world_seed");
   EXPECT_EQ(evals[1].rfind("400,2,", 0), 0u) << evals[1];  // 200 steps an episode
   EXPECT_EQ(evals[3].rfind("1200,6,", 0), 0u) << evals[3];
   const YAML::Node summary = YAML::LoadFile((dir / "evaluated/summary.json").string());
@@ -232,7 +233,7 @@ TEST(Quickstart, FliesTheDroneAndWritesEveryOutput) {
   const auto rows = lines_of(read_file(dir / "episodes.csv"));
   ASSERT_EQ(rows.size(), 13u);
   EXPECT_EQ(rows[0],
-            "episode,steps,return,discounted_return,success,collided,epsilon,wall_time_s,r_collision,r_distance,"
+            "episode,steps,return,discounted_return,success,collided,epsilon,wall_time_s,world_seed,r_collision,r_distance,"
             "r_orientation,r_time_step,r_progress");
   for (std::size_t i = 1; i < rows.size(); ++i) {
     const auto f = split(rows[i], ',');
@@ -242,9 +243,9 @@ TEST(Quickstart, FliesTheDroneAndWritesEveryOutput) {
     EXPECT_TRUE(f[4] == "0" || f[4] == "1");
     EXPECT_TRUE(f[5] == "0" || f[5] == "1");
     // Eq. (12) with the learnable recipe's weights: 1 each, time_step 0.
-    const double sum = std::stod(f[8]) + std::stod(f[9]) + std::stod(f[10]) + std::stod(f[12]);
+    const double sum = std::stod(f[9]) + std::stod(f[10]) + std::stod(f[11]) + std::stod(f[13]);
     EXPECT_NEAR(std::stod(f[2]), sum, 1e-4 * std::max(1.0, std::abs(sum)));
-    EXPECT_LT(std::stod(f[11]), 0) << "time_step is still computed and logged at weight 0";
+    EXPECT_LT(std::stod(f[12]), 0) << "time_step is still computed and logged at weight 0";
   }
   const auto learn = lines_of(read_file(dir / "learn.csv"));
   ASSERT_EQ(learn.size(), 13u);

@@ -41,11 +41,11 @@ YAML
 # The installed vnhost found the shipped plugins beside itself and the new one on the
 # config's plugin_path; the new term has its column, and each return is the weighted sum.
 header=$(head -1 "$work/run/episodes.csv")
-[ "$header" = "episode,steps,return,discounted_return,success,collided,epsilon,wall_time_s,r_env_reward,r_upright_bonus" ] \
+[ "$header" = "episode,steps,return,discounted_return,success,collided,epsilon,wall_time_s,world_seed,r_env_reward,r_upright_bonus" ] \
   || { echo "unexpected header: $header"; exit 1; }
 awk -F, 'NR > 1 {
-  if ($10 < 0 || $10 > 200 || $10 != int($10)) { print "bonus sum " $10 " is not a count of steps"; exit 1 }
-  d = $3 - ($9 + 0.5 * $10); if (d < -1e-3 || d > 1e-3) { print "return " $3 " != env_reward + 0.5 bonus"; exit 1 }
+  if ($11 < 0 || $11 > 200 || $11 != int($11)) { print "bonus sum " $11 " is not a count of steps"; exit 1 }
+  d = $3 - ($10 + 0.5 * $11); if (d < -1e-3 || d > 1e-3) { print "return " $3 " != env_reward + 0.5 bonus"; exit 1 }
   n++ } END { if (n != 5) { print n " episodes"; exit 1 } }' "$work/run/episodes.csv"
 grep -q "upright_bonus" <("$prefix/bin/vnhost" plugins --plugin-path "$work/my_plugin/build")
 

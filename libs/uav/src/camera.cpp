@@ -170,8 +170,10 @@ void require_float_colour_buffer(const EglContext& context) {
 }  // namespace
 
 struct Camera::Group {
+  Shape shape;
   GLuint vertex_array = 0, vertices = 0, indices = 0, instances = 0;
   GLsizei index_count = 0;
+  std::size_t capacity = 0;  // floats the instance buffer holds
   std::vector<Body> bodies;
   std::vector<float> instance_data;  // every static body's (moving ones are written per frame)
   std::vector<float> visible;        // this frame's: the bodies in view
@@ -200,7 +202,6 @@ void Camera::Group::upload(const Mesh& mesh) {
                mesh.indices.data(), GL_STATIC_DRAW);
   glGenBuffers(1, &instances);
   glBindBuffer(GL_ARRAY_BUFFER, instances);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(instance_data.size() * sizeof(float)), nullptr, GL_STREAM_DRAW);
   const int sizes[] = {4, 4, 4, 3, 3, 3, 3};
   int offset = 0;
   for (int a = 0; a < 7; ++a) {
@@ -229,7 +230,7 @@ Camera::Camera(const World& world, const CameraParams& params, vn::Logger& log) 
   glUseProgram(program_);
   glUniform1f(glGetUniformLocation(program_, "u_max_range"), static_cast<float>(params.max_range));
 
-  upload_bodies(world);
+  load(world);
   create_framebuffer();
   glEnable(GL_DEPTH_TEST);
   glViewport(0, 0, params.width, params.height);
@@ -239,23 +240,37 @@ Camera::Camera(const World& world, const CameraParams& params, vn::Logger& log) 
   }
 }
 
-// One group per shape the world has, the static bodies' instance data written once here.
-void Camera::upload_bodies(const World& world) {
+// One group per shape a world has had, the static bodies' instance data written once here;
+// a group whose shape this world lacks draws nothing.
+void Camera::load(const World& world) {
+  context_.make_current();
   for (Shape shape : {Shape::box, Shape::cylinder, Shape::sphere, Shape::cone}) {
-    Group g;
-    for (const Body& b : world.bodies)
-      if (b.shape == shape) g.bodies.push_back(b);
-    if (g.bodies.empty()) continue;
-    g.instance_data.resize(g.bodies.size() * kInstanceFloats);
-    g.visible.reserve(g.instance_data.size());
-    for (std::size_t i = 0; i < g.bodies.size(); ++i) {
-      write_instance(g.bodies[i], 0, &g.instance_data[i * kInstanceFloats]);
-      g.radius.push_back(g.bodies[i].size.norm() / 2);
+    auto g = std::find_if(groups_.begin(), groups_.end(), [&](const Group& group) { return group.shape == shape; });
+    const bool has = std::any_of(world.bodies.begin(), world.bodies.end(), [&](const Body& b) { return b.shape == shape; });
+    if (g == groups_.end()) {
+      if (!has) continue;
+      groups_.push_back({.shape = shape});
+      groups_.back().upload(unit_mesh(shape));
+      g = groups_.end() - 1;
     }
-    g.upload(unit_mesh(shape));
-    groups_.push_back(std::move(g));
+    g->bodies.clear();
+    g->radius.clear();
+    for (const Body& b : world.bodies) {
+      if (b.shape != shape) continue;
+      g->bodies.push_back(b);
+      g->radius.push_back(b.size.norm() / 2);
+    }
+    g->instance_data.resize(g->bodies.size() * kInstanceFloats);
+    for (std::size_t i = 0; i < g->bodies.size(); ++i) write_instance(g->bodies[i], 0, &g->instance_data[i * kInstanceFloats]);
+    g->visible.reserve(g->instance_data.size());
+    if (g->instance_data.size() > g->capacity) {
+      g->capacity = g->instance_data.size();
+      glBindBuffer(GL_ARRAY_BUFFER, g->instances);
+      glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(g->capacity * sizeof(float)), nullptr, GL_STREAM_DRAW);
+    }
   }
   glBindVertexArray(0);
+  if (glGetError() != GL_NO_ERROR) throw vn::Error("the camera could not upload a world on " + context_.description());
 }
 
 // Headless, the camera draws into renderbuffers: RGB and distance as floats, and depth.

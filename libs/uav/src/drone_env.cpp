@@ -98,9 +98,11 @@ vn::Schema DroneEnv::schema() {
                "append the flight command the drone holds (pitch, roll, yaw, throttle) to the Eq. (5) features");
 }
 
-DroneEnv::DroneEnv(const vn::Params& p, const vn::Context& context, World world, std::string name)
+DroneEnv::DroneEnv(const vn::Params& p, const vn::Context& context, WorldSource worlds, std::string name)
     : name_(std::move(name)),
-      world_(std::move(world)),
+      generate_(std::move(worlds.generate)),
+      world_seed_(static_cast<std::uint64_t>(p.integer("world_seed"))),
+      world_(std::move(worlds.world)),
       physics_(world_),
       drone_(physics_, quadrotor_params(p)),
       controller_(gains(p), drone_.inertia(), drone_.max_thrust()),
@@ -111,25 +113,14 @@ DroneEnv::DroneEnv(const vn::Params& p, const vn::Context& context, World world,
       reach_radius_(p.number("reach_radius")),
       max_altitude_(p.number("max_altitude")),
       start_jitter_(p.number("start_jitter")),
+      drone_radius_(quadrotor_params(p).frame.norm() / 2),
       observe_rgb_(p.boolean("images")),
       observe_depth_(observe_rgb_ && p.boolean("depth")),
       absolute_actions_(p.string("action_mode") == "absolute"),
       observe_velocity_(p.boolean("observe_velocity")),
       observe_command_(p.boolean("observe_command")),
       start_(world_.start) {
-  const double apart = (world_.destination - world_.start).norm();
-  if (apart <= reach_radius_) {
-    throw vn::Error(name_ + ": the start lies within reach_radius (" + text(reach_radius_) +
-                    " m) of the destination; move them apart or lower reach_radius");
-  }
-  if (!physics_.clear(world_.start, quadrotor_params(p).frame.norm() / 2)) {
-    throw vn::Error(name_ + ": the start " + metres(world_.start) +
-                    " is inside or against a body of the world; move the start or the body");
-  }
-  if (-world_.start.z() > max_altitude_) {
-    throw vn::Error(name_ + ": the start is " + text(-world_.start.z()) + " m high, above max_altitude (" +
-                    text(max_altitude_) + " m); lower the start or raise max_altitude");
-  }
+  check_route();
 
   const int w = static_cast<int>(p.integer("width")), h = static_cast<int>(p.integer("height"));
   if (observe_rgb_)
@@ -179,7 +170,34 @@ DroneEnv::DroneEnv(const vn::Params& p, const vn::Context& context, World world,
       "collided",      "min_depth", "remaining_distance", "prev_remaining_distance", "angle_to_goal", "step", "reached",
       "out_of_bounds", "altitude"};
   context.log.info("world: " + std::to_string(world_.bodies.size()) + " bodies, start " + metres(world_.start) +
-                   ", destination " + metres(world_.destination) + ", " + text(apart) + " m apart");
+                   ", destination " + metres(world_.destination) + ", " +
+                   text((world_.destination - world_.start).norm()) + " m apart");
+}
+
+void DroneEnv::check_route() const {
+  if ((world_.destination - world_.start).norm() <= reach_radius_) {
+    throw vn::Error(name_ + ": the start lies within reach_radius (" + text(reach_radius_) +
+                    " m) of the destination; move them apart or lower reach_radius");
+  }
+  if (!physics_.clear(world_.start, drone_radius_)) {
+    throw vn::Error(name_ + ": the start " + metres(world_.start) +
+                    " is inside or against a body of the world; move the start or the body");
+  }
+  if (-world_.start.z() > max_altitude_) {
+    throw vn::Error(name_ + ": the start is " + text(-world_.start.z()) + " m high, above max_altitude (" +
+                    text(max_altitude_) + " m); lower the start or raise max_altitude");
+  }
+}
+
+bool DroneEnv::select_world(std::uint64_t world_seed) {
+  if (!generate_) return false;
+  if (world_seed == world_seed_) return true;  // a world is its seed's alone
+  world_ = generate_(world_seed);
+  world_seed_ = world_seed;
+  physics_.load(world_);
+  check_route();
+  camera_.load(world_);
+  return true;
 }
 
 void DroneEnv::reset(std::uint64_t seed, vn::EnvStep& out) {

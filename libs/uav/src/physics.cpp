@@ -51,10 +51,21 @@ btTransform transform(const Body& body, const Pose& pose) {
   return btTransform(rotation, bt(pose.position));
 }
 
+// Bullet's default pools hold 4096 contact manifolds and 4096 collision algorithms,
+// megabytes written page by page when a world is made: most of what generating a world
+// cost (a generator probes its route with a Physics of its own). A drone has a few
+// contacts; a pool that fills up takes more from the heap.
+btDefaultCollisionConstructionInfo small_pools() {
+  btDefaultCollisionConstructionInfo info;
+  info.m_defaultMaxPersistentManifoldPoolSize = 64;
+  info.m_defaultMaxCollisionAlgorithmPoolSize = 64;
+  return info;
+}
+
 }  // namespace
 
 Physics::Physics(const World& world)
-    : configuration_(std::make_unique<btDefaultCollisionConfiguration>()),
+    : configuration_(std::make_unique<btDefaultCollisionConfiguration>(small_pools())),
       dispatcher_(std::make_unique<btCollisionDispatcher>(configuration_.get())),
       broadphase_(std::make_unique<btDbvtBroadphase>()),
       solver_(std::make_unique<btSequentialImpulseConstraintSolver>()),
@@ -63,6 +74,30 @@ Physics::Physics(const World& world)
   world_->setGravity(btVector3(0, 0, gravity));
   // Static bodies never move: their bounding boxes need no update at every step.
   world_->setForceUpdateAllAabbs(false);
+  add_bodies(world);
+}
+
+Physics::~Physics() { remove_bodies(); }
+
+void Physics::load(const World& world) {
+  remove_bodies();
+  for (btRigidBody* body : dynamic_) world_->removeRigidBody(body);
+  time_ = 0;  // the moving bodies at their first waypoints, for the queries
+  add_bodies(world);
+  for (btRigidBody* body : dynamic_) world_->addRigidBody(body);
+  anchors_.clear();
+  solver_->reset();
+}
+
+void Physics::remove_bodies() {
+  for (auto& body : bodies_)
+    if (body->isInWorld()) world_->removeRigidBody(body.get());
+  moving_.clear();
+  bodies_.clear();
+  shapes_.clear();
+}
+
+void Physics::add_bodies(const World& world) {
   for (const Body& body : world.bodies) {
     shapes_.push_back(make_shape(body));
     btRigidBody::btRigidBodyConstructionInfo info(0, nullptr, shapes_.back().get());
@@ -100,11 +135,6 @@ Physics::Physics(const World& world)
     m.awake = true;
     find_stretch(m);
   }
-}
-
-Physics::~Physics() {
-  for (auto& body : bodies_)
-    if (body->isInWorld()) world_->removeRigidBody(body.get());
 }
 
 void Physics::add(btRigidBody& body) {

@@ -41,7 +41,8 @@ std::vector<double> lay_roads(World& w, double size, double block, double road_w
   return roads;
 }
 
-void draw_route(World& w, vn::Rng& rng, double route_length, double altitude, const std::string& env) {
+void draw_route(World& w, vn::Rng& rng, double route_length, double altitude, const std::string& env,
+                double blocked_altitude) {
   const Physics probe(w);
   const double half_n = w.size.x() / 2 - kRouteMargin, half_e = w.size.y() / 2 - kRouteMargin;
   for (int attempt = 0; attempt < kRouteTries; ++attempt) {
@@ -51,14 +52,18 @@ void draw_route(World& w, vn::Rng& rng, double route_length, double altitude, co
     if (std::abs(destination.x()) > half_n || std::abs(destination.y()) > half_e) continue;
     if (!probe.clear(start, kRouteClearance) || !probe.clear(destination, kRouteClearance)) continue;
     if (!probe.first_hit(start, destination)) continue;  // a free straight line is no task
+    const Eigen::Vector3d up(0, 0, altitude - blocked_altitude);
+    if (blocked_altitude > 0 && !probe.first_hit(start + up, destination + up)) continue;
     w.start = start;
     w.destination = destination;
     w.start_yaw = bearing;
     return;
   }
   throw vn::Error(env + ": no start and destination " + metres(route_length) +
-                  " apart fit this layout (both clear of bodies, the line between them blocked, " +
-                  metres(kRouteMargin) + " inside the edges); raise size or lower route_length");
+                  " apart fit this layout (both clear of bodies, the line between them blocked" +
+                  (blocked_altitude > 0 ? " at " + metres(altitude) + " and at " + metres(blocked_altitude) : "") +
+                  ", " + metres(kRouteMargin) + " inside the edges); raise size or lower route_length" +
+                  (blocked_altitude > 0 ? ", or lower blocked_altitude" : ""));
 }
 
 void add_world_source(vn::Schema& s, const std::string& seed_draws) {
@@ -67,20 +72,21 @@ void add_world_source(vn::Schema& s, const std::string& seed_draws) {
       .integer("world_seed", 1, "seed of the generated world: " + seed_draws, {.min = 0});
 }
 
-World world_from(const vn::Params& p, vn::Logger& log, const std::function<World(std::uint64_t seed)>& generate) {
-  World world;
+WorldSource world_from(const vn::Params& p, vn::Logger& log, WorldGenerator generate) {
+  WorldSource source;
   if (const std::string& file = p.string("world_file"); !file.empty()) {
-    world = read_world(file);
+    source.world = read_world(file);
     log.info("world read from " + file);
   } else {
-    world = generate(static_cast<std::uint64_t>(p.integer("world_seed")));
+    source.world = generate(static_cast<std::uint64_t>(p.integer("world_seed")));
+    source.generate = std::move(generate);
     log.info("world generated from world_seed " + std::to_string(p.integer("world_seed")));
   }
   if (const std::string& file = p.string("save_world"); !file.empty()) {
-    write_world(world, file);
+    write_world(source.world, file);
     log.info("world written to " + std::filesystem::absolute(file).string());
   }
-  return world;
+  return source;
 }
 
 }  // namespace vn::uav

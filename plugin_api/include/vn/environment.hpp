@@ -55,6 +55,12 @@ class Environment : public Plugin {
   // a reset throws vn::Error.
   virtual void step(const Eigen::VectorXf& action, EnvStep& out) = 0;
 
+  // Optional: fly the world generated from `world_seed` from the next reset() on, for runs
+  // that draw a world per episode (run.train_worlds, run.eval_worlds). A world is its
+  // seed's alone: the same seed gives the same world whatever worlds came before, so an
+  // episode is its (world seed, seed) pair's. False: this env has one world, and ignores it.
+  virtual bool select_world(std::uint64_t /*world_seed*/) { return false; }
+
   // Optional: the world seen from above at this moment (moving bodies where they are now)
   // with the episode's start and destination, `width` × `height` pixels covering the whole
   // world, for snapshots and flight-path maps. False: this env has no map.

@@ -22,7 +22,8 @@
 
 // Bumped whenever a type a plugin shares with the host changes layout or meaning.
 // 2: Environment::top_down_map (a new virtual, so every env's vtable changed).
-#define VN_PLUGIN_ABI_VERSION 2
+// 3: Environment::select_world (a new virtual: a world per episode).
+#define VN_PLUGIN_ABI_VERSION 3
 
 namespace vn {
 

@@ -72,7 +72,7 @@ class City final : public vn::uav::DroneEnv {
   City(const vn::Params& p, const vn::Context& context)
       : DroneEnv(p, context,
                  vn::uav::world_from(p, context.log,
-                                 [&](std::uint64_t seed) { return city::generate(layout_of(p), seed); }),
+                                     [layout = layout_of(p)](std::uint64_t seed) { return city::generate(layout, seed); }),
                  "city"), vary_traffic_(p.boolean("vary_traffic")) {}
 
  protected:

@@ -14,8 +14,15 @@
 namespace {
 
 neighborhood::Layout layout_of(const vn::Params& p) {
-  return {p.number("size"),  p.number("block"),        p.number("road_width"), p.number("house_probability"),
-          p.number("trees"), p.number("route_length"), p.number("altitude")};
+  const neighborhood::Layout layout{p.number("size"),         p.number("block"),      p.number("road_width"),
+                                    p.number("house_probability"), p.number("trees"),    p.number("route_length"),
+                                    p.number("altitude"),          p.number("min_height"), p.number("max_height"),
+                                    p.number("blocked_altitude")};
+  if (layout.min_height > layout.max_height) {
+    throw vn::Error("neighborhood: min_height (" + vn::uav::metres(layout.min_height) + ") is above max_height (" +
+                    vn::uav::metres(layout.max_height) + ")");
+  }
+  return layout;
 }
 
 class Neighborhood final : public vn::uav::DroneEnv {
@@ -29,14 +36,22 @@ class Neighborhood final : public vn::uav::DroneEnv {
         .number("house_probability", 0.85, "chance that a lot has a house", {.min = 0, .max = 1})
         .number("trees", 3, "mean number of trees per lot", {.min = 0, .max = 20})
         .number("route_length", 100, "distance from start to destination (m); Section 6.1.3", {.min = 1})
-        .number("altitude", 5, "altitude of the start and the destination (m)", {.min = 0.5});
+        .number("altitude", 5, "altitude of the start and the destination (m)", {.min = 0.5})
+        .number("min_height", 4, "lowest wall height of a house (m); its roof adds 0.5 m", {.min = 1, .max = 100})
+        .number("max_height", 9, "highest wall height of a house (m): roofs reach 9.5 m, under the 12 m ceiling",
+                {.min = 1, .max = 100})
+        .number("blocked_altitude", 0,
+                "the straight line from start to destination is blocked at this altitude (m) too, so that no "
+                "straight flight below it passes (with max_height above the ceiling: none at all); 0: only at "
+                "altitude, where the drone starts",
+                {.min = 0, .max = 100});
     return s;
   }
 
   Neighborhood(const vn::Params& p, const vn::Context& context)
       : DroneEnv(p, context,
                  vn::uav::world_from(p, context.log,
-                                 [&](std::uint64_t seed) { return neighborhood::generate(layout_of(p), seed); }),
+                                     [layout = layout_of(p)](std::uint64_t seed) { return neighborhood::generate(layout, seed); }),
                  "neighborhood") {}
 };
 

@@ -29,7 +29,7 @@ void fill_lot(vn::uav::World& w, vn::Rng& rng, const Rect& lot, const Layout& la
   const double side_n = lot.n1 - lot.n0, side_e = lot.e1 - lot.e0;
   if (rng.uniform() < layout.house_probability) {
     const double length = side_n * rng.uniform(0.4, 0.65), width = side_e * rng.uniform(0.4, 0.65);
-    const double height = rng.uniform(4, 9);
+    const double height = rng.uniform(layout.min_height, layout.max_height);
     const double n = lot.n0 + kLotMargin + length / 2 + rng.uniform() * (side_n - length - 2 * kLotMargin);
     const double e = lot.e0 + kLotMargin + width / 2 + rng.uniform() * (side_e - width - 2 * kLotMargin);
     const double yaw = rng.uniform(-0.15, 0.15);
@@ -79,7 +79,7 @@ vn::uav::World generate(const Layout& layout, std::uint64_t seed) {
         fill_lot(w, rng, lot, layout);
     }
   }
-  draw_route(w, rng, layout.route_length, layout.altitude, "neighborhood");
+  draw_route(w, rng, layout.route_length, layout.altitude, "neighborhood", layout.blocked_altitude);
   return w;
 }
 

@@ -21,6 +21,9 @@ struct Layout {
   double trees = 3;                 // mean trees per lot
   double route_length = 100;        // m, start to destination
   double altitude = 5;              // m, of the start and the destination
+  double min_height = 4;            // m, of a house's walls (its roof adds 0.5 m)
+  double max_height = 9;            // m
+  double blocked_altitude = 0;      // m: the straight line is blocked there too; 0: only at `altitude`
 };
 
 // The same layout and seed give the same world, bit for bit. Throws vn::Error when no

@@ -40,12 +40,16 @@ class Camera {
   void render(double t, const Eigen::Vector3d& position, const Eigen::Quaterniond& orientation,
               std::span<std::uint8_t> rgb, std::span<float> range);
 
+  // Another world's bodies in place of this one's, for an env that draws its world per
+  // episode: the context, the shader, the framebuffer, each shape's mesh and its buffers
+  // stay; a shape's instance buffer grows when a world has more of its bodies than any before.
+  void load(const World& world);
+
   const CameraParams& params() const { return params_; }
 
  private:
   struct Group;  // the bodies of one shape, drawn with one instanced call
   void write_instance(const Body& body, double t, float* out) const;
-  void upload_bodies(const World& world);  // into groups_
   void create_framebuffer();
 
   CameraParams params_;

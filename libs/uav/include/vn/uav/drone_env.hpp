@@ -38,6 +38,7 @@
 #include <vn/uav/physics.hpp>
 #include <vn/uav/quadrotor.hpp>
 #include <vn/uav/world.hpp>
+#include <vn/uav/world_builder.hpp>
 
 namespace vn::uav {
 
@@ -48,15 +49,20 @@ class DroneEnv : public vn::Environment {
 
   // `name` is the plugin's, for messages. Throws vn::Error when the world's start is not
   // clear of bodies or already within reach of the destination.
-  DroneEnv(const vn::Params& params, const vn::Context& context, World world, std::string name);
+  DroneEnv(const vn::Params& params, const vn::Context& context, WorldSource worlds, std::string name);
 
   const vn::ObservationSpec& observation_spec() const override { return observation_; }
   const vn::ActionSpec& action_spec() const override { return action_; }
   const std::vector<std::string>& signal_names() const override { return signal_names_; }
 
   // The seed draws the start with start_jitter > 0, and the moment the moving bodies start
-  // at where a world overrides traffic_start(); the world and its route are fixed.
+  // at where a world overrides traffic_start(); the world and its route are select_world's.
   void reset(std::uint64_t seed, vn::EnvStep& out) override;
+
+  // The world generated from world_seed in place of the one flown, its route included:
+  // Bullet's world object, the drone, the camera's context and meshes are kept (a world
+  // costs its generation, its bodies and their upload). False for a world read from a file.
+  bool select_world(std::uint64_t world_seed) override;
   void step(const Eigen::VectorXf& action, vn::EnvStep& out) override;
 
   // The world as it is now, moving bodies included, with this episode's start.
@@ -70,9 +76,12 @@ class DroneEnv : public vn::Environment {
   virtual double traffic_start(std::uint64_t /*seed*/) const { return 0; }
 
  private:
+  void check_route() const;
   void observe(vn::EnvStep& out);
 
   std::string name_;
+  WorldGenerator generate_;
+  std::uint64_t world_seed_;  // of world_, when generated
   World world_;
   Physics physics_;
   Quadrotor drone_;
@@ -81,7 +90,7 @@ class DroneEnv : public vn::Environment {
   CommandLimits limits_;
   double dt_;
   int ticks_per_step_;
-  double reach_radius_, max_altitude_, start_jitter_;
+  double reach_radius_, max_altitude_, start_jitter_, drone_radius_;
   bool observe_rgb_, observe_depth_, absolute_actions_, observe_velocity_, observe_command_;
 
   vn::ObservationSpec observation_;

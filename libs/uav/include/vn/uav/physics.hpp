@@ -39,6 +39,12 @@ class Physics {
   Physics(const Physics&) = delete;
   Physics& operator=(const Physics&) = delete;
 
+  // Another world's bodies in place of this one's, for an env that draws its world per
+  // episode: the Bullet world, its broadphase and solver, and the dynamic bodies stay. Then
+  // as a newly built Physics of `world`, with the dynamic bodies added after it; restart()
+  // before the next episode.
+  void load(const World& world);
+
   // A dynamic body someone else owns (the drone). remove() before it is destroyed.
   void add(btRigidBody& body);
   void remove(btRigidBody& body);
@@ -80,6 +86,8 @@ class Physics {
     double stretch_until = 0;  // the time (s) it leaves that stretch
     bool awake = false;        // in the Bullet world
   };
+  void add_bodies(const World& world);
+  void remove_bodies();
   void find_stretch(Moving& m) const;
   void place(Moving& m);
   bool anchor_dynamic();

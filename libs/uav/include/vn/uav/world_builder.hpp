@@ -34,15 +34,28 @@ std::vector<double> lay_roads(World& w, double size, double block, double road_w
 
 // Draws the start and the destination route_length apart at `altitude`, both
 // kRouteClearance clear of every body and 10 m or more inside the world's edges, with the
-// straight line between them blocked (a free line is no task); the drone starts facing the
-// destination. Throws vn::Error naming `env` when no such route fits.
-void draw_route(World& w, vn::Rng& rng, double route_length, double altitude, const std::string& env);
+// straight line between them blocked (a free line is no task), and blocked again when
+// raised to `blocked_altitude` if that is above 0 (so that no straight flight below it
+// passes); the drone starts facing the destination. Throws vn::Error naming `env` when no
+// such route fits.
+void draw_route(World& w, vn::Rng& rng, double route_length, double altitude, const std::string& env,
+                double blocked_altitude = 0);
 
 // Declares world_file, save_world and world_seed; `seed_draws` says what the seed decides.
 void add_world_source(vn::Schema& s, const std::string& seed_draws);
 
+// A generated world of a seed (its layout's parameters bound in).
+using WorldGenerator = std::function<World(std::uint64_t world_seed)>;
+
+// Where a drone env's worlds come from: the world it starts with and, unless that one is
+// read from a file, the generator that draws another from a seed (DroneEnv::select_world).
+struct WorldSource {
+  World world;
+  WorldGenerator generate;
+};
+
 // The world p names: read from world_file, else generate(world_seed); also written to
 // save_world when that is set.
-World world_from(const vn::Params& p, vn::Logger& log, const std::function<World(std::uint64_t seed)>& generate);
+WorldSource world_from(const vn::Params& p, vn::Logger& log, WorldGenerator generate);
 
 }  // namespace vn::uav
