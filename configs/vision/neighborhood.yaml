@@ -21,6 +21,7 @@ run:
   train_worlds: [1, 10000]
   eval_worlds: [100001, 100100]
   eval_episodes: 100
+  eval_every: 500         # learning curves on the held-out worlds
 env:
   params:
     max_altitude: 10
