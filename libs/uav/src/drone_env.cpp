@@ -88,7 +88,8 @@ vn::Schema DroneEnv::schema() {
               {.min = 0})
       // The paper's action (Eq. 7) and state (Eq. 5) are the defaults. Under them the state
       // is not Markov: the command the next delta is added to is not observed, nor is the
-      // velocity (FINDINGS.md; the drone_learns config turns all three on).
+      // velocity: a scripted flight needs both (plugins/agents/pilot), and
+      // configs/learnable/common.yaml turns all three on.
       .string("action_mode", "delta",
               "delta: an action changes the flight command, Eq. (7); absolute: an action is the command itself "
               "(pitch, roll, yaw within their limits, throttle in [0, 1])",

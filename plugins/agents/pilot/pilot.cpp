@@ -17,7 +17,7 @@
 // gain of 1 would ask to remove the whole error within it.
 //
 // A policy is a function of one observation, so the pilot needs what the Eq. (5) features
-// lack (FINDINGS.md: the state is not Markov): the velocity and the command the drone holds
+// lack (the state they make is not Markov): the velocity and the command the drone holds
 // (env params observe_velocity and observe_command). With action_mode delta its action is
 // the change from the held command to its own (Eq. 7); with absolute, its command.
 #include <algorithm>

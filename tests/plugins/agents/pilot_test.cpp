@@ -46,6 +46,17 @@ TEST(Pilot, CannotPassTheRoofsUnderThePrintedTenMetreCeiling) {
   }
 }
 
+// The vision benchmark's held-out worlds: houses rise above the 10 m ceiling and one of
+// them stands on every straight line, so a blind flight cannot pass at any height (5 of
+// 100 in docs/results.md, where it scrapes by under a roof's edge).
+TEST(Pilot, CannotPassTheVisionBenchmarksHeldOutNeighbourhoods) {
+  Config config = Config::load(VN_SOURCE_DIR "/configs/vision/baselines/pilot_neighborhood.yaml");
+  const auto episodes = evaluate(config, 10);
+  EXPECT_LE(success_rate(episodes), 0.2);
+  config.set("agent.params.cruise_altitude=9.5");  // as high as the ceiling allows
+  EXPECT_LE(success_rate(evaluate(config, 10)), 0.1);
+}
+
 TEST(Pilot, FliesTheCitysStreetThroughItsWaypoint) {
   const auto episodes = evaluate(Config::load(VN_SOURCE_DIR "/configs/pilot/city.yaml"), 5);
   EXPECT_EQ(success_rate(episodes), 1.0);
