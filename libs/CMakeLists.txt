@@ -1,7 +1,9 @@
 # The libraries plugins share, each linked statically into the plugins that use it, and
 # each of one shape: include/vn/<name>/, src/, namespace vn::<name>, target VizNav::<name>.
 # nn (the NN toolkit, installed with the SDK), actor_critic (what td3 and ddpg share) and
-# uav (the drone simulation under the drone worlds).
+# uav (the drone simulation under the drone worlds), pilots (what the scripted drone agents
+# share).
 add_subdirectory(nn)
 add_subdirectory(actor_critic)
 add_subdirectory(uav)
+add_subdirectory(pilots)

@@ -24,13 +24,13 @@
 #include <cmath>
 #include <Eigen/Geometry>
 #include <numbers>
+#include <vn/pilots/drone_readings.hpp>
 #include <vn/plugin.hpp>
 
 namespace {
 
-constexpr double kGravity = 9.81;
-
-double wrap(double angle) { return std::remainder(angle, 2 * std::numbers::pi); }
+using vn::pilots::kGravity;
+using vn::pilots::wrap;
 
 class Pilot final : public vn::Agent {
  public:
@@ -79,27 +79,13 @@ class Pilot final : public vn::Agent {
                       " numbers leave one without its pair");
     }
     for (std::size_t i = 0; i < points.size(); i += 2) waypoints_.emplace_back(points[i], points[i + 1]);
-    const std::vector<std::string>& names = context.observation.feature_names;
-    auto at = [&](const std::string& name) {
-      const auto it = std::find(names.begin(), names.end(), name);
-      if (it == names.end()) {
-        throw vn::Error("pilot: the env has no feature '" + name +
-                        "'; the pilot flies drone worlds that observe their velocity and command (env params "
-                        "observe_velocity: true, observe_command: true)");
-      }
-      return static_cast<Eigen::Index>(it - names.begin());
-    };
+    const auto at = [&](const std::string& name) { return vn::pilots::feature(context, "pilot", name); };
     position_ = at("position_n");
     destination_ = at("destination_n");
     orientation_ = at("orientation_w");
     velocity_ = at("velocity_n");
     command_ = at("command_pitch");
-    const std::vector<std::string>& actions = context.action.names;
-    if (actions == std::vector<std::string>{"pitch", "roll", "yaw", "throttle"}) absolute_ = true;
-    else if (actions != std::vector<std::string>{"delta_pitch", "delta_roll", "delta_yaw", "delta_throttle"}) {
-      throw vn::Error("pilot: it flies the drone's four commands (pitch, roll, yaw, throttle, or their deltas); this "
-                      "env's actions are others");
-    }
+    absolute_ = vn::pilots::absolute_actions(context, "pilot");
   }
 
   void policy(const vn::Observation& obs, Eigen::VectorXf& action) override {

@@ -10,6 +10,7 @@ vn_add_test(agent_no_allocation_tests no_allocation_test.cpp)
 # Learning on pendulum, CI-sized, through the host's trainer.
 vn_add_test(agent_learning_tests pendulum_learning_test.cpp)
 
-# The scripted pilot through the host's trainer, and as the exploration guide.
-vn_add_test(pilot_tests pilot_test.cpp)
+# The scripted pilot through the host's trainer, and as the exploration guide; the scripted
+# depth baseline on the vision benchmark's held-out worlds.
+vn_add_test(pilot_tests pilot_test.cpp depth_pilot_test.cpp)
 
