@@ -88,6 +88,7 @@ EarlierRun resume(const fs::path& folder, Experiment& ex, Trainer& trainer) {
   }
   earlier.episodes.resize(kept);
   keep_first_rows(folder / "episodes.csv", kept);
+  add_world_seed_column(folder / "episodes.csv");
   if (fs::exists(folder / "learn.csv")) {
     keep_first_rows(folder / "learn.csv", kept);
     add_step_column(folder / "learn.csv", earlier.episodes);
@@ -97,6 +98,7 @@ EarlierRun resume(const fs::path& folder, Experiment& ex, Trainer& trainer) {
     earlier.evals = read_evals_during_training(folder / "eval_during_training.csv");
     std::erase_if(earlier.evals, [&](const EvalPoint& p) { return after_checkpoint(p.episode); });
     keep_first_rows(folder / "eval_during_training.csv", earlier.evals.size());
+    add_world_seed_column(folder / "eval_during_training.csv");
   }
   if (ex.run.trajectories > 0 && fs::exists(folder / "trajectories.csv")) {
     earlier.trajectories = read_trajectories(folder / "trajectories.csv");

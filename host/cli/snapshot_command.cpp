@@ -32,8 +32,8 @@ void snapshot_command(const SnapshotOptions& options) {
   const std::uint64_t seed = run.seed;
   const std::optional<std::uint64_t> world = options.world_seed ? options.world_seed : train_world(run, 0);
   if (world && !env->select_world(*world)) {
-    throw Error("env '" + name + "' has one world: --world-seed needs an env that generates its world from a seed " +
-                "(neighborhood, city) with no world_file");
+    throw Error("env '" + name + "' has one world: --world-seed (or run.train_worlds) needs an env that generates " +
+                "its world from a seed (neighborhood, city) with no world_file");
   }
 
   EnvStep step;

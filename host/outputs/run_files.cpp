@@ -146,10 +146,17 @@ void write_config(const fs::path& file, const YAML::Node& resolved, const std::s
                              provenance + out.c_str() + "\n");
 }
 
+namespace {
+// The columns of episodes.csv before the reward terms'.
+constexpr std::string_view kEpisodeColumns =
+    "episode,steps,return,discounted_return,success,collided,epsilon,wall_time_s,world_seed";
+constexpr std::size_t kWorldSeedCell = 8;  // its place in a row
+}  // namespace
+
 EpisodeCsv::EpisodeCsv(const fs::path& file, const std::vector<std::string>& term_names, bool append)
     : file_(file, append) {
   if (!append) {
-    std::string header = "episode,steps,return,discounted_return,success,collided,epsilon,wall_time_s,world_seed";
+    std::string header(kEpisodeColumns);
     for (const auto& name : term_names) header += ",r_" + name;
     file_.write(header + "\n");
   }
@@ -232,8 +239,7 @@ std::vector<EpisodeResult> read_episodes(const fs::path& file) {
   }
   const auto columns = static_cast<std::size_t>(std::count(line.begin(), line.end(), ',') + 1);
   // world_seed, empty where the run flew the env's own world, came after the first files.
-  const bool has_world = line.starts_with(
-      "episode,steps,return,discounted_return,success,collided,epsilon,wall_time_s,world_seed");
+  const bool has_world = line.starts_with(kEpisodeColumns);
   std::vector<EpisodeResult> rows;
   for (int number = 2; std::getline(in, line); ++number) {
     std::vector<double> f;
@@ -241,9 +247,12 @@ std::vector<EpisodeResult> read_episodes(const fs::path& file) {
     std::stringstream cells(line);
     try {
       for (std::string cell; std::getline(cells, cell, ',');) {
-        if (has_world && f.size() == 8 && !cell.empty()) world = std::stoull(cell);
-        // world_seed keeps its place, so that the columns count as the header's.
-        f.push_back(has_world && f.size() == 8 ? 0 : std::stod(cell));
+        if (has_world && f.size() == kWorldSeedCell) {
+          if (!cell.empty()) world = std::stoull(cell);
+          f.push_back(0);  // its place, so that the columns count as the header's
+          continue;
+        }
+        f.push_back(std::stod(cell));
       }
     } catch (const std::exception&) {
       throw Error(file.string() + ":" + std::to_string(number) + ": not a row of numbers");
@@ -263,11 +272,28 @@ std::vector<EpisodeResult> read_episodes(const fs::path& file) {
     e.epsilon = f[6];
     e.wall_time_s = f[7];
     e.world_seed = world;
-    e.terms.assign(f.begin() + (has_world ? 9 : 8), f.end());
+    e.terms.assign(f.begin() + (has_world ? kWorldSeedCell + 1 : kWorldSeedCell), f.end());
     rows.push_back(std::move(e));
   }
   return rows;
 }
 
+
+void add_world_seed_column(const fs::path& file) {
+  std::ifstream in(file);
+  std::string header;
+  if (!std::getline(in, header) || header.find("world_seed") != std::string::npos) return;
+  // In episodes.csv after its 8th cell (wall_time_s); in eval_during_training.csv last.
+  const bool episodes = header.starts_with("episode,");
+  const auto with_cell = [&](const std::string& line, const std::string& cell) {
+    std::size_t comma = episodes ? line.find(',') : std::string::npos;
+    for (std::size_t n = 1; n < kWorldSeedCell && comma != std::string::npos; ++n) comma = line.find(',', comma + 1);
+    return comma == std::string::npos ? line + "," + cell : line.substr(0, comma) + "," + cell + line.substr(comma);
+  };
+  std::string text = with_cell(header, "world_seed") + "\n";
+  for (std::string line; std::getline(in, line);) text += with_cell(line, "") + "\n";
+  in.close();
+  write_atomically(file, text);
+}
 
 }  // namespace vn::host

@@ -70,7 +70,17 @@ class EpisodeCsv final : public RunObserver {
 };
 
 // Cuts a CSV file down to its header and first `rows` rows (a resumed run redoes the rest).
+// An episodes.csv or eval_during_training.csv of an earlier vnhost, without world_seed,
+// gets the column (empty: the env's own world), so that the rows a resumed run appends
+// match its header.
+void add_world_seed_column(const std::filesystem::path& file);
+
 void keep_first_rows(const std::filesystem::path& file, std::size_t rows);
+
+// An episodes.csv or eval_during_training.csv of an earlier vnhost, without world_seed,
+// gets the column (empty: the env's own world), so that the rows a resumed run appends
+// match its header. Files that have it are left as they are.
+void add_world_seed_column(const std::filesystem::path& file);
 
 // learn.csv: per training episode, the mean of each statistic the agent's learn() reports
 // (critic_loss, ...): empty where it did not learn in that episode, `nan` or `inf` where it

@@ -9,9 +9,9 @@ namespace {
 
 // "first-last" of the eval worlds run.eval_episodes episodes fly (eval_world); empty: the env's own.
 std::string worlds_flown(const RunSettings& run) {
-  const WorldRange& r = run.eval_worlds;
-  if (r.empty()) return "";
-  return fmt::format("{}-{}", r.first, r.first + std::min<std::uint64_t>(r.count, run.eval_episodes) - 1);
+  if (run.eval_worlds.empty()) return "";
+  const std::uint64_t flown = std::min<std::uint64_t>(run.eval_worlds.count, run.eval_episodes);
+  return fmt::format("{}-{}", *eval_world(run, 0), *eval_world(run, static_cast<std::int64_t>(flown) - 1));
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <chrono>
+#include <algorithm>
 #include <fstream>
 #include <set>
 #include <thread>
@@ -205,10 +206,36 @@ TEST(Resume, ARunOfAnEarlierVnhostWithoutANewerSettingResumes) {
   const auto line = saved.find("  on_non_finite: error\n");
   ASSERT_NE(line, std::string::npos) << saved;
   std::ofstream(dir / "run/config.yaml") << saved.erase(line, std::string("  on_non_finite: error\n").size());
+  // Nor had it the world_seed column, empty in a pendulum run: the 9th cell of
+  // episodes.csv, the last of eval_during_training.csv.
+  const auto drop_world_seed = [&](const fs::path& csv) {
+    std::string text;
+    for (auto row : lines_of(read_file(csv))) {
+      const auto at = row.find(",world_seed");
+      if (at != std::string::npos) row.erase(at, std::string(",world_seed").size());
+      const auto empty = row.find(",,");
+      if (empty != std::string::npos) row.erase(empty, 1);
+      else if (!row.empty() && row.back() == ',') row.pop_back();
+      text += row + "\n";
+    }
+    std::ofstream(csv) << text;
+  };
+  drop_world_seed(dir / "run/episodes.csv");
+  drop_world_seed(dir / "run/eval_during_training.csv");
+  ASSERT_EQ(lines_of(read_file(dir / "run/episodes.csv"))[0].find("world_seed"), std::string::npos);
 
   const auto resumed = run_vnhost("run " + config.string() + sets + " --resume");
   EXPECT_EQ(resumed.exit_code, 0) << resumed.err;
   EXPECT_TRUE(fs::exists(dir / "run/summary.json"));
+  // The column is back, empty, and the rows the resumed run wrote fit the header.
+  for (const char* csv : {"run/episodes.csv", "run/eval_during_training.csv"}) {
+    const auto rows = lines_of(read_file(dir / csv));
+    ASSERT_GE(rows.size(), 3u) << csv;
+    EXPECT_NE(rows[0].find("world_seed"), std::string::npos) << csv << ": " << rows[0];
+    const std::size_t cells = std::count(rows[0].begin(), rows[0].end(), ',');
+    for (const auto& row : rows) EXPECT_EQ(std::count(row.begin(), row.end(), ','), cells) << csv << ": " << row;
+  }
+  EXPECT_EQ(lines_of(read_file(dir / "run/episodes.csv")).size(), 13u);
   // A setting that differs still refuses.
   fs::remove(dir / "run/summary.json");
   const auto other = run_vnhost("run " + config.string() + sets + " --set run.on_non_finite=warn --resume");

@@ -230,6 +230,13 @@ Camera::Camera(const World& world, const CameraParams& params, vn::Logger& log) 
   glUseProgram(program_);
   glUniform1f(glGetUniformLocation(program_, "u_max_range"), static_cast<float>(params.max_range));
 
+  // A group per shape, in one order whatever the worlds: each draws its bodies with one
+  // instanced call of its mesh.
+  for (Shape shape : {Shape::box, Shape::cylinder, Shape::sphere, Shape::cone}) {
+    groups_.push_back({.shape = shape});
+    groups_.back().upload(unit_mesh(shape));
+  }
+  glBindVertexArray(0);
   load(world);
   create_framebuffer();
   glEnable(GL_DEPTH_TEST);
@@ -240,36 +247,28 @@ Camera::Camera(const World& world, const CameraParams& params, vn::Logger& log) 
   }
 }
 
-// One group per shape a world has had, the static bodies' instance data written once here;
-// a group whose shape this world lacks draws nothing.
+// Each shape's group takes this world's bodies of its shape, their instance data written
+// once here (a moving body's again at every frame); a group whose shape the world lacks
+// draws nothing.
 void Camera::load(const World& world) {
   context_.make_current();
-  for (Shape shape : {Shape::box, Shape::cylinder, Shape::sphere, Shape::cone}) {
-    auto g = std::find_if(groups_.begin(), groups_.end(), [&](const Group& group) { return group.shape == shape; });
-    const bool has = std::any_of(world.bodies.begin(), world.bodies.end(), [&](const Body& b) { return b.shape == shape; });
-    if (g == groups_.end()) {
-      if (!has) continue;
-      groups_.push_back({.shape = shape});
-      groups_.back().upload(unit_mesh(shape));
-      g = groups_.end() - 1;
-    }
-    g->bodies.clear();
-    g->radius.clear();
+  for (Group& g : groups_) {
+    g.bodies.clear();
+    g.radius.clear();
     for (const Body& b : world.bodies) {
-      if (b.shape != shape) continue;
-      g->bodies.push_back(b);
-      g->radius.push_back(b.size.norm() / 2);
+      if (b.shape != g.shape) continue;
+      g.bodies.push_back(b);
+      g.radius.push_back(b.size.norm() / 2);
     }
-    g->instance_data.resize(g->bodies.size() * kInstanceFloats);
-    for (std::size_t i = 0; i < g->bodies.size(); ++i) write_instance(g->bodies[i], 0, &g->instance_data[i * kInstanceFloats]);
-    g->visible.reserve(g->instance_data.size());
-    if (g->instance_data.size() > g->capacity) {
-      g->capacity = g->instance_data.size();
-      glBindBuffer(GL_ARRAY_BUFFER, g->instances);
-      glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(g->capacity * sizeof(float)), nullptr, GL_STREAM_DRAW);
+    g.instance_data.resize(g.bodies.size() * kInstanceFloats);
+    for (std::size_t i = 0; i < g.bodies.size(); ++i) write_instance(g.bodies[i], 0, &g.instance_data[i * kInstanceFloats]);
+    g.visible.reserve(g.instance_data.size());
+    if (g.instance_data.size() > g.capacity) {
+      g.capacity = g.instance_data.size();
+      glBindBuffer(GL_ARRAY_BUFFER, g.instances);
+      glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(g.capacity * sizeof(float)), nullptr, GL_STREAM_DRAW);
     }
   }
-  glBindVertexArray(0);
   if (glGetError() != GL_NO_ERROR) throw vn::Error("the camera could not upload a world on " + context_.description());
 }
 

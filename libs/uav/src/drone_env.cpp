@@ -193,11 +193,18 @@ void DroneEnv::check_route() const {
 bool DroneEnv::select_world(std::uint64_t world_seed) {
   if (!generate_) return false;
   if (world_seed == world_seed_) return true;  // a world is its seed's alone
-  world_ = generate_(world_seed);
+  world_seed_.reset();  // until the new world is all in place
+  try {
+    world_ = generate_(world_seed);
+    physics_.load(world_);
+    camera_.load(world_);
+    check_route();
+  } catch (const vn::Error& e) {
+    throw vn::Error(std::string(e.what()) + " (in world_seed " + std::to_string(world_seed) +
+                    ", an episode's world from run.train_worlds or run.eval_worlds: vnhost snapshot CONFIG "
+                    "--world-seed " + std::to_string(world_seed) + " pictures it)");
+  }
   world_seed_ = world_seed;
-  physics_.load(world_);
-  check_route();
-  camera_.load(world_);
   return true;
 }
 

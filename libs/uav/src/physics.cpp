@@ -82,6 +82,9 @@ Physics::~Physics() { remove_bodies(); }
 void Physics::load(const World& world) {
   remove_bodies();
   for (btRigidBody* body : dynamic_) world_->removeRigidBody(body);
+  // With no body left the broadphase starts afresh (its tree, counters and pair ids), so
+  // the loaded world is, to Bullet, the newly built one: contacts come in the same order.
+  broadphase_->resetPool(dispatcher_.get());
   time_ = 0;  // the moving bodies at their first waypoints, for the queries
   add_bodies(world);
   for (btRigidBody* body : dynamic_) world_->addRigidBody(body);
@@ -275,6 +278,9 @@ bool Physics::clear(const Eigen::Vector3d& point, double radius) const {
   probe.setCollisionShape(&sphere);
   probe.setWorldTransform(btTransform(btQuaternion::getIdentity(), bt(point)));
   AnyContact contact;
+  // The world's bodies, static and moving (Bullet files both as static), not the dynamic
+  // ones: the drone, wherever the last episode left it, is in no start's way.
+  contact.m_collisionFilterMask = btBroadphaseProxy::StaticFilter;
   world_->contactTest(&probe, contact);
   return !contact.found;
 }

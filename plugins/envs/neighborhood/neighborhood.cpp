@@ -20,7 +20,7 @@ neighborhood::Layout layout_of(const vn::Params& p) {
                                     p.number("blocked_altitude")};
   if (layout.min_height > layout.max_height) {
     throw vn::Error("neighborhood: min_height (" + vn::uav::metres(layout.min_height) + ") is above max_height (" +
-                    vn::uav::metres(layout.max_height) + ")");
+                    vn::uav::metres(layout.max_height) + "): lower min_height or raise max_height");
   }
   return layout;
 }

@@ -28,6 +28,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <optional>
 #include <string>
 #include <vector>
 #include <vn/plugin.hpp>
@@ -81,7 +82,7 @@ class DroneEnv : public vn::Environment {
 
   std::string name_;
   WorldGenerator generate_;
-  std::uint64_t world_seed_;  // of world_, when generated
+  std::optional<std::uint64_t> world_seed_;  // of world_, when generated and all in place
   World world_;
   Physics physics_;
   Quadrotor drone_;

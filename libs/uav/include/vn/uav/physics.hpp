@@ -69,7 +69,8 @@ class Physics {
   // Distance from `from` to the first surface on the segment to `to`; nothing if it is free.
   std::optional<double> first_hit(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const;
 
-  // Whether no body comes within `radius` of `point`.
+  // Whether no body of the world (static or moving; not the drone) comes within `radius`
+  // of `point`.
   bool clear(const Eigen::Vector3d& point, double radius) const;
 
  private:
