@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <set>
 
+#include "experiment/seed_streams.hpp"
+
 namespace vn::host {
 namespace fs = std::filesystem;
 namespace {
@@ -24,9 +26,6 @@ YAML::Node resolved_section(const Params& params, const Schema& schema) {
   for (const auto& spec : schema.specs()) node[spec.name] = to_yaml(params.values().at(spec.name));
   return node;
 }
-
-// The env's seed stream of a run (see vn::derive_seed).
-constexpr std::uint64_t kEnvSeed = 1;
 
 struct Built {
   const LoadedPlugin* plugin = nullptr;
@@ -104,7 +103,7 @@ std::shared_ptr<Environment> build_env(const Config& config, Logger& log) {
   check_top_level(config);
   const RunSettings run = read_run(config);
   const Built env = load_component(config, plugin_finder(config), Kind::env, read_component(config, "env"));
-  return make<Environment>(env, log, derive_seed(run.seed, kEnvSeed), {}, {}, "env");
+  return make<Environment>(env, log, derive_seed(run.seed, seed_stream::env), {}, {}, "env");
 }
 
 namespace {
@@ -234,7 +233,7 @@ Experiment build_experiment(const Config& config, Logger& log) {
   ex.exploration = p.exploration;
 
   const std::uint64_t seed = ex.run.seed;
-  ex.env = make<Environment>(p.env, log, derive_seed(seed, kEnvSeed), {}, {}, "env");
+  ex.env = make<Environment>(p.env, log, derive_seed(seed, seed_stream::env), {}, {}, "env");
   const ObservationSpec& obs = ex.env->observation_spec();
   const ActionSpec& action = ex.env->action_spec();
   if (action.low.size() != action.size() || action.high.size() != action.size() ||
@@ -248,15 +247,15 @@ Experiment build_experiment(const Config& config, Logger& log) {
                 "world from a seed (neighborhood, city) with no world_file, or leave train_worlds and eval_worlds "
                 "empty");
   }
-  ex.agent = make<Agent>(p.agent, log, derive_seed(seed, 2), obs, action, "agent");
-  ex.buffer = make<ReplayBuffer>(p.buffer, log, derive_seed(seed, 3), obs, action, "buffer");
-  if (p.guided) ex.guide = make<Agent>(p.guide, log, derive_seed(seed, 9), obs, action, "exploration.guide");
+  ex.agent = make<Agent>(p.agent, log, derive_seed(seed, seed_stream::agent), obs, action, "agent");
+  ex.buffer = make<ReplayBuffer>(p.buffer, log, derive_seed(seed, seed_stream::buffer), obs, action, "buffer");
+  if (p.guided) ex.guide = make<Agent>(p.guide, log, derive_seed(seed, seed_stream::guide), obs, action, "exploration.guide");
 
   const std::vector<std::string>& signals = ex.env->signal_names();
   for (std::size_t i = 0; i < p.terms.size(); ++i) {
     const RewardConfig& r = p.reward_configs[i];
     const std::string& name = p.term_names[i];
-    auto term = make<RewardTerm>(p.terms[i], log, derive_seed(seed, 4, i), obs, action, r.component.key_path);
+    auto term = make<RewardTerm>(p.terms[i], log, derive_seed(seed, seed_stream::reward_terms, i), obs, action, r.component.key_path);
     std::vector<std::size_t> positions;
     for (const auto& needed : term->required_signals()) {
       auto it = std::find(signals.begin(), signals.end(), needed);

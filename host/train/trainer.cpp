@@ -5,11 +5,10 @@
 #include <limits>
 #include <utility>
 
+#include "experiment/seed_streams.hpp"
+
 namespace vn::host {
 namespace {
-
-// Seed streams of a run (see vn::derive_seed); 1-4 and 9 are the plugins' (experiment.cpp).
-constexpr std::uint64_t kTrainEpisodes = 5, kEvalEpisodes = 6, kExplore = 7, kLearn = 8, kTrainWorlds = 10;
 
 std::ptrdiff_t position(const std::vector<std::string>& names, const std::string& name) {
   auto it = std::find(names.begin(), names.end(), name);
@@ -34,13 +33,13 @@ void poison([[maybe_unused]] EnvStep& out) {
 }  // namespace
 
 std::uint64_t train_episode_seed(std::uint64_t run_seed, std::int64_t index) {
-  return derive_seed(run_seed, kTrainEpisodes, static_cast<std::uint64_t>(index));
+  return derive_seed(run_seed, seed_stream::train_episodes, static_cast<std::uint64_t>(index));
 }
 
 std::optional<std::uint64_t> train_world(const RunSettings& run, std::int64_t index) {
   const WorldRange& r = run.train_worlds;
   if (r.empty()) return std::nullopt;
-  return r.first + derive_seed(run.seed, kTrainWorlds, static_cast<std::uint64_t>(index)) % r.count;
+  return r.first + derive_seed(run.seed, seed_stream::train_worlds, static_cast<std::uint64_t>(index)) % r.count;
 }
 
 std::optional<std::uint64_t> eval_world(const RunSettings& run, std::int64_t index) {
@@ -53,8 +52,8 @@ Trainer::Trainer(Experiment& experiment)
     : ex_(experiment),
       exploration_(experiment.exploration, experiment.env->action_spec()),
       checks_(experiment),
-      explore_rng_(derive_seed(experiment.run.seed, kExplore)),
-      learn_rng_(derive_seed(experiment.run.seed, kLearn)),
+      explore_rng_(derive_seed(experiment.run.seed, seed_stream::explore)),
+      learn_rng_(derive_seed(experiment.run.seed, seed_stream::learn)),
       action_(experiment.env->action_spec().size()),
       stats_(experiment.agent->stat_names().size()),
       reached_signal_(position(experiment.env->signal_names(), "reached")),
@@ -114,6 +113,9 @@ EpisodeResult Trainer::run_episode(std::int64_t episode, std::uint64_t seed, std
   poison(*now);
   env.reset(seed, *now);  // lines 10-12
   checks_.env_wrote(*now, "reset");
+  const std::uint64_t policy_seed = derive_seed(seed, seed_stream::episode_policy);
+  agent.begin_episode(policy_seed);
+  if (training && ex_.guide) ex_.guide->begin_episode(policy_seed);
   for (auto& w : ex_.rewards) w.term->reset();
   for (RunObserver* o : observers) o->on_step(episode, 0, *now, false);
 
@@ -204,7 +206,7 @@ std::vector<EpisodeResult> Trainer::evaluate(std::int64_t episodes, const RunObs
   elapsed_before_ = 0;
   std::vector<EpisodeResult> results;
   for (std::int64_t i = 0; i < episodes; ++i) {
-    results.push_back(run_episode(i + 1, derive_seed(ex_.run.seed, kEvalEpisodes, static_cast<std::uint64_t>(i)),
+    results.push_back(run_episode(i + 1, derive_seed(ex_.run.seed, seed_stream::eval_episodes, static_cast<std::uint64_t>(i)),
                                   eval_world(ex_.run, i), 0, Mode::evaluate, ex_.run.max_steps, observers));
   }
   start_ = training_start;

@@ -175,6 +175,32 @@ TEST(Agent, TheSameSeedGivesTheSameActions) {
   }
 }
 
+// begin_episode starts an episode's state from its seed alone: the same seed gives the same
+// actions, whatever episodes came before (a frame stack not cleared, a detour not redrawn,
+// fail here).
+TEST(Agent, AnEpisodeIsItsSeedsAlone) {
+  if (options().fixed_policy) {
+    GTEST_SKIP() << "--fixed-policy: a fixed policy may draw at random; Agent.TheSameSeedGivesTheSameActions "
+                    "checks that it repeats from its seed";
+  }
+  auto one = make_agent();
+  auto two = make_agent();
+  Rng rng(11);
+  const std::vector<Probe> all = probes(rng, 10, 20);
+  one->begin_episode(7);
+  std::vector<Eigen::VectorXf> first;
+  for (const Probe& p : all) first.push_back(act(*one, p.obs));
+  two->begin_episode(8);  // another episode first, on the observations in reverse
+  for (auto p = all.rbegin(); p != all.rend(); ++p) act(*two, p->obs);
+  two->begin_episode(7);
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    const Eigen::VectorXf again = act(*two, all[k].obs);
+    ASSERT_TRUE(same_bits(again, first[k]))
+        << "begin_episode(7) gave " << shown(first[k]) << " for the " << all[k].what << " on a new agent, and "
+        << shown(again) << " after an episode of seed 8: an episode's state must come from its seed alone";
+  }
+}
+
 // A --fixed-policy agent names no statistics: one that does is treated by runs as learning.
 TEST(Agent, LearnReportsFiniteStatsAndChangesThePolicy) {
   auto agent = make_agent();

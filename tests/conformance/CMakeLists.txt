@@ -63,6 +63,8 @@ vn_conform_must_say(steps_past_the_end_longer env steps_past_the_end Env.Steppin
 vn_conform_must_fail(buffer wrong_transition Buffer.SampledTransitionsEqualWhatWasAdded)
 vn_conform_must_fail(agent out_of_bounds Agent.ActionsAreFiniteAndWithinBounds)
 vn_conform_must_fail(agent flips_sign Agent.DeterministicPolicy)
+vn_conform_must_say(episode_keeps_history agent episode_keeps_history Agent.AnEpisodeIsItsSeedsAlone
+  "after an episode of seed 8: an episode.s state must come from its seed alone")
 vn_conform_must_say(saturated_noise agent saturated_noise Agent.DeterministicPolicy
   "the all-zero observation gave")
 vn_conform_must_fail(reward undeclared_signal Reward.ReadsOnlyTheSignalsItDeclared)

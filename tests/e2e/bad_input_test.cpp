@@ -118,7 +118,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "", {"agent_text_file.so is not a loadable shared library"}},
         BadCase{"abi_mismatch",
                 replace(kGood, "agent: {plugin: random}", "agent: {plugin: " + fixtures + "/agent_abi_mismatch.so}"),
-                "", {"built against plugin API 999", "rebuild the plugin against plugin API 3"}},
+                "", {"built against plugin API 999", "rebuild the plugin against plugin API 4"}},
         BadCase{"wrong_kind", replace(kGood, "agent: {plugin: random}", "agent: {plugin: pendulum}"), "",
                 {"experiment.yaml:3:17: agent: 'pendulum' is an env plugin", "not an agent"}},
         BadCase{"missing_signal", replace(kGood, "{plugin: env_reward}", "{plugin: env_reward, params: {signal: speed}}"),

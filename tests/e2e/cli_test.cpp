@@ -107,7 +107,7 @@ TEST(Cli, HelpAndVersion) {
   EXPECT_NE(help.out.find("plugins"), std::string::npos);
   const auto version = run_vnhost("--version");
   EXPECT_EQ(version.exit_code, 0);
-  EXPECT_NE(version.out.find("plugin API 3"), std::string::npos) << version.out;
+  EXPECT_NE(version.out.find("plugin API 4"), std::string::npos) << version.out;
 }
 
 }  // namespace

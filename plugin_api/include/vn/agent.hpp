@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <iosfwd>
 #include <span>
 #include <string>
@@ -17,11 +18,17 @@ namespace vn {
 class Agent : public Plugin {
  public:
   // The deterministic policy μ(s), within the action bounds of Context::action for any
-  // observation: a function of `obs` alone, so no noise and nothing that changes from call
-  // to call (learn() and load() may change it). The host adds exploration (ε-greedy and
-  // noise) itself. Only a baseline that learns nothing may draw at random on purpose, as
-  // `random` does, from its Context seed.
+  // observation: a function of `obs` (and of what begin_episode set) alone, so no noise and
+  // nothing that changes from call to call (learn() and load() may change it). The host adds
+  // exploration (ε-greedy and noise) itself. Only a baseline that learns nothing may draw at
+  // random on purpose, as `random` does, from its Context seed.
   virtual void policy(const Observation& obs, Eigen::VectorXf& action) = 0;
+
+  // Called before each episode's first policy(), in training and evaluation, with a seed of
+  // that episode's own (the same on a rerun of the run, another for every episode). A policy
+  // with a per-episode state starts it here: a frame stack or a recurrent state is cleared, a
+  // scripted guide draws the detour it flies this episode. Most agents keep nothing.
+  virtual void begin_episode(std::uint64_t /*seed*/) {}
 
   // Names of the statistics learn() reports (e.g. critic_loss), in the order it writes them.
   virtual std::vector<std::string> stat_names() const { return {}; }

@@ -23,7 +23,8 @@
 // Bumped whenever a type a plugin shares with the host changes layout or meaning.
 // 2: Environment::top_down_map (a new virtual, so every env's vtable changed).
 // 3: Environment::select_world (a new virtual: a world per episode).
-#define VN_PLUGIN_ABI_VERSION 3
+// 4: Agent::begin_episode (a new virtual: a policy's per-episode state).
+#define VN_PLUGIN_ABI_VERSION 4
 
 namespace vn {
 

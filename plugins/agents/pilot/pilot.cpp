@@ -13,6 +13,12 @@
 //             throttle that gives it at that tilt: hover·(1 + a_up/g) / (cos pitch · cos roll);
 //             height comes first: the tilt is cut to what full throttle can hold it at
 //
+//   detour    with detour_angle > 0, each episode flies its heading turned by an angle of its
+//             own, drawn in ±detour_angle from the episode's seed (begin_episode), fading to
+//             the straight bearing between 2·detour_distance and detour_distance from the
+//             destination: a blind exploration guide that tries a way round on one side or the
+//             other, not knowing which is free (the vision benchmark's guide)
+//
 // Each law holds for one agent step (step_seconds), so the gains are per step: a velocity
 // gain of 1 would ask to remove the whole error within it.
 //
@@ -26,6 +32,7 @@
 #include <numbers>
 #include <vn/pilots/drone_readings.hpp>
 #include <vn/plugin.hpp>
+#include <vn/rng.hpp>
 
 namespace {
 
@@ -56,7 +63,14 @@ class Pilot final : public vn::Agent {
         .number("climb_gain", 1.5, "vertical acceleration asked per m/s of climb-rate error (1/s)", {.min = 0})
         .number("max_tilt", 0.785398, "largest pitch or roll it commands (rad)", {.min = 0, .max = 1.5})
         .number("hover_throttle", 1 / 1.7, "the throttle that holds a level drone's weight (1 / thrust_to_weight)",
-                {.min = 0.01, .max = 1});
+                {.min = 0.01, .max = 1})
+        .number("detour_angle", 0,
+                "each episode turns the heading by an angle drawn in ±detour_angle (rad) from its seed, "
+                "a blind try at a way round; 0: straight at the destination",
+                {.min = 0, .max = 1.5})
+        .number("detour_distance", 30,
+                "the detour's turn fades from whole at twice this distance (m) from the destination to none at it",
+                {.min = 0});
   }
 
   Pilot(const vn::Params& p, const vn::Context& context)
@@ -71,6 +85,8 @@ class Pilot final : public vn::Agent {
         climb_gain_(p.number("climb_gain")),
         max_tilt_(p.number("max_tilt")),
         hover_(p.number("hover_throttle")),
+        detour_angle_(p.number("detour_angle")),
+        detour_distance_(p.number("detour_distance")),
         low_(context.action.low),
         high_(context.action.high) {
     const vn::NumberList& points = p.number_list("waypoints");
@@ -86,6 +102,11 @@ class Pilot final : public vn::Agent {
     velocity_ = at("velocity_n");
     command_ = at("command_pitch");
     absolute_ = vn::pilots::absolute_actions(context, "pilot");
+  }
+
+  void begin_episode(std::uint64_t seed) override {
+    vn::Rng rng(seed);
+    detour_ = detour_angle_ > 0 ? rng.uniform(-detour_angle_, detour_angle_) : 0;
   }
 
   void policy(const vn::Observation& obs, Eigen::VectorXf& action) override {
@@ -109,6 +130,10 @@ class Pilot final : public vn::Agent {
       }
     }
     const double distance = horizontal.norm();
+    const double to_goal_distance = to_goal.head<2>().norm();
+    const double fade = detour_distance_ > 0 ? std::clamp(to_goal_distance / detour_distance_ - 1, 0.0, 1.0) : 1.0;
+    const double turn = detour_ * fade;
+    if (turn != 0) horizontal = Eigen::Rotation2Dd(turn) * horizontal;
     const double bearing = distance > 0 ? std::atan2(horizontal.y(), horizontal.x()) : heading;
     const double yaw = held[2] + wrap(bearing - heading);
 
@@ -141,7 +166,8 @@ class Pilot final : public vn::Agent {
 
  private:
   double cruise_altitude_, cruise_speed_, approach_distance_, climb_band_, velocity_gain_, drag_, altitude_gain_, max_climb_,
-      climb_gain_, max_tilt_, hover_;
+      climb_gain_, max_tilt_, hover_, detour_angle_, detour_distance_;
+  double detour_ = 0;  // this episode's turn (rad), from begin_episode
   std::vector<Eigen::Vector2d> waypoints_;
   Eigen::VectorXf low_, high_;
   Eigen::Index position_ = 0, destination_ = 0, orientation_ = 0, velocity_ = 0, command_ = 0;
@@ -150,5 +176,5 @@ class Pilot final : public vn::Agent {
 
 }  // namespace
 
-VN_PLUGIN(Pilot, "pilot", "1.0.0",
+VN_PLUGIN(Pilot, "pilot", "1.1.0",
           "scripted drone controller on the features: face the destination, hold an altitude, fly at a set speed")

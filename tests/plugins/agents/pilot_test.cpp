@@ -57,6 +57,26 @@ TEST(Pilot, CannotPassTheVisionBenchmarksHeldOutNeighbourhoods) {
   EXPECT_LE(success_rate(evaluate(config, 10)), 0.1);
 }
 
+// The vision benchmark's blind guide: a turn of its own each episode (drawn in ±0.7 rad
+// from the episode's seed) finds a way round in some worlds, where the straight flight
+// scrapes by in one. On 20 training worlds (none held out): 8 and 1 here; 24% and 3% of
+// worlds 1-100.
+TEST(Pilot, ADetourOfItsOwnEachEpisodeFindsWaysRoundTheBlockingHouse) {
+  Config config = Config::load(VN_SOURCE_DIR "/configs/vision/baselines/pilot_neighborhood.yaml");
+  config.set("run.train_worlds=[1001,10000]");
+  config.set("run.eval_worlds=[1,20]");
+  const auto straight = evaluate(config, 20);
+  config.set("agent.params.detour_angle=0.7");
+  config.set("agent.params.detour_distance=25");
+  const auto detour = evaluate(config, 20);
+  EXPECT_LE(success_rate(straight), 0.1);
+  EXPECT_GE(success_rate(detour), 0.25);
+  // The worlds it reaches are others than the one the straight flight does.
+  int arrivals_only_by_detour = 0;
+  for (std::size_t i = 0; i < detour.size(); ++i) arrivals_only_by_detour += detour[i].success && !straight[i].success;
+  EXPECT_GE(arrivals_only_by_detour, 4);
+}
+
 TEST(Pilot, FliesTheCitysStreetThroughItsWaypoint) {
   const auto episodes = evaluate(Config::load(VN_SOURCE_DIR "/configs/pilot/city.yaml"), 5);
   EXPECT_EQ(success_rate(episodes), 1.0);
