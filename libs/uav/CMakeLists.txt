@@ -14,7 +14,7 @@ add_library(vn_uav STATIC
   src/top_down_map.cpp src/drone_env.cpp)
 add_library(VizNav::uav ALIAS vn_uav)
 target_include_directories(vn_uav PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(vn_uav PUBLIC VizNav::plugin_api PkgConfig::BULLET
+target_link_libraries(vn_uav PUBLIC VizNav::plugin_api VizNav::pilots PkgConfig::BULLET
   PRIVATE PkgConfig::EGL yaml-cpp opencv_core opencv_imgproc)
 # Linked into plugin .so files: position independent (the project default) and, like the
 # plugins themselves, exporting nothing.

@@ -92,8 +92,12 @@ vn::Schema DroneEnv::schema() {
       // configs/learnable/common.yaml turns all three on.
       .string("action_mode", "delta",
               "delta: an action changes the flight command, Eq. (7); absolute: an action is the command itself "
-              "(pitch, roll, yaw within their limits, throttle in [0, 1])",
-              {"delta", "absolute"})
+              "(pitch, roll, yaw within their limits, throttle in [0, 1]); course: an action is a course, "
+              "(turn from the destination's bearing, altitude, speed), flown by the blind pilot's flight law",
+              {"delta", "absolute", "course"})
+      .number("max_turn", 1.570796, "action_mode course: limit of the turn from the destination's bearing (rad)",
+              {.min = 0, .max = std::numbers::pi})
+      .number("max_speed", 14, "action_mode course: the fastest speed an action asks for (m/s)", {.min = 0})
       .boolean("observe_velocity", false, "append the linear velocity (NED, m/s) to the Eq. (5) features")
       .boolean("observe_command", false,
                "append the flight command the drone holds (pitch, roll, yaw, throttle) to the Eq. (5) features");
@@ -117,7 +121,14 @@ DroneEnv::DroneEnv(const vn::Params& p, const vn::Context& context, WorldSource 
       drone_radius_(quadrotor_params(p).frame.norm() / 2),
       observe_rgb_(p.boolean("images")),
       observe_depth_(observe_rgb_ && p.boolean("depth")),
-      absolute_actions_(p.string("action_mode") == "absolute"),
+      actions_(p.string("action_mode") == "course"     ? Actions::course
+               : p.string("action_mode") == "absolute" ? Actions::absolute
+                                                       : Actions::delta),
+      law_{.drag = p.number("linear_drag") / p.number("mass"),
+           .max_tilt = std::min(limits_.pitch, limits_.roll),
+           .hover = 1 / p.number("thrust_to_weight")},
+      max_turn_(p.number("max_turn")),
+      max_speed_(p.number("max_speed")),
       observe_velocity_(p.boolean("observe_velocity")),
       observe_command_(p.boolean("observe_command")),
       start_(world_.start) {
@@ -155,16 +166,23 @@ DroneEnv::DroneEnv(const vn::Params& p, const vn::Context& context, WorldSource 
   if (observe_velocity_) names.insert(names.end(), {"velocity_n", "velocity_e", "velocity_d"});
   if (observe_command_) names.insert(names.end(), {"command_pitch", "command_roll", "command_yaw", "command_throttle"});
 
-  action_.high.resize(4);
-  action_.high << static_cast<float>(limits_.pitch), static_cast<float>(limits_.roll), static_cast<float>(limits_.yaw),
-      0.5f;
-  action_.low = -action_.high;
-  if (absolute_actions_) {
-    action_.names = {"pitch", "roll", "yaw", "throttle"};
-    action_.low[3] = 0;
-    action_.high[3] = 1;
+  if (actions_ == Actions::course) {
+    action_.names = {"turn", "altitude", "speed"};
+    action_.low = Eigen::Vector3f(static_cast<float>(-max_turn_), 0, 0);
+    action_.high = Eigen::Vector3f(static_cast<float>(max_turn_), static_cast<float>(max_altitude_),
+                                   static_cast<float>(max_speed_));
   } else {
-    action_.names = {"delta_pitch", "delta_roll", "delta_yaw", "delta_throttle"};
+    action_.high.resize(4);
+    action_.high << static_cast<float>(limits_.pitch), static_cast<float>(limits_.roll),
+        static_cast<float>(limits_.yaw), 0.5f;
+    action_.low = -action_.high;
+    if (actions_ == Actions::absolute) {
+      action_.names = {"pitch", "roll", "yaw", "throttle"};
+      action_.low[3] = 0;
+      action_.high[3] = 1;
+    } else {
+      action_.names = {"delta_pitch", "delta_roll", "delta_yaw", "delta_throttle"};
+    }
   }
 
   signal_names_ = {
@@ -232,12 +250,18 @@ void DroneEnv::step(const Eigen::VectorXf& action, vn::EnvStep& out) {
                     ": step() after the episode ended (reached, collided or out of bounds); call reset() "
                     "to start the next one");
   }
-  if (action.size() != 4) {
-    throw vn::Error(name_ + ": an action has 4 entries (delta_pitch, delta_roll, delta_yaw, delta_throttle), not " +
+  if (action.size() != action_.size()) {
+    std::string names;
+    for (const std::string& n : action_.names) names += (names.empty() ? "" : ", ") + n;
+    throw vn::Error(name_ + ": an action has " + std::to_string(action_.size()) + " entries (" + names + "), not " +
                     std::to_string(action.size()));
   }
-  const Eigen::Vector4d a = action.cwiseMax(action_.low).cwiseMin(action_.high).cast<double>();
-  command_ = absolute_actions_ ? Command{a[0], a[1], a[2], a[3]} : advance(command_, a, limits_);  // Eq. (7)
+  const Eigen::VectorXd a = action.cwiseMax(action_.low).cwiseMin(action_.high).cast<double>();
+  switch (actions_) {
+    case Actions::delta: command_ = advance(command_, a.head<4>(), limits_); break;  // Eq. (7)
+    case Actions::absolute: command_ = {a[0], a[1], a[2], a[3]}; break;
+    case Actions::course: command_ = course_command(a.head<3>()); break;
+  }
   prev_remaining_ = remaining_;
   for (int tick = 0; tick < ticks_per_step_; ++tick) {
     const Eigen::Vector3d velocity = drone_.velocity();
@@ -255,6 +279,20 @@ void DroneEnv::step(const Eigen::VectorXf& action, vn::EnvStep& out) {
   ++steps_;
   ended_ = collided_ || out_of_bounds_ || reached_;
   observe(out);
+}
+
+// The command that flies (turn, altitude, speed) for this step, set once as the pilot sets
+// its own, within the command's limits.
+Command DroneEnv::course_command(const Eigen::Vector3d& course) const {
+  const Eigen::Vector3d position = drone_.position();
+  const Eigen::Vector3d nose = drone_.orientation() * Eigen::Vector3d::UnitX();
+  const Eigen::Vector2d to_goal = (world_.destination - position).head<2>();
+  const double bearing = std::atan2(to_goal.y(), to_goal.x()) + course[0];
+  const vn::pilots::Flight flight{position, drone_.velocity(), std::atan2(nose.y(), nose.x()), command_.yaw};
+  const Eigen::Vector4d c = vn::pilots::fly(
+      law_, flight, {Eigen::Vector2d(std::cos(bearing), std::sin(bearing)), bearing, course[2], course[1]});
+  return {std::clamp(c[0], -limits_.pitch, limits_.pitch), std::clamp(c[1], -limits_.roll, limits_.roll),
+          std::clamp(c[2], -limits_.yaw, limits_.yaw), std::clamp(c[3], 0.0, 1.0)};
 }
 
 bool DroneEnv::top_down_map(int width, int height, vn::TopDownMap& out) const {

@@ -1,17 +1,9 @@
 // pilot: a scripted flight controller for the drone worlds, learning nothing — the
 // platform's reference for what a decent controller reaches, as PD controllers are in
-// control benchmarks. It flies from the features alone, blind to the camera:
-//
-//   heading   turn to face the destination, or the next of its waypoints (the yaw
-//             command moves by the heading error; the env bounds it)
-//   speed     v* toward the destination, cruise_speed, less within approach_distance and
-//             while more than climb_band below cruise_altitude
-//   tilt      pitch and roll that ask for a = velocity_gain·(v* − v) + drag·v*, in the
-//             heading's frame: angle = atan(a / g), within ±max_tilt
-//   height    a_up = climb_gain·(v_up* − v_up), v_up* = altitude_gain·(cruise_altitude − h)
-//             within ±max_climb, and the
-//             throttle that gives it at that tilt: hover·(1 + a_up/g) / (cos pitch · cos roll);
-//             height comes first: the tilt is cut to what full throttle can hold it at
+// control benchmarks. It flies from the features alone, blind to the camera: toward the
+// destination (or the next of its waypoints) at cruise_speed, less within
+// approach_distance, at cruise_altitude, through the flight law of
+// <vn/pilots/velocity_law.hpp> (heading, tilt and throttle for one agent step).
 //
 //   detour    with detour_angle > 0, each episode flies its heading turned by an angle of its
 //             own, drawn in ±detour_angle from the episode's seed (begin_episode), fading to
@@ -19,24 +11,22 @@
 //             destination: a blind exploration guide that tries a way round on one side or the
 //             other, not knowing which is free (the vision benchmark's guide)
 //
-// Each law holds for one agent step (step_seconds), so the gains are per step: a velocity
-// gain of 1 would ask to remove the whole error within it.
-//
 // A policy is a function of one observation, so the pilot needs what the Eq. (5) features
 // lack (the state they make is not Markov): the velocity and the command the drone holds
 // (env params observe_velocity and observe_command). With action_mode delta its action is
-// the change from the held command to its own (Eq. 7); with absolute, its command.
+// the change from the held command to its own (Eq. 7); with absolute, its command; with
+// course, the course itself (turn, altitude, speed), which the env flies through the same law.
 #include <algorithm>
 #include <cmath>
 #include <Eigen/Geometry>
 #include <numbers>
 #include <vn/pilots/drone_readings.hpp>
+#include <vn/pilots/velocity_law.hpp>
 #include <vn/plugin.hpp>
 #include <vn/rng.hpp>
 
 namespace {
 
-using vn::pilots::kGravity;
 using vn::pilots::wrap;
 
 class Pilot final : public vn::Agent {
@@ -77,14 +67,14 @@ class Pilot final : public vn::Agent {
       : cruise_altitude_(p.number("cruise_altitude")),
         cruise_speed_(p.number("cruise_speed")),
         approach_distance_(p.number("approach_distance")),
-        climb_band_(p.number("climb_band")),
-        velocity_gain_(p.number("velocity_gain")),
-        drag_(p.number("drag")),
-        altitude_gain_(p.number("altitude_gain")),
-        max_climb_(p.number("max_climb")),
-        climb_gain_(p.number("climb_gain")),
-        max_tilt_(p.number("max_tilt")),
-        hover_(p.number("hover_throttle")),
+        law_{.velocity_gain = p.number("velocity_gain"),
+             .drag = p.number("drag"),
+             .altitude_gain = p.number("altitude_gain"),
+             .max_climb = p.number("max_climb"),
+             .climb_gain = p.number("climb_gain"),
+             .max_tilt = p.number("max_tilt"),
+             .hover = p.number("hover_throttle"),
+             .climb_band = p.number("climb_band")},
         detour_angle_(p.number("detour_angle")),
         detour_distance_(p.number("detour_distance")),
         low_(context.action.low),
@@ -99,9 +89,11 @@ class Pilot final : public vn::Agent {
     position_ = at("position_n");
     destination_ = at("destination_n");
     orientation_ = at("orientation_w");
-    velocity_ = at("velocity_n");
-    command_ = at("command_pitch");
-    absolute_ = vn::pilots::absolute_actions(context, "pilot");
+    mode_ = vn::pilots::drone_actions(context, "pilot");
+    if (mode_ != Mode::course) {  // the env flies a course through the law itself
+      velocity_ = at("velocity_n");
+      command_ = at("command_pitch");
+    }
   }
 
   void begin_episode(std::uint64_t seed) override {
@@ -111,10 +103,9 @@ class Pilot final : public vn::Agent {
 
   void policy(const vn::Observation& obs, Eigen::VectorXf& action) override {
     const Eigen::VectorXd f = obs.features.cast<double>();
-    const Eigen::Vector3d position = f.segment<3>(position_), velocity = f.segment<3>(velocity_);
+    const Eigen::Vector3d position = f.segment<3>(position_);
     const Eigen::Vector3d to_goal = f.segment<3>(destination_) - position;
     const Eigen::Quaterniond q(f[orientation_], f[orientation_ + 1], f[orientation_ + 2], f[orientation_ + 3]);
-    const Eigen::Vector4d held = f.segment<4>(command_);
 
     // Heading: the nose's bearing, and the yaw command turned by its error to the goal's.
     const Eigen::Vector3d nose = q * Eigen::Vector3d::UnitX();
@@ -129,35 +120,30 @@ class Pilot final : public vn::Agent {
         break;
       }
     }
+    // This episode's detour turns the way; it fades to none near the destination.
+    const double fade = detour_distance_ > 0 ? std::clamp(to_goal.head<2>().norm() / detour_distance_ - 1, 0.0, 1.0) : 1.0;
+    if (detour_ * fade != 0) horizontal = Eigen::Rotation2Dd(detour_ * fade) * horizontal;
     const double distance = horizontal.norm();
-    const double to_goal_distance = to_goal.head<2>().norm();
-    const double fade = detour_distance_ > 0 ? std::clamp(to_goal_distance / detour_distance_ - 1, 0.0, 1.0) : 1.0;
-    const double turn = detour_ * fade;
-    if (turn != 0) horizontal = Eigen::Rotation2Dd(turn) * horizontal;
     const double bearing = distance > 0 ? std::atan2(horizontal.y(), horizontal.x()) : heading;
-    const double yaw = held[2] + wrap(bearing - heading);
 
-    // Speed and tilt, in the heading's frame (forward, right).
     double speed = cruise_speed_;
     if (approach_distance_ > 0) speed *= std::min(1.0, distance / approach_distance_);
-    if (climb_band_ > 0) speed *= std::clamp(1 - (cruise_altitude_ + position.z()) / climb_band_, 0.0, 1.0);
-    const Eigen::Vector2d wanted = distance > 0 ? Eigen::Vector2d(horizontal / distance * speed) : Eigen::Vector2d::Zero();
-    const Eigen::Vector2d a = velocity_gain_ * (wanted - velocity.head<2>()) + drag_ * wanted;
-    const double forward = a.x() * std::cos(heading) + a.y() * std::sin(heading);
-    const double right = -a.x() * std::sin(heading) + a.y() * std::cos(heading);
-    // Height first: NED's d points down. The thrust's vertical share, hover·(1 + a_up/g),
-    // bounds the tilt: cos(tilt) must leave it within full throttle.
-    const double climb_wanted = std::clamp(altitude_gain_ * (cruise_altitude_ + position.z()), -max_climb_, max_climb_);
-    const double climb = climb_gain_ * (climb_wanted + velocity.z());
-    const double lift = std::clamp(hover_ * (1 + climb / kGravity), 0.0, 1.0);
-    const double tilt = std::min(max_tilt_, std::acos(lift));
-    const double pitch = std::clamp(std::atan2(forward, kGravity), -tilt, tilt);
-    const double roll = std::clamp(std::atan2(right, kGravity), -tilt, tilt);
-    const double throttle = std::clamp(lift / (std::cos(pitch) * std::cos(roll)), 0.0, 1.0);
-
-    Eigen::Vector4d command(pitch, roll, yaw, throttle);
-    if (!absolute_) command -= held;  // Eq. (7): the change that makes the held command this one
-    action = command.cast<float>().cwiseMax(low_).cwiseMin(high_);
+    if (mode_ == Mode::course) {
+      // The env flies the course through the same law: the turn from the destination's
+      // bearing, the altitude, the speed.
+      const double to_destination = std::atan2(to_goal.y(), to_goal.x());
+      action << static_cast<float>(wrap(bearing - to_destination)), static_cast<float>(cruise_altitude_),
+          static_cast<float>(speed);
+    } else {
+      const vn::pilots::Course course{distance > 0 ? Eigen::Vector2d(horizontal / distance) : Eigen::Vector2d::Zero(),
+                                      bearing, speed, cruise_altitude_};
+      const Eigen::Vector3d velocity = f.segment<3>(velocity_);
+      const Eigen::Vector4d held = f.segment<4>(command_);
+      Eigen::Vector4d command = vn::pilots::fly(law_, {position, velocity, heading, held[2]}, course);
+      if (mode_ == Mode::delta) command -= held;  // Eq. (7): the change that makes the held command this one
+      action = command.cast<float>();
+    }
+    action = action.cwiseMax(low_).cwiseMin(high_);
   }
 
   void learn(vn::ReplayBuffer&, vn::Rng&, std::span<double>) override {}
@@ -165,13 +151,15 @@ class Pilot final : public vn::Agent {
   void load(std::istream&) override {}
 
  private:
-  double cruise_altitude_, cruise_speed_, approach_distance_, climb_band_, velocity_gain_, drag_, altitude_gain_, max_climb_,
-      climb_gain_, max_tilt_, hover_, detour_angle_, detour_distance_;
+  using Mode = vn::pilots::DroneActions;
+  double cruise_altitude_, cruise_speed_, approach_distance_;
+  vn::pilots::VelocityLaw law_;
+  double detour_angle_, detour_distance_;
   double detour_ = 0;  // this episode's turn (rad), from begin_episode
   std::vector<Eigen::Vector2d> waypoints_;
   Eigen::VectorXf low_, high_;
   Eigen::Index position_ = 0, destination_ = 0, orientation_ = 0, velocity_ = 0, command_ = 0;
-  bool absolute_ = false;
+  Mode mode_ = Mode::delta;
 };
 
 }  // namespace

@@ -77,6 +77,27 @@ TEST(Pilot, ADetourOfItsOwnEachEpisodeFindsWaysRoundTheBlockingHouse) {
   EXPECT_GE(arrivals_only_by_detour, 4);
 }
 
+// action_mode course: the env flies (turn, altitude, speed) through the pilot's own flight
+// law, so the pilot's course (turn 0 or its detour, its altitude and speed) is its flight
+// under absolute commands, episode by episode (to the rounding of the features the pilot
+// reads as floats).
+TEST(Pilot, ItsCourseFlownByTheEnvIsItsOwnFlight) {
+  Config config = Config::load(VN_SOURCE_DIR "/configs/vision/baselines/pilot_neighborhood.yaml");
+  config.set("run.train_worlds=[1001,10000]");
+  config.set("run.eval_worlds=[1,20]");
+  config.set("agent.params.detour_angle=0.7");
+  config.set("env.params.action_mode=absolute");
+  const auto commands = evaluate(config, 20);
+  config.set("env.params.action_mode=course");
+  const auto course = evaluate(config, 20);
+  for (std::size_t i = 0; i < commands.size(); ++i) {
+    EXPECT_EQ(course[i].success, commands[i].success) << "world " << *commands[i].world_seed;
+    EXPECT_EQ(course[i].steps, commands[i].steps) << "world " << *commands[i].world_seed;
+    EXPECT_NEAR(course[i].total_return, commands[i].total_return, 1e-3) << "world " << *commands[i].world_seed;
+  }
+  EXPECT_GE(success_rate(course), 0.25);
+}
+
 TEST(Pilot, FliesTheCitysStreetThroughItsWaypoint) {
   const auto episodes = evaluate(Config::load(VN_SOURCE_DIR "/configs/pilot/city.yaml"), 5);
   EXPECT_EQ(success_rate(episodes), 1.0);

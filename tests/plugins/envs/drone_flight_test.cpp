@@ -227,6 +227,43 @@ TEST(DroneFlight, DeltaActionsAddUpInTheObservedCommand) {
   EXPECT_THROW(f.feature("velocity_n"), vn::Error);  // not observed unless asked
 }
 
+// action_mode course: (turn, altitude, speed), flown for each step by the pilot's flight
+// law. Held, the drone climbs to the altitude and flies at the speed along the turned
+// bearing to the destination.
+TEST(DroneFlight, CourseActionsFlyTheTurnedBearingAtTheAltitudeAndSpeedAsked) {
+  const auto course_env = [] {
+    return drone_env("open_field", [](vn::Params& p) {
+      p.set("action_mode", std::string("course"));
+      p.set("observe_velocity", true);
+      p.set("max_altitude", 20.0);
+    });
+  };
+  Flight f(course_env());
+  const vn::ActionSpec& a = f.env->action_spec();
+  EXPECT_EQ(a.names, (std::vector<std::string>{"turn", "altitude", "speed"}));
+  EXPECT_FLOAT_EQ(a.low[0], -1.570796f);
+  EXPECT_FLOAT_EQ(a.high[1], 20);
+  EXPECT_FLOAT_EQ(a.high[2], 14);
+  for (const float turn : {0.0f, 0.5f}) {
+    Flight g(course_env());
+    Eigen::VectorXf action(3);
+    action << turn, 12, 8;
+    for (int t = 0; t < 6; ++t) g.env->step(action, g.now);
+    ASSERT_FALSE(g.now.terminated) << "turn " << turn;
+    EXPECT_NEAR(g.signal("altitude"), 12, 1.0) << "turn " << turn;
+    const Eigen::Vector2d v(g.feature("velocity_n"), g.feature("velocity_e"));
+    EXPECT_NEAR(v.norm(), 8, 1.0) << "turn " << turn;
+    const Eigen::Vector2d to_goal(g.feature("destination_n") - g.feature("position_n"),
+                                  g.feature("destination_e") - g.feature("position_e"));
+    const double off = std::remainder(std::atan2(v.y(), v.x()) - std::atan2(to_goal.y(), to_goal.x()), 2 * M_PI);
+    EXPECT_NEAR(off, turn, 0.1) << "turn " << turn;
+  }
+  Eigen::VectorXf four(4);
+  four.setZero();
+  EXPECT_NE(vn::test::error_of([&] { f.env->step(four, f.now); }).find("3 entries (turn, altitude, speed), not 4"),
+            std::string::npos);
+}
+
 TEST(DroneFlight, WithoutImagesTheCameraStillMeasuresMinDepth) {
   Flight f(drone_env("wall_ahead", [](vn::Params& p) { p.set("images", false); }));
   const vn::ObservationSpec& spec = f.env->observation_spec();

@@ -29,15 +29,30 @@ inline Eigen::Index feature(const vn::Context& context, const std::string& agent
   return static_cast<Eigen::Index>(it - names.begin());
 }
 
-// True when an action is the command (pitch, roll, yaw, throttle: action_mode absolute),
-// false when it is the command's change (Eq. 7); throws for any other action.
-inline bool absolute_actions(const vn::Context& context, const std::string& agent) {
+// The drone env's action modes: the command's change (Eq. 7), the command itself (pitch,
+// roll, yaw, throttle), or a course the env flies (turn, altitude, speed).
+enum class DroneActions { delta, absolute, course };
+
+// The mode of the env's actions; throws for an env whose actions are none of these.
+inline DroneActions drone_actions(const vn::Context& context, const std::string& agent) {
   const std::vector<std::string>& actions = context.action.names;
-  if (actions == std::vector<std::string>{"pitch", "roll", "yaw", "throttle"}) return true;
-  if (actions == std::vector<std::string>{"delta_pitch", "delta_roll", "delta_yaw", "delta_throttle"}) return false;
+  if (actions == std::vector<std::string>{"delta_pitch", "delta_roll", "delta_yaw", "delta_throttle"})
+    return DroneActions::delta;
+  if (actions == std::vector<std::string>{"pitch", "roll", "yaw", "throttle"}) return DroneActions::absolute;
+  if (actions == std::vector<std::string>{"turn", "altitude", "speed"}) return DroneActions::course;
   throw vn::Error(agent +
-                  ": it flies the drone's four commands (pitch, roll, yaw, throttle, or their deltas); this env's "
-                  "actions are others");
+                  ": it flies a drone env's actions (pitch, roll, yaw, throttle; their deltas; or turn, altitude, "
+                  "speed); this env's actions are others");
+}
+
+// True when an action is the command (action_mode absolute), false when it is the
+// command's change (Eq. 7); throws for a course or any other action.
+inline bool absolute_actions(const vn::Context& context, const std::string& agent) {
+  const DroneActions mode = drone_actions(context, agent);
+  if (mode == DroneActions::course) {
+    throw vn::Error(agent + ": it flies the drone's four commands (action_mode delta or absolute), not a course");
+  }
+  return mode == DroneActions::absolute;
 }
 
 }  // namespace vn::pilots

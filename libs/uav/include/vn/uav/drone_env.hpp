@@ -16,7 +16,12 @@
 // w, x, y, z, body FRD to NED, w ≥ 0), position (3), destination (3), remaining distance
 // (m) and angle to the destination (rad, Eqs. 3-4). observe_velocity appends the velocity
 // (velocity_n/e/d, m/s) and observe_command the command held (command_pitch/roll/yaw/throttle);
-// action_mode absolute makes an action the command itself rather than its change.
+// action_mode absolute makes an action the command itself rather than its change;
+// action_mode course makes it a course, (turn, altitude, speed): the heading turned from the
+// destination's bearing (rad, within ±max_turn), the altitude to hold (m, within
+// [0, max_altitude]) and the speed (m/s, within [0, max_speed]), flown for the step through
+// the blind pilot's flight law (<vn/pilots/velocity_law.hpp>), which sets the command once a
+// step as the pilot does.
 //
 // Signals: collided, min_depth (m, the depth map's minimum, measured with depth off too),
 // remaining_distance, prev_remaining_distance (before this step), angle_to_goal (rad),
@@ -31,6 +36,7 @@
 #include <optional>
 #include <string>
 #include <vector>
+#include <vn/pilots/velocity_law.hpp>
 #include <vn/plugin.hpp>
 
 #include <vn/uav/attitude_controller.hpp>
@@ -78,6 +84,7 @@ class DroneEnv : public vn::Environment {
 
  private:
   void check_route() const;
+  Command course_command(const Eigen::Vector3d& course) const;
   void observe(vn::EnvStep& out);
 
   std::string name_;
@@ -92,7 +99,11 @@ class DroneEnv : public vn::Environment {
   double dt_;
   int ticks_per_step_;
   double reach_radius_, max_altitude_, start_jitter_, drone_radius_;
-  bool observe_rgb_, observe_depth_, absolute_actions_, observe_velocity_, observe_command_;
+  bool observe_rgb_, observe_depth_;
+  enum class Actions { delta, absolute, course } actions_;
+  vn::pilots::VelocityLaw law_;  // flies a course's actions
+  double max_turn_, max_speed_;
+  bool observe_velocity_, observe_command_;
 
   vn::ObservationSpec observation_;
   vn::ActionSpec action_;
