@@ -127,7 +127,11 @@ const Schema& exploration_schema() {
           .number("random_scale", 1.0,
                   "an epsilon-random action is uniform within the middle of the bounds ± random_scale × half the "
                   "range; 1: anywhere within the bounds (Algorithm 1)",
-                  {.min = 0, .max = 1});
+                  {.min = 0, .max = 1})
+          .string("epsilon_per", "step",
+                  "step: each step is an epsilon-step with probability epsilon (Algorithm 1, line 14); episode: each "
+                  "training episode is, all of it, so that a guide flies whole flights",
+                  {"step", "episode"});
   return schema;
 }
 
@@ -225,6 +229,7 @@ ExplorationSettings read_exploration(const Config& config) {
       .epsilon_schedule = eps.string("schedule"),
       .noise_sigma = other.number("noise_sigma"),
       .random_scale = other.number("random_scale"),
+      .per_episode = other.string("epsilon_per") == "episode",
   };
   if (settings.epsilon_schedule == "exponential" && (settings.epsilon_end <= 0 || settings.epsilon_start <= 0)) {
     throw Error(config.where("exploration.epsilon") +

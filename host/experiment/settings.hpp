@@ -61,6 +61,7 @@ struct ExplorationSettings {
   std::string epsilon_schedule;
   double noise_sigma;   // fraction of half the action range
   double random_scale;  // ε-random actions within the middle ± random_scale × half the range
+  bool per_episode;     // ε chooses whole episodes (the guide's or random), not single steps
 };
 
 struct ComponentConfig {

@@ -21,6 +21,9 @@ class Exploration {
   // Line 14: true when this step takes a random action instead of the policy's.
   bool explores(double epsilon, Rng& rng) const { return epsilon > 0 && rng.uniform() < epsilon; }
 
+  // exploration.epsilon_per: episode: ε is drawn once an episode, for all its steps.
+  bool per_episode() const { return settings_.per_episode; }
+
   // A uniform random action within the middle of the bounds ± random_scale × half the range
   // (the whole range at 1, drawn exactly as before the setting existed).
   void random_action(Eigen::VectorXf& action, Rng& rng) const;

@@ -120,11 +120,18 @@ EpisodeResult Trainer::run_episode(std::int64_t episode, std::uint64_t seed, std
   for (RunObserver* o : observers) o->on_step(episode, 0, *now, false);
 
   const std::int64_t limit = std::min(ex_.run.max_steps, step_budget);
+  // ε per step (line 14), or once for the whole episode (exploration.epsilon_per: episode).
+  const bool whole_episode = training && exploration_.per_episode();
+  const bool episode_explores = whole_episode && exploration_.explores(epsilon, explore_rng_);
+  const auto explores = [&] {
+    if (!training) return false;
+    return whole_episode ? episode_explores : exploration_.explores(epsilon, explore_rng_);
+  };
   double discount = 1;
   for (std::int64_t t = 1;; ++t) {
     checks_.at(episode, t, !training);
     // Lines 14-16: ε-greedy choice, noise, clipping.
-    if (!training || !exploration_.explores(epsilon, explore_rng_)) {
+    if (!explores()) {
       agent.policy(now->obs, action_);
       checks_.action(action_, checks_.agent());
     } else if (ex_.guide) {

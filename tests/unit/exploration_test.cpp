@@ -18,7 +18,7 @@ vn::ActionSpec two_dims() {
 
 ExplorationSettings settings(const std::string& schedule, double sigma = 0.1) {
   return {.epsilon_start = 1.0, .epsilon_end = 0.1, .epsilon_decay_episodes = 100, .epsilon_schedule = schedule,
-          .noise_sigma = sigma, .random_scale = 1.0};
+          .noise_sigma = sigma, .random_scale = 1.0, .per_episode = false};
 }
 
 TEST(Exploration, EpsilonSchedulesReachEndAtDecayEpisodes) {

@@ -134,4 +134,27 @@ TEST(Pilot, AsTheExplorationGuideItFliesTheEpsilonSteps) {
   EXPECT_EQ(success_rate(train(config)), 1.0);
 }
 
+// exploration.epsilon_per: episode: ε = 0.5 makes about half the training episodes the
+// guide's, all of them, which arrive as the pilot's do (binomially 4-16 of 20 with
+// probability 0.997); drawn step by step, random commands among the guide's break every
+// flight.
+TEST(Pilot, EpsilonPerEpisodeGivesTheGuideWholeFlights) {
+  Config config = Config::load(VN_SOURCE_DIR "/configs/pilot/neighborhood.yaml");
+  config.set("agent={plugin: random}");
+  config.set("run.episodes=20");
+  config.set("exploration={epsilon: {start: 0.5, end: 0.5}, noise_sigma: 0, guide: {plugin: pilot}}");
+  const auto train = [](Config c) {
+    auto ex = vn::host::build_experiment(c, vn::test::null_logger());
+    vn::host::Trainer trainer(ex);
+    vn::host::EpisodeLog episodes;
+    trainer.train({&episodes});
+    return episodes.episodes();
+  };
+  EXPECT_LE(success_rate(train(config)), 0.05);
+  config.set("exploration.epsilon_per=episode");
+  const auto whole = train(config);
+  EXPECT_GE(success_rate(whole), 0.2);
+  EXPECT_LE(success_rate(whole), 0.8);
+}
+
 }  // namespace
