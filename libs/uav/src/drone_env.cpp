@@ -49,6 +49,19 @@ std::string metres(const Eigen::Vector3d& v) {
   return "[" + text(v.x()) + ", " + text(v.y()) + ", " + text(v.z()) + "]";
 }
 
+// A [low, high] param; `otherwise` when it is empty.
+Eigen::Vector2d range(const vn::Params& p, const std::string& name, const Eigen::Vector2d& otherwise) {
+  const vn::NumberList& v = p.number_list(name);
+  if (v.empty()) return otherwise;
+  if (v.size() != 2 || v[0] > v[1]) {
+    throw vn::Error(name + " is [low, high] with low <= high, e.g. [" + text(otherwise[0]) + ", " +
+                    text(otherwise[1]) + "]; " +
+                    (v.size() != 2 ? std::to_string(v.size()) + " numbers" : text(v[0]) + " is above " + text(v[1])) +
+                    " will not do");
+  }
+  return {v[0], v[1]};
+}
+
 }  // namespace
 
 vn::Schema DroneEnv::schema() {
@@ -97,7 +110,11 @@ vn::Schema DroneEnv::schema() {
               {"delta", "absolute", "course"})
       .number("max_turn", 1.570796, "action_mode course: limit of the turn from the destination's bearing (rad)",
               {.min = 0, .max = std::numbers::pi})
-      .number("max_speed", 14, "action_mode course: the fastest speed an action asks for (m/s)", {.min = 0})
+      .number_list("course_altitudes", {},
+                   "action_mode course: [lowest, highest] altitude an action asks for (m); empty: [0, max_altitude]",
+                   {.min = 0})
+      .number_list("course_speeds", {0, 14}, "action_mode course: [slowest, fastest] speed an action asks for (m/s)",
+                   {.min = 0})
       .boolean("observe_velocity", false, "append the linear velocity (NED, m/s) to the Eq. (5) features")
       .boolean("observe_command", false,
                "append the flight command the drone holds (pitch, roll, yaw, throttle) to the Eq. (5) features");
@@ -128,7 +145,8 @@ DroneEnv::DroneEnv(const vn::Params& p, const vn::Context& context, WorldSource 
            .max_tilt = std::min(limits_.pitch, limits_.roll),
            .hover = 1 / p.number("thrust_to_weight")},
       max_turn_(p.number("max_turn")),
-      max_speed_(p.number("max_speed")),
+      course_altitudes_(range(p, "course_altitudes", {0, p.number("max_altitude")})),
+      course_speeds_(range(p, "course_speeds", {0, 14})),
       observe_velocity_(p.boolean("observe_velocity")),
       observe_command_(p.boolean("observe_command")),
       start_(world_.start) {
@@ -168,9 +186,8 @@ DroneEnv::DroneEnv(const vn::Params& p, const vn::Context& context, WorldSource 
 
   if (actions_ == Actions::course) {
     action_.names = {"turn", "altitude", "speed"};
-    action_.low = Eigen::Vector3f(static_cast<float>(-max_turn_), 0, 0);
-    action_.high = Eigen::Vector3f(static_cast<float>(max_turn_), static_cast<float>(max_altitude_),
-                                   static_cast<float>(max_speed_));
+    action_.low = Eigen::Vector3d(-max_turn_, course_altitudes_[0], course_speeds_[0]).cast<float>();
+    action_.high = Eigen::Vector3d(max_turn_, course_altitudes_[1], course_speeds_[1]).cast<float>();
   } else {
     action_.high.resize(4);
     action_.high << static_cast<float>(limits_.pitch), static_cast<float>(limits_.roll),

@@ -262,6 +262,19 @@ TEST(DroneFlight, CourseActionsFlyTheTurnedBearingAtTheAltitudeAndSpeedAsked) {
   four.setZero();
   EXPECT_NE(vn::test::error_of([&] { f.env->step(four, f.now); }).find("3 entries (turn, altitude, speed), not 4"),
             std::string::npos);
+  // The course's altitudes and speeds are the action's bounds.
+  Flight narrow(drone_env("open_field", [](vn::Params& p) {
+    p.set("action_mode", std::string("course"));
+    p.set("course_altitudes", vn::NumberList{7.5, 9.5});
+    p.set("course_speeds", vn::NumberList{8, 14});
+  }));
+  EXPECT_EQ(narrow.env->action_spec().low, Eigen::Vector3f(-1.570796f, 7.5f, 8));
+  EXPECT_EQ(narrow.env->action_spec().high, Eigen::Vector3f(1.570796f, 9.5f, 14));
+  const std::string backwards = vn::test::error_of([] {
+    drone_env("open_field", [](vn::Params& p) { p.set("course_speeds", vn::NumberList{14, 8}); });
+  });
+  EXPECT_NE(backwards.find("course_speeds is [low, high] with low <= high, e.g. [0, 14]; 14 is above 8"),
+            std::string::npos) << backwards;
 }
 
 TEST(DroneFlight, WithoutImagesTheCameraStillMeasuresMinDepth) {

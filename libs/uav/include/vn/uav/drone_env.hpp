@@ -19,7 +19,7 @@
 // action_mode absolute makes an action the command itself rather than its change;
 // action_mode course makes it a course, (turn, altitude, speed): the heading turned from the
 // destination's bearing (rad, within ±max_turn), the altitude to hold (m, within
-// [0, max_altitude]) and the speed (m/s, within [0, max_speed]), flown for the step through
+// course_altitudes) and the speed (m/s, within course_speeds), flown for the step through
 // the blind pilot's flight law (<vn/pilots/velocity_law.hpp>), which sets the command once a
 // step as the pilot does.
 //
@@ -102,7 +102,8 @@ class DroneEnv : public vn::Environment {
   bool observe_rgb_, observe_depth_;
   enum class Actions { delta, absolute, course } actions_;
   vn::pilots::VelocityLaw law_;  // flies a course's actions
-  double max_turn_, max_speed_;
+  double max_turn_;
+  Eigen::Vector2d course_altitudes_, course_speeds_;  // a course's [low, high]
   bool observe_velocity_, observe_command_;
 
   vn::ObservationSpec observation_;
