@@ -117,7 +117,12 @@ vn::Schema DroneEnv::schema() {
                    {.min = 0})
       .boolean("observe_velocity", false, "append the linear velocity (NED, m/s) to the Eq. (5) features")
       .boolean("observe_command", false,
-               "append the flight command the drone holds (pitch, roll, yaw, throttle) to the Eq. (5) features");
+               "append the flight command the drone holds (pitch, roll, yaw, throttle) to the Eq. (5) features")
+      .integer("obstacle_profile", 0,
+               "append N features obstacle_1..N read from the depth map: for each of N equal vertical strips of "
+               "the image, left to right, the horizontal distance (m) to the nearest surface it shows more than "
+               "1 m above the ground (depth_max where none); 0: none",
+               {.min = 0, .max = 1024});
 }
 
 DroneEnv::DroneEnv(const vn::Params& p, const vn::Context& context, WorldSource worlds, std::string name)
@@ -149,6 +154,9 @@ DroneEnv::DroneEnv(const vn::Params& p, const vn::Context& context, WorldSource 
       course_speeds_(range(p, "course_speeds", {0, 14})),
       observe_velocity_(p.boolean("observe_velocity")),
       observe_command_(p.boolean("observe_command")),
+      obstacle_profile_(static_cast<int>(p.integer("obstacle_profile"))),
+      image_width_(static_cast<int>(p.integer("width"))),
+      fov_(p.number("fov")),
       start_(world_.start) {
   check_route();
 
@@ -183,6 +191,11 @@ DroneEnv::DroneEnv(const vn::Params& p, const vn::Context& context, WorldSource 
   std::vector<std::string>& names = observation_.feature_names;
   if (observe_velocity_) names.insert(names.end(), {"velocity_n", "velocity_e", "velocity_d"});
   if (observe_command_) names.insert(names.end(), {"command_pitch", "command_roll", "command_yaw", "command_throttle"});
+  for (int i = 1; i <= obstacle_profile_; ++i) names.push_back("obstacle_" + std::to_string(i));
+  if (obstacle_profile_ > w) {
+    throw vn::Error("obstacle_profile (" + std::to_string(obstacle_profile_) + ") has more strips than the image has " +
+                    "columns (width " + std::to_string(w) + "); use at most " + std::to_string(w));
+  }
 
   if (actions_ == Actions::course) {
     action_.names = {"turn", "altitude", "speed"};
@@ -312,6 +325,32 @@ Command DroneEnv::course_command(const Eigen::Vector3d& course) const {
           std::clamp(c[2], -limits_.yaw, limits_.yaw), std::clamp(c[3], 0.0, 1.0)};
 }
 
+// Each pixel's surface point, from its range along its ray through the camera (at the drone,
+// x forward, y right, z down, the image's columns spanning fov); the strips keep the nearest
+// horizontal distance of the points more than 1 m above the ground.
+void DroneEnv::obstacle_profile(std::span<const float> range, const Eigen::Vector3d& position,
+                                const Eigen::Quaterniond& q, Eigen::Ref<Eigen::VectorXf> out) const {
+  constexpr double kAboveGround = 1.0;  // m: lower points are the ground, the road, the grass
+  const int w = image_width_, h = static_cast<int>(range.size()) / w;
+  const double tan_x = std::tan(fov_ * std::numbers::pi / 360), tan_y = tan_x * h / w;
+  const float far = observation_.depth_max;
+  out.setConstant(far);
+  const Eigen::Matrix3d to_world = q.toRotationMatrix();
+  for (int row = 0; row < h; ++row) {
+    const double y = (2 * (row + 0.5) / h - 1) * tan_y;
+    for (int col = 0; col < w; ++col) {
+      const float r = range[static_cast<std::size_t>(row) * w + col];
+      if (r >= far) continue;  // sky, or beyond the range
+      const Eigen::Vector3d ray = Eigen::Vector3d(1, (2 * (col + 0.5) / w - 1) * tan_x, y).normalized();
+      const Eigen::Vector3d point = position + to_world * (ray * r);
+      if (-point.z() <= kAboveGround) continue;
+      const float horizontal = static_cast<float>((point - position).head<2>().norm());
+      float& strip = out[col * obstacle_profile_ / w];
+      strip = std::min(strip, horizontal);
+    }
+  }
+}
+
 bool DroneEnv::top_down_map(int width, int height, vn::TopDownMap& out) const {
   draw_top_down_map(world_, physics_.time(), {start_, world_.start_yaw, world_.destination, reach_radius_}, width,
                     height, out);
@@ -342,7 +381,9 @@ void DroneEnv::observe(vn::EnvStep& out) {
   if (observe_command_) {
     out.obs.features.segment<4>(f) << static_cast<float>(command_.pitch), static_cast<float>(command_.roll),
         static_cast<float>(command_.yaw), static_cast<float>(command_.throttle);
+    f += 4;
   }
+  if (obstacle_profile_ > 0) obstacle_profile(range, position, q, out.obs.features.segment(f, obstacle_profile_));
 
   out.signals[0] = collided_;
   out.signals[1] = min_depth;

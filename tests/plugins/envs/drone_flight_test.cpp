@@ -291,4 +291,18 @@ TEST(DroneFlight, WithoutImagesTheCameraStillMeasuresMinDepth) {
   EXPECT_NEAR(f.signal("min_depth"), 5 / std::sin(0.785398), 0.1);
 }
 
+// obstacle_profile: a wall 10 m ahead, wider than the view, seen in 4 strips of the 90°
+// image: the outer strips' nearest point lies at their inner edge, atan(0.5) = 26.6° off
+// the axis, 10 / cos(26.6°) = 11.18 m away; the inner strips' on the axis, 10 m. The ground
+// (below 1 m) is no obstacle: the open field reads depth_max in every strip.
+TEST(DroneFlight, TheObstacleProfileReadsTheNearestSurfaceInEachStripOfTheDepthMap) {
+  const auto with_profile = [](vn::Params& p) { p.set("obstacle_profile", std::int64_t{4}); };
+  const Flight wall(drone_env("wall_ahead", with_profile));
+  const std::vector<double> expected{10 / std::cos(std::atan(0.5)), 10, 10, 10 / std::cos(std::atan(0.5))};
+  ASSERT_EQ(wall.env->observation_spec().features(), 18 + 4);
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(wall.feature("obstacle_" + std::to_string(i + 1)), expected[i], 0.1) << i;
+  const Flight open(drone_env("open_field", with_profile));
+  for (int i = 1; i <= 4; ++i) EXPECT_EQ(open.feature("obstacle_" + std::to_string(i)), 100) << i;
+}
+
 }  // namespace

@@ -34,6 +34,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 #include <vn/pilots/velocity_law.hpp>
@@ -85,6 +86,8 @@ class DroneEnv : public vn::Environment {
  private:
   void check_route() const;
   Command course_command(const Eigen::Vector3d& course) const;
+  void obstacle_profile(std::span<const float> range, const Eigen::Vector3d& position, const Eigen::Quaterniond& q,
+                        Eigen::Ref<Eigen::VectorXf> out) const;
   void observe(vn::EnvStep& out);
 
   std::string name_;
@@ -105,6 +108,9 @@ class DroneEnv : public vn::Environment {
   double max_turn_;
   Eigen::Vector2d course_altitudes_, course_speeds_;  // a course's [low, high]
   bool observe_velocity_, observe_command_;
+  int obstacle_profile_;  // strips of the depth map read into features
+  int image_width_;
+  double fov_;
 
   vn::ObservationSpec observation_;
   vn::ActionSpec action_;
