@@ -258,15 +258,19 @@ TEST(Quickstart, FliesTheDroneAndWritesEveryOutput) {
   EXPECT_LE(rates, 1.0 + 1e-12);  // each episode ends one way at most (or times out)
 }
 
-// Learning in the drone world, CI-sized: the whole quickstart (1000 episodes on the
-// features, under a minute) must leave a policy that reaches the destination from jittered
-// starts, where the random agent never does.
+// Learning in the drone world, CI-sized: the whole quickstart (1500 episodes on the
+// features, a minute or two) must leave a policy that reaches the destination from jittered
+// starts in 90% of the eval flights, at seed 1 and at seed 4 (which reached 50% when the
+// quickstart trained 1000 episodes), where the random agent never does.
 TEST(Quickstart, TheDroneLearnsToReachTheDestination) {
-  const fs::path dir = vn::test::test_dir() / "learned";
-  const auto learned = run_vnhost("run " VN_SOURCE_DIR "/configs/quickstart.yaml --out " + dir.string());
-  ASSERT_EQ(learned.exit_code, 0) << learned.err;
-  const YAML::Node summary = YAML::LoadFile((dir / "summary.json").string());
-  EXPECT_GE(summary["eval_success_rate"].as<double>(), 0.6);  // 100% at seed 1 (docs/results.md)
+  for (const int seed : {1, 4}) {
+    const fs::path dir = vn::test::test_dir() / ("learned_" + std::to_string(seed));
+    const auto learned = run_vnhost("run " VN_SOURCE_DIR "/configs/quickstart.yaml --set run.seed=" +
+                                    std::to_string(seed) + " --out " + dir.string());
+    ASSERT_EQ(learned.exit_code, 0) << learned.err;
+    const YAML::Node summary = YAML::LoadFile((dir / "summary.json").string());
+    EXPECT_GE(summary["eval_success_rate"].as<double>(), 0.9) << "seed " << seed;  // 100% each (docs/results.md)
+  }
 
   const fs::path random = vn::test::test_dir() / "random";
   const auto baseline = run_vnhost("run " VN_SOURCE_DIR
