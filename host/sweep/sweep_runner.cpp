@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 namespace {
 
 pid_t spawn(const SweepRun& run, int threads) {
-  std::vector<std::string> args{boost::dll::program_location().string(), "run", run.config.string()};
+  std::vector<std::string> args{vnhost_program(boost::dll::program_location().string()), "run", run.config.string()};
   for (const auto& s : run.sets) {
     args.push_back("--set");
     args.push_back(s);
@@ -54,6 +54,14 @@ pid_t spawn(const SweepRun& run, int threads) {
 int exit_code(int status) { return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status); }
 
 }  // namespace
+
+std::string vnhost_program(std::string running) {
+  // Linux names a program whose file was replaced while it ran "PATH (deleted)": a rebuild
+  // during a sweep. The runs still to start take the program now at PATH.
+  constexpr std::string_view deleted = " (deleted)";
+  if (running.ends_with(deleted)) running.erase(running.size() - deleted.size());
+  return running;
+}
 
 int run_child(const SweepRun& run, int threads) {
   const pid_t pid = spawn(run, threads);

@@ -9,6 +9,10 @@
 
 namespace vn::host {
 
+// The program a sweep starts its runs with, from the path of the running one (Boost.DLL's
+// program_location): that path, also after the file was replaced while the sweep ran.
+std::string vnhost_program(std::string running);
+
 // Runs one run to its end as a child process, its console output in <run folder>.log.
 // Returns the child's exit code.
 int run_child(const SweepRun& run, int threads);

@@ -10,6 +10,7 @@
 #include "experiment/config.hpp"
 #include "plugin_test_support.hpp"
 #include "sweep/report.hpp"
+#include "sweep/sweep_runner.hpp"
 
 namespace {
 namespace fs = std::filesystem;
@@ -330,3 +331,11 @@ TEST(ShippedSweeps, ThePaperGridHoldsTheSixteenExperimentsTimesThreeSeeds) {
 }
 
 }  // namespace
+
+// A sweep starts each run with the program at its own path, also after that file was
+// replaced by a rebuild while the sweep ran (Linux then names the running one "PATH (deleted)").
+TEST(SweepRunner, StartsItsRunsWithTheProgramAtItsPathAfterARebuild) {
+  EXPECT_EQ(vn::host::vnhost_program("/opt/viznav/bin/vnhost"), "/opt/viznav/bin/vnhost");
+  EXPECT_EQ(vn::host::vnhost_program("/opt/viznav/bin/vnhost (deleted)"), "/opt/viznav/bin/vnhost");
+  EXPECT_EQ(vn::host::vnhost_program("/tmp/a (deleted) b"), "/tmp/a (deleted) b");
+}
