@@ -23,6 +23,15 @@ std::vector<EpisodeResult> evaluate(Config config, int episodes) {
   return trainer.evaluate(episodes, {});
 }
 
+// The training episodes of a run of `config`.
+std::vector<EpisodeResult> train(const Config& config) {
+  auto ex = vn::host::build_experiment(config, vn::test::null_logger());
+  vn::host::Trainer trainer(ex);
+  vn::host::EpisodeLog episodes;
+  trainer.train({&episodes});
+  return episodes.episodes();
+}
+
 TEST(Pilot, ReachesTheNeighbourhoodsDestinationOverTheRoofs) {
   Config config = Config::load(VN_SOURCE_DIR "/configs/pilot/neighborhood.yaml");
   config.set("env.params.start_jitter=5");
@@ -122,13 +131,6 @@ TEST(Pilot, AsTheExplorationGuideItFliesTheEpsilonSteps) {
   config.set("agent={plugin: random}");
   config.set("run.episodes=6");
   config.set("exploration={epsilon: {start: 1, end: 1}, noise_sigma: 0}");
-  const auto train = [](Config c) {
-    auto ex = vn::host::build_experiment(c, vn::test::null_logger());
-    vn::host::Trainer trainer(ex);
-    vn::host::EpisodeLog episodes;
-    trainer.train({&episodes});
-    return episodes.episodes();
-  };
   EXPECT_EQ(success_rate(train(config)), 0.0);
   config.set("exploration.guide={plugin: pilot}");
   EXPECT_EQ(success_rate(train(config)), 1.0);
@@ -143,13 +145,6 @@ TEST(Pilot, EpsilonPerEpisodeGivesTheGuideWholeFlights) {
   config.set("agent={plugin: random}");
   config.set("run.episodes=20");
   config.set("exploration={epsilon: {start: 0.5, end: 0.5}, noise_sigma: 0, guide: {plugin: pilot}}");
-  const auto train = [](Config c) {
-    auto ex = vn::host::build_experiment(c, vn::test::null_logger());
-    vn::host::Trainer trainer(ex);
-    vn::host::EpisodeLog episodes;
-    trainer.train({&episodes});
-    return episodes.episodes();
-  };
   EXPECT_LE(success_rate(train(config)), 0.05);
   config.set("exploration.epsilon_per=episode");
   const auto whole = train(config);
