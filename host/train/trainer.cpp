@@ -92,6 +92,21 @@ double Trainer::reward(const Signals& now, const Signals& before, std::vector<do
   return r;
 }
 
+// Lines 14-16: the policy's action, or on an ε-step the guide's or a random one; in
+// training, noise and clipping.
+void Trainer::act(const Observation& obs, bool explores, bool training) {
+  if (!explores) {
+    ex_.agent->policy(obs, action_);
+    checks_.action(action_, checks_.agent());
+  } else if (ex_.guide) {
+    ex_.guide->policy(obs, action_);
+    checks_.action(action_, checks_.guide());
+  } else {
+    exploration_.random_action(action_, explore_rng_);
+  }
+  if (training) exploration_.add_noise_and_clip(action_, explore_rng_);
+}
+
 EpisodeResult Trainer::run_episode(std::int64_t episode, std::uint64_t seed, std::optional<std::uint64_t> world,
                                    double epsilon, Mode mode, std::int64_t step_budget,
                                    const RunObservers& observers) {
@@ -130,17 +145,7 @@ EpisodeResult Trainer::run_episode(std::int64_t episode, std::uint64_t seed, std
   double discount = 1;
   for (std::int64_t t = 1;; ++t) {
     checks_.at(episode, t, !training);
-    // Lines 14-16: ε-greedy choice, noise, clipping.
-    if (!explores()) {
-      agent.policy(now->obs, action_);
-      checks_.action(action_, checks_.agent());
-    } else if (ex_.guide) {
-      ex_.guide->policy(now->obs, action_);
-      checks_.action(action_, checks_.guide());
-    } else {
-      exploration_.random_action(action_, explore_rng_);
-    }
-    if (training) exploration_.add_noise_and_clip(action_, explore_rng_);
+    act(now->obs, explores(), training);  // lines 14-16
 
     poison(*next);
     env.step(action_, *next);  // lines 17-18

@@ -62,6 +62,16 @@ Eigen::Vector2d range(const vn::Params& p, const std::string& name, const Eigen:
   return {v[0], v[1]};
 }
 
+// obstacle_profile's strips, each at least a column of the image.
+int obstacle_strips(const vn::Params& p) {
+  const std::int64_t n = p.integer("obstacle_profile"), w = p.integer("width");
+  if (n > w) {
+    throw vn::Error("obstacle_profile (" + std::to_string(n) + ") has more strips than the image has columns (width " +
+                    std::to_string(w) + "); use at most " + std::to_string(w));
+  }
+  return static_cast<int>(n);
+}
+
 }  // namespace
 
 vn::Schema DroneEnv::schema() {
@@ -154,7 +164,7 @@ DroneEnv::DroneEnv(const vn::Params& p, const vn::Context& context, WorldSource 
       course_speeds_(range(p, "course_speeds", {0, 14})),
       observe_velocity_(p.boolean("observe_velocity")),
       observe_command_(p.boolean("observe_command")),
-      obstacle_profile_(static_cast<int>(p.integer("obstacle_profile"))),
+      obstacle_profile_(obstacle_strips(p)),
       image_width_(static_cast<int>(p.integer("width"))),
       fov_(p.number("fov")),
       start_(world_.start) {
@@ -192,11 +202,20 @@ DroneEnv::DroneEnv(const vn::Params& p, const vn::Context& context, WorldSource 
   if (observe_velocity_) names.insert(names.end(), {"velocity_n", "velocity_e", "velocity_d"});
   if (observe_command_) names.insert(names.end(), {"command_pitch", "command_roll", "command_yaw", "command_throttle"});
   for (int i = 1; i <= obstacle_profile_; ++i) names.push_back("obstacle_" + std::to_string(i));
-  if (obstacle_profile_ > w) {
-    throw vn::Error("obstacle_profile (" + std::to_string(obstacle_profile_) + ") has more strips than the image has " +
-                    "columns (width " + std::to_string(w) + "); use at most " + std::to_string(w));
-  }
 
+  make_action_spec();
+
+  signal_names_ = {
+      "collided",      "min_depth", "remaining_distance", "prev_remaining_distance", "angle_to_goal", "step", "reached",
+      "out_of_bounds", "altitude"};
+  context.log.info("world: " + std::to_string(world_.bodies.size()) + " bodies, start " + metres(world_.start) +
+                   ", destination " + metres(world_.destination) + ", " +
+                   text((world_.destination - world_.start).norm()) + " m apart");
+}
+
+// Eq. (7)'s deltas, whose bounds are half each command's range; the command itself; or a
+// course within its params' bounds.
+void DroneEnv::make_action_spec() {
   if (actions_ == Actions::course) {
     action_.names = {"turn", "altitude", "speed"};
     action_.low = Eigen::Vector3d(-max_turn_, course_altitudes_[0], course_speeds_[0]).cast<float>();
@@ -214,13 +233,6 @@ DroneEnv::DroneEnv(const vn::Params& p, const vn::Context& context, WorldSource 
       action_.names = {"delta_pitch", "delta_roll", "delta_yaw", "delta_throttle"};
     }
   }
-
-  signal_names_ = {
-      "collided",      "min_depth", "remaining_distance", "prev_remaining_distance", "angle_to_goal", "step", "reached",
-      "out_of_bounds", "altitude"};
-  context.log.info("world: " + std::to_string(world_.bodies.size()) + " bodies, start " + metres(world_.start) +
-                   ", destination " + metres(world_.destination) + ", " +
-                   text((world_.destination - world_.start).norm()) + " m apart");
 }
 
 void DroneEnv::check_route() const {

@@ -84,6 +84,7 @@ class DroneEnv : public vn::Environment {
   virtual double traffic_start(std::uint64_t /*seed*/) const { return 0; }
 
  private:
+  void make_action_spec();
   void check_route() const;
   Command course_command(const Eigen::Vector3d& course) const;
   void obstacle_profile(std::span<const float> range, const Eigen::Vector3d& position, const Eigen::Quaterniond& q,
