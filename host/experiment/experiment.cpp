@@ -108,61 +108,22 @@ std::shared_ptr<Environment> build_env(const Config& config, Logger& log) {
 
 namespace {
 
-// A config read and checked as far as it can be without building a plugin: every section,
-// every plugin found and its params validated, the reward terms' names.
-struct Plan {
-  RunSettings run;
-  ExplorationSettings exploration;
-  ComponentConfig env_config, agent_config, buffer_config, guide_config;
-  std::vector<RewardConfig> reward_configs;
-  bool guided = false;
-  Built env, agent, buffer, guide;
+// The reward terms of a config, found and their params validated, not yet built.
+struct RewardPlan {
+  std::vector<RewardConfig> configs;
   std::vector<Built> terms;
-  std::vector<std::string> term_names;  // the r_<name> columns
+  std::vector<std::string> names;  // the r_<name> columns
 };
 
-Plan plan_experiment(const Config& config) {
-  check_top_level(config);
-  Plan p;
-  p.run = read_run(config);
-  p.exploration = read_exploration(config);
-  const PluginFinder finder = plugin_finder(config);
-
-  p.env_config = read_component(config, "env");
-  p.agent_config = read_component(config, "agent");
-  p.buffer_config = read_component(config, "buffer");
-  p.reward_configs = read_rewards(config);
-  const YAML::Node& root = config.root();
-  p.guided = root["exploration"] && root["exploration"]["guide"] && !root["exploration"]["guide"].IsNull();
-  if (p.guided) p.guide_config = read_component(config, "exploration.guide");
-
-  // Load and validate every plugin before building any, so a typo anywhere is found
-  // before the (possibly slow) env is built.
-  p.env = load_component(config, finder, Kind::env, p.env_config);
-  p.agent = load_component(config, finder, Kind::agent, p.agent_config);
-  p.buffer = load_component(config, finder, Kind::buffer, p.buffer_config);
-  if (p.guided) p.guide = load_component(config, finder, Kind::agent, p.guide_config);
-  for (const auto& r : p.reward_configs) p.terms.push_back(load_component(config, finder, Kind::reward, r.component));
-
-  // Eq. (1)'s γ and the TD target's are one number in the paper: run.discount follows the
-  // agent's gamma unless the config sets it, and a config that sets the two apart is refused.
-  const bool discount_set = root["run"] && root["run"]["discount"];
-  if (p.agent.params.contains("gamma") && std::holds_alternative<double>(p.agent.params.values().at("gamma"))) {
-    const double gamma = p.agent.params.number("gamma");
-    if (!discount_set) {
-      p.run.discount = gamma;
-    } else if (gamma != p.run.discount) {
-      throw Error(config.where("run.discount") + ": run.discount " + fmt::format("{}", p.run.discount) +
-                  " and agent.params.gamma " + fmt::format("{}", gamma) +
-                  " disagree, but they are the one γ of Eq. (1) and the TD target; set one of them (run.discount "
-                  "follows the agent's gamma when it is not set)");
-    }
-  }
-
+// Reads rewards:, loads each term's plugin, and names each term's column: an identifier,
+// and one of its kind.
+RewardPlan plan_rewards(const Config& config, const PluginFinder& finder) {
+  RewardPlan p;
+  p.configs = read_rewards(config);
   std::set<std::string> names;
-  for (std::size_t i = 0; i < p.terms.size(); ++i) {
-    const RewardConfig& r = p.reward_configs[i];
-    const Descriptor& d = *p.terms[i].plugin->descriptor;
+  for (const RewardConfig& r : p.configs) {
+    p.terms.push_back(load_component(config, finder, Kind::reward, r.component));
+    const Descriptor& d = *p.terms.back().plugin->descriptor;
     const std::string name = r.name.empty() ? d.name : r.name;
     // The name heads a column of episodes.csv: a comma, quote or newline in it would break
     // every reader of the file.
@@ -180,8 +141,89 @@ Plan plan_experiment(const Config& config) {
       throw Error(config.where(r.component.key_path) + ": two reward terms are called '" + name +
                   "'; give one its own column name: - {plugin: " + d.name + ", name: OTHER}");
     }
-    p.term_names.push_back(name);
+    p.names.push_back(name);
   }
+  return p;
+}
+
+// The reward terms built, each bound to the positions of the signals it reads among
+// `signals`, which `publisher` ("env 'city'") publishes.
+std::vector<WeightedTerm> make_rewards(const Config& config, const RewardPlan& p, const std::vector<std::string>& signals,
+                                       const std::string& publisher, const ObservationSpec& obs,
+                                       const ActionSpec& action, Logger& log, std::uint64_t seed) {
+  std::vector<WeightedTerm> rewards;
+  for (std::size_t i = 0; i < p.terms.size(); ++i) {
+    const RewardConfig& r = p.configs[i];
+    const std::string& name = p.names[i];
+    auto term = make<RewardTerm>(p.terms[i], log, derive_seed(seed, seed_stream::reward_terms, i), obs, action,
+                                 r.component.key_path);
+    std::vector<std::size_t> positions;
+    for (const auto& needed : term->required_signals()) {
+      auto it = std::find(signals.begin(), signals.end(), needed);
+      if (it == signals.end()) {
+        std::string published;
+        for (const auto& s : signals) published += (published.empty() ? "" : ", ") + s;
+        throw Error(config.where(r.component.key_path) + ": reward term '" + name + "' needs the signal '" + needed +
+                    "', which " + publisher + " does not publish (it publishes: " + published + ")");
+      }
+      positions.push_back(static_cast<std::size_t>(it - signals.begin()));
+    }
+    term->bind(std::move(positions));
+    rewards.push_back({name, r.weight, std::move(term)});
+  }
+  return rewards;
+}
+
+std::string env_called(const Built& env) { return "env '" + std::string(env.plugin->descriptor->name) + "'"; }
+
+// A config read and checked as far as it can be without building a plugin: every section,
+// every plugin found and its params validated, the reward terms' names.
+struct Plan {
+  RunSettings run;
+  ExplorationSettings exploration;
+  ComponentConfig env_config, agent_config, buffer_config, guide_config;
+  bool guided = false;
+  Built env, agent, buffer, guide;
+  RewardPlan rewards;
+};
+
+Plan plan_experiment(const Config& config) {
+  check_top_level(config);
+  Plan p;
+  p.run = read_run(config);
+  p.exploration = read_exploration(config);
+  const PluginFinder finder = plugin_finder(config);
+
+  p.env_config = read_component(config, "env");
+  p.agent_config = read_component(config, "agent");
+  p.buffer_config = read_component(config, "buffer");
+  const YAML::Node& root = config.root();
+  p.guided = root["exploration"] && root["exploration"]["guide"] && !root["exploration"]["guide"].IsNull();
+  if (p.guided) p.guide_config = read_component(config, "exploration.guide");
+
+  // Load and validate every plugin before building any, so a typo anywhere is found
+  // before the (possibly slow) env is built.
+  p.env = load_component(config, finder, Kind::env, p.env_config);
+  p.agent = load_component(config, finder, Kind::agent, p.agent_config);
+  p.buffer = load_component(config, finder, Kind::buffer, p.buffer_config);
+  if (p.guided) p.guide = load_component(config, finder, Kind::agent, p.guide_config);
+  p.rewards = plan_rewards(config, finder);
+
+  // Eq. (1)'s γ and the TD target's are one number in the paper: run.discount follows the
+  // agent's gamma unless the config sets it, and a config that sets the two apart is refused.
+  const bool discount_set = root["run"] && root["run"]["discount"];
+  if (p.agent.params.contains("gamma") && std::holds_alternative<double>(p.agent.params.values().at("gamma"))) {
+    const double gamma = p.agent.params.number("gamma");
+    if (!discount_set) {
+      p.run.discount = gamma;
+    } else if (gamma != p.run.discount) {
+      throw Error(config.where("run.discount") + ": run.discount " + fmt::format("{}", p.run.discount) +
+                  " and agent.params.gamma " + fmt::format("{}", gamma) +
+                  " disagree, but they are the one γ of Eq. (1) and the TD target; set one of them (run.discount "
+                  "follows the agent's gamma when it is not set)");
+    }
+  }
+
   return p;
 }
 
@@ -214,10 +256,11 @@ YAML::Node resolved_config(const Config& config, const Plan& p) {
   out["agent"] = component(p.agent, p.agent_config.plugin);
   out["buffer"] = component(p.buffer, p.buffer_config.plugin);
   if (p.guided) out["exploration"]["guide"] = component(p.guide, p.guide_config.plugin);
-  for (std::size_t i = 0; i < p.terms.size(); ++i) {
-    YAML::Node node = component(p.terms[i], p.reward_configs[i].component.plugin);
-    node["name"] = p.term_names[i];
-    node["weight"] = to_yaml(ParamValue(p.reward_configs[i].weight));
+  const RewardPlan& r = p.rewards;
+  for (std::size_t i = 0; i < r.terms.size(); ++i) {
+    YAML::Node node = component(r.terms[i], r.configs[i].component.plugin);
+    node["name"] = r.names[i];
+    node["weight"] = to_yaml(ParamValue(r.configs[i].weight));
     out["rewards"].push_back(node);
   }
   return out;
@@ -251,32 +294,37 @@ Experiment build_experiment(const Config& config, Logger& log) {
   ex.buffer = make<ReplayBuffer>(p.buffer, log, derive_seed(seed, seed_stream::buffer), obs, action, "buffer");
   if (p.guided) ex.guide = make<Agent>(p.guide, log, derive_seed(seed, seed_stream::guide), obs, action, "exploration.guide");
 
-  const std::vector<std::string>& signals = ex.env->signal_names();
-  for (std::size_t i = 0; i < p.terms.size(); ++i) {
-    const RewardConfig& r = p.reward_configs[i];
-    const std::string& name = p.term_names[i];
-    auto term = make<RewardTerm>(p.terms[i], log, derive_seed(seed, seed_stream::reward_terms, i), obs, action, r.component.key_path);
-    std::vector<std::size_t> positions;
-    for (const auto& needed : term->required_signals()) {
-      auto it = std::find(signals.begin(), signals.end(), needed);
-      if (it == signals.end()) {
-        std::string published;
-        for (const auto& s : signals) published += (published.empty() ? "" : ", ") + s;
-        throw Error(config.where(r.component.key_path) + ": reward term '" + name + "' needs the signal '" + needed +
-                    "', which env '" + p.env.plugin->descriptor->name +
-                    "' does not publish (it publishes: " + published + ")");
-      }
-      positions.push_back(static_cast<std::size_t>(it - signals.begin()));
-    }
-    term->bind(std::move(positions));
-    ex.rewards.push_back({name, r.weight, std::move(term)});
-  }
+  ex.rewards = make_rewards(config, p.rewards, ex.env->signal_names(), env_called(p.env), obs, action, log, seed);
 
   ex.resolved = resolved_config(config, p);
   ex.plugins = {{"env", p.env.plugin}, {"agent", p.agent.plugin}, {"buffer", p.buffer.plugin}};
   if (p.guided) ex.plugins.emplace_back("exploration.guide", p.guide.plugin);
-  for (std::size_t i = 0; i < p.terms.size(); ++i) ex.plugins.emplace_back("rewards." + std::to_string(i), p.terms[i].plugin);
+  for (std::size_t i = 0; i < p.rewards.terms.size(); ++i) {
+    ex.plugins.emplace_back("rewards." + std::to_string(i), p.rewards.terms[i].plugin);
+  }
   return ex;
+}
+
+EnvWithRewards build_env_with_rewards(const Config& config, Logger& log) {
+  check_keys(config, "", {"plugin_path", "run", "exploration", "env", "agent", "buffer", "rewards"});
+  EnvWithRewards out;
+  out.run = read_run(config);
+  const PluginFinder finder = plugin_finder(config);
+  const Built env = load_component(config, finder, Kind::env, read_component(config, "env"));
+  const RewardPlan rewards = plan_rewards(config, finder);
+  out.env_name = env.plugin->descriptor->name;
+  out.env = make<Environment>(env, log, derive_seed(out.run.seed, seed_stream::env), {}, {}, "env");
+  out.rewards = make_rewards(config, rewards, out.env->signal_names(), env_called(env), out.env->observation_spec(),
+                             out.env->action_spec(), log, out.run.seed);
+  return out;
+}
+
+std::vector<WeightedTerm> build_rewards(const Config& config, const std::vector<std::string>& signals,
+                                        const std::string& publisher, Logger& log) {
+  check_keys(config, "", {"plugin_path", "run", "exploration", "env", "agent", "buffer", "rewards"});
+  const RunSettings run = read_run(config);
+  const RewardPlan rewards = plan_rewards(config, plugin_finder(config));
+  return make_rewards(config, rewards, signals, publisher, {}, {}, log, run.seed);
 }
 
 YAML::Node resolve_config(const Config& config) { return resolved_config(config, plan_experiment(config)); }

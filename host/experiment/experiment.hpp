@@ -52,6 +52,23 @@ Experiment build_experiment(const Config& config, Logger& log);
 // runs so before the first one starts.
 void check_experiment(const Config& config);
 
+// The env of `config` and its reward terms bound to its signals, built as build_experiment
+// builds them (the same seeds), with the run's settings: what the Python module's env steps.
+// The config needs env: and rewards:; agent:, buffer: and exploration: are not looked at.
+struct EnvWithRewards {
+  RunSettings run;
+  std::string env_name;
+  std::shared_ptr<Environment> env;
+  std::vector<WeightedTerm> rewards;
+};
+EnvWithRewards build_env_with_rewards(const Config& config, Logger& log);
+
+// Only the reward terms of `config` (its rewards: list, the same seeds), bound to `signals`,
+// the names some other source publishes (`publisher` names it in messages): reward terms
+// for a world that is not a plugin.
+std::vector<WeightedTerm> build_rewards(const Config& config, const std::vector<std::string>& signals,
+                                        const std::string& publisher, Logger& log);
+
 // Only the env of `config`, as build_experiment builds it (the same seed), for pictures of
 // its world: the rest of the config is not looked at beyond its run section.
 std::shared_ptr<Environment> build_env(const Config& config, Logger& log);

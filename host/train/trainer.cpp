@@ -36,6 +36,10 @@ std::uint64_t train_episode_seed(std::uint64_t run_seed, std::int64_t index) {
   return derive_seed(run_seed, seed_stream::train_episodes, static_cast<std::uint64_t>(index));
 }
 
+std::uint64_t eval_episode_seed(std::uint64_t run_seed, std::int64_t index) {
+  return derive_seed(run_seed, seed_stream::eval_episodes, static_cast<std::uint64_t>(index));
+}
+
 std::optional<std::uint64_t> train_world(const RunSettings& run, std::int64_t index) {
   const WorldRange& r = run.train_worlds;
   if (r.empty()) return std::nullopt;
@@ -218,8 +222,8 @@ std::vector<EpisodeResult> Trainer::evaluate(std::int64_t episodes, const RunObs
   elapsed_before_ = 0;
   std::vector<EpisodeResult> results;
   for (std::int64_t i = 0; i < episodes; ++i) {
-    results.push_back(run_episode(i + 1, derive_seed(ex_.run.seed, seed_stream::eval_episodes, static_cast<std::uint64_t>(i)),
-                                  eval_world(ex_.run, i), 0, Mode::evaluate, ex_.run.max_steps, observers));
+    results.push_back(run_episode(i + 1, eval_episode_seed(ex_.run.seed, i), eval_world(ex_.run, i), 0,
+                                  Mode::evaluate, ex_.run.max_steps, observers));
   }
   start_ = training_start;
   elapsed_before_ = training_before;

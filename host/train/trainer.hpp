@@ -51,6 +51,9 @@ struct TrainerState {
 // The env seed of training episode `index` (0-based) of a run seeded `run_seed`.
 std::uint64_t train_episode_seed(std::uint64_t run_seed, std::int64_t index);
 
+// The env seed of evaluation episode `index` (0-based): the same at every evaluation.
+std::uint64_t eval_episode_seed(std::uint64_t run_seed, std::int64_t index);
+
 // The world of training episode `index` (0-based): drawn from run.train_worlds by the run's
 // seed and the index, so a resumed run flies the worlds an uninterrupted one does; none
 // when the run flies the env's own world.
