@@ -100,7 +100,15 @@ EglContext::~EglContext() {
 }
 
 void EglContext::make_current() {
-  if (eglGetCurrentContext() != context_) eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_);
+  if (eglGetCurrentContext() == context_) return;
+  // A context is current in one thread at a time, and it stays current in the thread that
+  // made it: an env stepped from another thread would render nothing, so say so.
+  if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) {
+    throw vn::Error(eglGetError() == EGL_BAD_ACCESS
+                        ? "the camera's OpenGL context is current in another thread: step an env in the thread "
+                          "that made it (viznav.VectorEnv makes each env in the thread that steps it)"
+                        : "the camera's OpenGL context could not be made current (eglMakeCurrent failed)");
+  }
 }
 
 }  // namespace vn::uav
