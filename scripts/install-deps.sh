@@ -18,9 +18,17 @@ packages=(
   libxxhash-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
+  # the viznav Python module (pybind11) and its tests
+  python3-dev pybind11-dev python3-numpy python3-pytest
   # sweeps over several machines
   libopenmpi-dev openmpi-bin
 )
+
+# `install-deps.sh peers`: also what the PyTorch peers need (bench/peers, examples/python):
+# PyTorch with OpenBLAS (its oneDNN convolutions, OpenBLAS GEMMs). Not needed by make test.
+if [ "${1:-}" = peers ]; then
+  packages+=(python3-torch libopenblas0-pthread)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -66,3 +66,17 @@ if(VN_E2E_TESTS)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sdk/out_of_tree.sh ${PROJECT_BINARY_DIR})
   set_tests_properties(sdk.out_of_tree_plugin PROPERTIES TIMEOUT 300)
 endif()
+
+# The viznav Python module, as a Python user meets it: pytest over the module in the build
+# tree, with the real plugins and the vnhost it is compared with. One test per file.
+if(VN_PYTHON)
+  file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(file ${python_tests})
+    get_filename_component(name ${file} NAME_WE)
+    add_test(NAME python.${name}
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${file}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(python.${name} PROPERTIES LABELS python
+      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;VNHOST=$<TARGET_FILE:vnhost>")
+  endforeach()
+endif()

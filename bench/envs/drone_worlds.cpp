@@ -96,6 +96,10 @@ void BM_NeighborhoodRandomSteps(benchmark::State& state) { random_steps(state, "
 void BM_CityRandomSteps(benchmark::State& state) { random_steps(state, "city", true); }
 void BM_CityRandomStepsNoTraffic(benchmark::State& state) { random_steps(state, "city", false); }
 BENCHMARK(BM_NeighborhoodRandomSteps)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3);
+// Two envs in two threads of one process, each made in its thread: the ceiling of
+// viznav.VectorEnv(n=2) (docs/python.md), with nothing of Python in the way.
+BENCHMARK(BM_NeighborhoodRandomSteps)->Name("BM_NeighborhoodRandomStepsTwoThreads")->Threads(2)
+    ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3);
 BENCHMARK(BM_CityRandomSteps)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3);
 BENCHMARK(BM_CityRandomStepsNoTraffic)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3);
 
