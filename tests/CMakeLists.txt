@@ -77,6 +77,6 @@ if(VN_PYTHON)
              COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${file}
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
     set_tests_properties(python.${name} PROPERTIES LABELS python
-      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;VNHOST=$<TARGET_FILE:vnhost>")
+      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;VNHOST=$<TARGET_FILE:vnhost>;VN_FIXTURE_DIR=${VN_FIXTURE_DIR}")
   endforeach()
 endif()

@@ -1,5 +1,7 @@
 """viznav's env: Gymnasium's API over the env plugins, and one clear error for bad input."""
 import math
+import os
+import pathlib
 
 import numpy as np
 import pytest
@@ -150,3 +152,15 @@ def test_the_quickstarts_guide_from_python_reaches_the_destination(source):
         assert info["reached"] == 1 and info["collided"] == 0
     with pytest.raises(viznav.Error, match=r"role is 'agent' or 'exploration.guide'"):
         viznav.make_agent(config, "critic")
+
+
+def test_an_out_of_tree_env_plugin_by_its_path_or_its_folder():
+    # tests/fixtures/counter_env.cpp: the feature and the reward signal are the step count.
+    fixtures = pathlib.Path(os.environ.get("VN_FIXTURE_DIR", pathlib.Path(__file__).parents[2] / "build/test_fixtures"))
+    for env in (viznav.make(str(fixtures / "env_counter.so"), terminate_at=3),
+                viznav.make("counter", plugin_path=[fixtures], terminate_at=3)):
+        obs, _ = env.reset(seed=1)
+        steps = [env.step([0.0]) for _ in range(3)]
+        assert [s[1] for s in steps] == [1.0, 2.0, 3.0]
+        assert [bool(s[2]) for s in steps] == [False, False, True]
+        assert steps[-1][0][0] == 3.0
