@@ -1,6 +1,7 @@
 #include <vn/uav/drone_env.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -10,6 +11,16 @@
 
 namespace vn::uav {
 namespace {
+
+// The signals a drone world publishes, in signal_names()'s order, named once side by side:
+// a step writes each by its name (put(Signal::reached, ...)), never as signals[6].
+enum class Signal : std::size_t {
+  collided, min_depth, remaining_distance, prev_remaining_distance, angle_to_goal, step, reached, out_of_bounds, altitude
+};
+constexpr std::array<const char*, 9> kSignalNames = {
+    "collided", "min_depth", "remaining_distance", "prev_remaining_distance", "angle_to_goal", "step", "reached",
+    "out_of_bounds", "altitude"};
+static_assert(kSignalNames.size() == static_cast<std::size_t>(Signal::altitude) + 1, "a name for every signal");
 
 constexpr int kPaperFeatures = 18;  // Eq. (5)
 
@@ -205,9 +216,7 @@ DroneEnv::DroneEnv(const vn::Params& p, const vn::Context& context, WorldSource 
 
   make_action_spec();
 
-  signal_names_ = {
-      "collided",      "min_depth", "remaining_distance", "prev_remaining_distance", "angle_to_goal", "step", "reached",
-      "out_of_bounds", "altitude"};
+  signal_names_.assign(kSignalNames.begin(), kSignalNames.end());
   context.log.info("world: " + std::to_string(world_.bodies.size()) + " bodies, start " + metres(world_.start) +
                    ", destination " + metres(world_.destination) + ", " +
                    text((world_.destination - world_.start).norm()) + " m apart");
@@ -397,15 +406,16 @@ void DroneEnv::observe(vn::EnvStep& out) {
   }
   if (obstacle_profile_ > 0) obstacle_profile(range, position, q, out.obs.features.segment(f, obstacle_profile_));
 
-  out.signals[0] = collided_;
-  out.signals[1] = min_depth;
-  out.signals[2] = remaining_;
-  out.signals[3] = prev_remaining_;
-  out.signals[4] = angle;
-  out.signals[5] = steps_;
-  out.signals[6] = reached_;
-  out.signals[7] = out_of_bounds_;
-  out.signals[8] = -position.z();
+  auto put = [&](Signal k, double value) { out.signals[static_cast<std::size_t>(k)] = value; };
+  put(Signal::collided, collided_);
+  put(Signal::min_depth, min_depth);
+  put(Signal::remaining_distance, remaining_);
+  put(Signal::prev_remaining_distance, prev_remaining_);
+  put(Signal::angle_to_goal, angle);
+  put(Signal::step, static_cast<double>(steps_));
+  put(Signal::reached, reached_);
+  put(Signal::out_of_bounds, out_of_bounds_);
+  put(Signal::altitude, -position.z());
   out.terminated = ended_;
 }
 

@@ -6,6 +6,7 @@
 namespace {
 
 using vn::actor_critic::ActorCritic;
+using vn::actor_critic::Stat;
 namespace nn = vn::nn;
 
 class Ddpg final : public ActorCritic {
@@ -14,9 +15,7 @@ class Ddpg final : public ActorCritic {
 
   Ddpg(const vn::Params& p, const vn::Context& context) : ActorCritic(p, context, 1, "ddpg") {}
 
-  std::vector<std::string> stat_names() const override {
-    return {"critic_loss", "actor_loss", "q_mean", "target_mean", "actor_saturation"};
-  }
+  std::vector<std::string> stat_names() const override { return stat_names_with("q_mean"); }
 
   void learn(vn::ReplayBuffer& buffer, vn::Rng& rng, std::span<double> stats) override {
     if (!sample(buffer, rng)) return;  // lines 2-7
@@ -34,17 +33,17 @@ class Ddpg final : public ActorCritic {
     const nn::View current_q = q.net.forward(with_action(state(), actions(), state_action_));
 
     // Lines 14-21 with one critic: the (importance-weighted) squared error; priorities |q′* − q̃|.
-    stats[0] = update_critic(q, current_q, y);
+    stats[Stat::critic_loss] = update_critic(q, current_q, y);
     update_encoder();  // a shared encoder learns from the critics' loss alone
     if (buffer.prioritized()) update_priorities(buffer, current_q, y);
-    stats[2] = current_q.mean();  // before the actor update runs the critic again, over current_q
-    stats[3] = y.mean();
+    stats[Stat::q_mean] = current_q.mean();  // before the actor update runs the critic again, over current_q
+    stats[Stat::target_mean] = y.mean();
 
     // Lines 22-28 on every step: the actor on −mean Q(s, μ(s)), then the targets.
     actor_loss_ = update_actor(q);
     soft_update_targets();
-    stats[1] = actor_loss_;
-    stats[4] = actor_saturation_;
+    stats[Stat::actor_loss] = actor_loss_;
+    stats[Stat::actor_saturation] = actor_saturation_;
   }
 
  private:

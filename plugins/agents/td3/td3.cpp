@@ -9,6 +9,7 @@
 namespace {
 
 using vn::actor_critic::ActorCritic;
+using vn::actor_critic::Stat;
 namespace nn = vn::nn;
 
 class Td3 final : public ActorCritic {
@@ -27,9 +28,7 @@ class Td3 final : public ActorCritic {
         noise_clip_(p.number("noise_clip")),
         policy_freq_(static_cast<std::uint64_t>(p.integer("policy_freq"))) {}
 
-  std::vector<std::string> stat_names() const override {
-    return {"critic_loss", "actor_loss", "q1_mean", "target_mean", "actor_saturation"};
-  }
+  std::vector<std::string> stat_names() const override { return stat_names_with("q1_mean"); }
 
   void learn(vn::ReplayBuffer& buffer, vn::Rng& rng, std::span<double> stats) override {
     if (!sample(buffer, rng)) return;  // lines 2-7
@@ -58,19 +57,19 @@ class Td3 final : public ActorCritic {
     const nn::View q2 = critic2.net.forward(sa);
 
     // Lines 14-21: both critics on the (importance-weighted) squared error; new priorities |q′* − q̃1|.
-    stats[0] = update_critic(critic1, q1, y) + update_critic(critic2, q2, y);
+    stats[Stat::critic_loss] = update_critic(critic1, q1, y) + update_critic(critic2, q2, y);
     update_encoder();  // a shared encoder learns from the critics' loss alone
     if (buffer.prioritized()) update_priorities(buffer, q1, y);
-    stats[2] = q1.mean();  // before the actor update runs critic 1 again, over q1
-    stats[3] = y.mean();
+    stats[Stat::q_mean] = q1.mean();  // before the actor update runs critic 1 again, over q1
+    stats[Stat::target_mean] = y.mean();
 
     // Lines 22-28: every policy_freq-th update, the actor on −mean Q1(s, μ(s)), then all targets.
     if (total_it_ % policy_freq_ == 0) {
       actor_loss_ = update_actor(critic1);
       soft_update_targets();
     }
-    stats[1] = actor_loss_;
-    stats[4] = actor_saturation_;
+    stats[Stat::actor_loss] = actor_loss_;
+    stats[Stat::actor_saturation] = actor_saturation_;
   }
 
  private:

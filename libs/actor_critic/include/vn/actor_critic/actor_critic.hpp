@@ -36,8 +36,19 @@ struct Learner {
   nn::Adam adam;
 };
 
+// The statistics of a learn() call, their positions in stat_names() named once: an agent
+// writes stats[Stat::q_mean], never stats[2].
+struct Stat {
+  enum : std::size_t { critic_loss, actor_loss, q_mean, target_mean, actor_saturation };
+};
+
 class ActorCritic : public Agent {
  public:
+  // stat_names() in Stat's order; `q` names the critic value it reports (q_mean, q1_mean).
+  static std::vector<std::string> stat_names_with(const std::string& q) {
+    return {"critic_loss", "actor_loss", q, "target_mean", "actor_saturation"};
+  }
+
   // μ(s) scaled from [−1, 1] to the env's bounds; the host adds exploration.
   void policy(const Observation& obs, Eigen::VectorXf& action) override;
 
