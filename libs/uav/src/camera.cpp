@@ -292,7 +292,10 @@ void Camera::create_framebuffer() {
 }
 
 Camera::~Camera() {
-  context_.make_current();
+  // A camera destroyed in another thread than its context's (a Python env collected there)
+  // leaves its objects to the context's own destruction: deleting them here would delete
+  // another context's.
+  if (!context_.try_make_current()) return;
   for (Group& g : groups_) {
     glDeleteVertexArrays(1, &g.vertex_array);
     const GLuint buffers[] = {g.vertices, g.indices, g.instances};

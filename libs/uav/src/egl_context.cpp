@@ -99,11 +99,14 @@ EglContext::~EglContext() {
   // it from under any other camera in the process (another env, another plugin).
 }
 
+bool EglContext::try_make_current() noexcept {
+  return eglGetCurrentContext() == context_ || eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_);
+}
+
 void EglContext::make_current() {
-  if (eglGetCurrentContext() == context_) return;
   // A context is current in one thread at a time, and it stays current in the thread that
   // made it: an env stepped from another thread would render nothing, so say so.
-  if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) {
+  if (!try_make_current()) {
     throw vn::Error(eglGetError() == EGL_BAD_ACCESS
                         ? "the camera's OpenGL context is current in another thread: step an env in the thread "
                           "that made it (viznav.VectorEnv makes each env in the thread that steps it)"

@@ -17,8 +17,11 @@ class EglContext {
   EglContext(const EglContext&) = delete;
   EglContext& operator=(const EglContext&) = delete;
 
-  // Makes this the current context of the calling thread (cheap when it already is).
+  // Makes this the current context of the calling thread (cheap when it already is);
+  // throws vn::Error when it is current in another thread.
   void make_current();
+  // The same without throwing, for destructors: false where it cannot be made current.
+  bool try_make_current() noexcept;
 
   const std::string& description() const { return description_; }
 
