@@ -8,6 +8,8 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <condition_variable>
 #include <exception>
@@ -299,25 +301,30 @@ class Vector {
     if (n < 1) throw Error("a VectorEnv holds n >= 1 envs, not " + std::to_string(n));
     for (Worker& w : workers_) w.thread = std::thread([&w] { w.loop(); });
     envs_.resize(static_cast<std::size_t>(n));
-    call([&](int i) { envs_[static_cast<std::size_t>(i)] = factory(i); });
-    for (const py::object& env : envs_) sessions_.push_back(env.attr("_session").cast<Session*>());
-    const Environment& first = sessions_[0]->env();
-    for (Session* s : sessions_) {
-      const ObservationSpec& o = s->env().observation_spec();
-      if (o.feature_names != first.observation_spec().feature_names || !(o.rgb == first.observation_spec().rgb) ||
-          !(o.depth == first.observation_spec().depth) || s->env().action_spec().names != first.action_spec().names ||
-          s->env().signal_names() != first.signal_names() || s->built().rewards.size() != sessions_[0]->built().rewards.size()) {
-        throw Error("a VectorEnv's envs must be alike: the same observation, actions, signals and reward terms");
-      }
+    try {
+      call([&](int i) { envs_[static_cast<std::size_t>(i)] = factory(i); });
+      for (const py::object& env : envs_) sessions_.push_back(env.attr("_session").cast<Session*>());
+      check_alike();
+    } catch (...) {
+      stop_workers();  // a thread left running would end the process
+      throw;
     }
+    const Environment& first = sessions_[0]->env();
     actions_.assign(static_cast<std::size_t>(n), Eigen::VectorXf(first.action_spec().size()));
     finals_.resize(static_cast<std::size_t>(n));
   }
 
+  // The envs are closed each in its own thread (its OpenGL context is current there), so
+  // an env of a VectorEnv is closed with it.
   ~Vector() {
-    for (Worker& w : workers_) w.post(nullptr);
-    py::gil_scoped_release free;  // a worker may be waiting for the GIL to finish a job
-    for (Worker& w : workers_) w.thread.join();
+    {
+      py::gil_scoped_release free;
+      try {
+        run_all([&](int i) { sessions_[static_cast<std::size_t>(i)]->close(); });
+      } catch (...) {  // a destructor does not throw; the envs die with the process
+      }
+    }
+    stop_workers();
   }
 
   const std::vector<py::object>& envs() const { return envs_; }
@@ -369,46 +376,75 @@ class Vector {
     Signals signals;
   };
 
+  // A thread that runs one job at a time. Each side spins a little before it sleeps: a
+  // step lasts about a millisecond, and a sleeping thread's wake-up costs a tenth of that
+  // (with sleeps at both ends two envs gave 1.64x one env, two C++ threads alone 1.92x).
   struct Worker {
     std::thread thread;
     std::mutex m;
     std::condition_variable cv;
     std::function<void()> job;
-    bool posted = false, stop = false, done = false;
+    std::atomic<bool> posted = false, done = false;
+    bool stop = false;
     std::exception_ptr error;
 
-    void post(std::function<void()> j) {
-      std::lock_guard lock(m);
-      if (j) job = std::move(j); else stop = true;
-      posted = true;
-      done = false;
+    // Until `flag` is set: spinning for up to 200 µs, then asleep on the condition variable.
+    void await(std::atomic<bool>& flag) {
+      const auto until = std::chrono::steady_clock::now() + std::chrono::microseconds(200);
+      while (!flag.load(std::memory_order_acquire)) {
+        if (std::chrono::steady_clock::now() < until) continue;
+        std::unique_lock lock(m);
+        cv.wait(lock, [&] { return flag.load(std::memory_order_acquire); });
+      }
+    }
+    void set(std::atomic<bool>& flag) {
+      {
+        std::lock_guard lock(m);
+        flag.store(true, std::memory_order_release);
+      }
       cv.notify_all();
     }
+    void post(std::function<void()> j) {
+      if (j) job = std::move(j); else stop = true;
+      done.store(false, std::memory_order_relaxed);
+      set(posted);
+    }
     void loop() {
-      std::unique_lock lock(m);
       for (;;) {
-        cv.wait(lock, [&] { return posted; });
-        posted = false;
+        await(posted);
+        posted.store(false, std::memory_order_relaxed);
         if (stop) return;
-        lock.unlock();
-        std::exception_ptr e;
         try {
           job();
         } catch (...) {
-          e = std::current_exception();
+          error = std::current_exception();
         }
-        lock.lock();
-        error = e;
-        done = true;
-        cv.notify_all();
+        set(done);
       }
     }
     std::exception_ptr wait() {
-      std::unique_lock lock(m);
-      cv.wait(lock, [&] { return done; });
+      await(done);
       return std::exchange(error, nullptr);
     }
   };
+
+  void check_alike() const {
+    const Environment& first = sessions_[0]->env();
+    for (Session* s : sessions_) {
+      const ObservationSpec& o = s->env().observation_spec();
+      if (o.feature_names != first.observation_spec().feature_names || !(o.rgb == first.observation_spec().rgb) ||
+          !(o.depth == first.observation_spec().depth) || s->env().action_spec().names != first.action_spec().names ||
+          s->env().signal_names() != first.signal_names() || s->built().rewards.size() != sessions_[0]->built().rewards.size()) {
+        throw Error("a VectorEnv's envs must be alike: the same observation, actions, signals and reward terms");
+      }
+    }
+  }
+
+  void stop_workers() {
+    for (Worker& w : workers_) w.post(nullptr);
+    py::gil_scoped_release free;  // a worker may be waiting for the GIL to finish a job
+    for (Worker& w : workers_) w.thread.join();
+  }
 
   // job(i) in every env's thread, env 0's in this one; the first error is rethrown.
   void run_all(const std::function<void(int)>& job) {

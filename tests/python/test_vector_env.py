@@ -1,4 +1,7 @@
 """viznav.VectorEnv: n envs in threads of their own, Gymnasium's vector API and auto-reset."""
+import subprocess
+import sys
+
 import numpy as np
 import pytest
 
@@ -59,3 +62,36 @@ def test_bad_use_is_named():
     with pytest.raises(viznav.Error, match=r"NaN"):
         vector.step(np.array([[0.0], [np.nan]]))
     vector.close()
+
+
+def test_a_factory_that_fails_or_makes_unlike_envs_is_named():
+    def failing(i):
+        if i == 1:
+            raise RuntimeError("no env today")
+        return pendulum(i)
+
+    with pytest.raises(RuntimeError, match="no env today"):
+        viznav.VectorEnv(failing, 2)
+    with pytest.raises(viznav.Error, match=r"must be alike"):
+        viznav.VectorEnv(lambda i: pendulum(i) if i == 0 else viznav.make("neighborhood", images=False,
+                                                                            rewards=[{"plugin": "collision"}]), 2)
+    with pytest.raises(viznav.Error, match=r"returns a viznav.Env, not int"):
+        viznav.VectorEnv(lambda i: 3, 2)
+
+
+def test_the_interpreter_exits_cleanly_with_envs_left_in_other_threads(source, tmp_path):
+    # Envs with cameras made in worker threads, left for the interpreter to collect at exit,
+    # and one env dropped in a thread other than its own.
+    script = tmp_path / "left.py"
+    script.write_text(
+        "import threading, viznav\n"
+        f"v = viznav.VectorEnv({str(source / 'configs/vision/neighborhood.yaml')!r}, 2)\n"
+        "v.reset(seed=1)\n"
+        "box = []\n"
+        "t = threading.Thread(target=lambda: box.append(viznav.make_from_config("
+        f"{str(source / 'configs/vision/neighborhood.yaml')!r})))\n"
+        "t.start(); t.join()\n"
+        "box.clear()\n"
+        "print('done')\n")
+    done = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0 and done.stdout.strip() == "done", done.stderr
