@@ -9,9 +9,11 @@ import viznav
 from conftest import read_csv, read_json, vnhost
 
 CASES = {
-    # TD3 on the pendulum, trained long enough to learn something (1,000 steps, 800 updates).
-    "pendulum": ("configs/pendulum.yaml", ["agent.plugin=td3", "run.episodes=5", "run.learn_start=200",
-                                            "run.eval_episodes=1", "run.checkpoint_every=0"], 3),
+    # TD3 and DDPG on the pendulum, trained long enough to learn something (1,000 steps, 800 updates).
+    "pendulum_td3": ("configs/pendulum.yaml", ["agent.plugin=td3", "run.episodes=5", "run.learn_start=200",
+                                                "run.eval_episodes=1", "run.checkpoint_every=0"], 3),
+    "pendulum_ddpg": ("configs/pendulum.yaml", ["agent.plugin=ddpg", "run.episodes=5", "run.learn_start=200",
+                                                 "run.eval_episodes=1", "run.checkpoint_every=0"], 3),
     # TD3 on RGB + depth in the vision benchmark's held-out worlds: an untrained actor, which
     # flies somewhere (no learning: learn_start above the steps of one episode).
     "neighborhood": ("configs/vision/neighborhood.yaml", ["run.episodes=1", "run.learn_start=1000",
@@ -35,7 +37,7 @@ def trained(request, tmp_path_factory, source):
 def test_an_episode_from_python_equals_vnhost_eval_to_the_last_bit(trained):
     run, episodes = trained
     policy = viznav.load_policy(run)
-    assert policy.agent == "td3"
+    assert policy.agent == ("ddpg" if "ddpg" in str(run) else "td3")
     env = viznav.make_from_config(run)
     rows = read_csv(run / "evaluation" / "eval.csv")
     returns = []

@@ -56,4 +56,21 @@ test -f "$prefix/lib/viznav/plugins/reward_upright_bonus.so" \
   || { echo "cmake --install put the plugin elsewhere than $prefix/lib/viznav/plugins"; exit 1; }
 shown=$(cd / && "$prefix/bin/vnhost" plugins show upright_bonus)
 grep -q "reads the signals: theta" <<<"$shown" || { echo "plugins show upright_bonus: $shown"; exit 1; }
-echo "out-of-tree plugin built, conformant, used and installed for the installed vnhost"
+
+# The installed Python module (when the build has it) finds the shipped plugins beside
+# itself and the new one where it was installed, and composes the two terms as vnhost does.
+site=$(ls -d "$prefix"/lib/python3*/dist-packages 2>/dev/null | head -1 || true)
+if [ -n "$site" ]; then
+  test -f "$site/viznav/__init__.py" || { echo "cmake --install put no viznav package in $site"; exit 1; }
+  (cd / && PYTHONPATH="$site" /usr/bin/python3 - <<'PY'
+import math, viznav
+env = viznav.make("pendulum", rewards=[{"plugin": "env_reward"},
+                                       {"plugin": "upright_bonus", "weight": 0.5, "params": {"angle": 0.5}}])
+assert viznav.__file__.startswith(__import__("sys").path[0]), viznav.__file__
+env.reset(seed=1)
+_, r, _, _, info = env.step([0.0])
+assert r == info["r_env_reward"] + 0.5 * info["r_upright_bonus"], (r, info)
+PY
+  ) || { echo "the installed viznav module failed"; exit 1; }
+fi
+echo "out-of-tree plugin built, conformant, used and installed for the installed vnhost (and from Python)"
