@@ -25,16 +25,9 @@ Params params_from_sets(const LoadedPlugin& plugin, const std::vector<std::strin
   const std::string name = plugin.descriptor->name;
   YAML::Node map(YAML::NodeType::Map);
   for (const std::string& set : sets) {
-    const auto equals = set.find('=');
-    if (equals == std::string::npos || equals == 0) {
-      throw Error("--set '" + set + "': expected key=value, a parameter of " + name +
-                  " (vnhost plugins show " + name + " lists them)");
-    }
-    try {
-      map[set.substr(0, equals)] = YAML::Load(set.substr(equals + 1));
-    } catch (const YAML::Exception& e) {
-      throw Error("--set '" + set + "': the value is not YAML (" + e.msg + ")");
-    }
+    auto [key, value] = parse_assignment(
+        set, "expected key=value, a parameter of " + name + " (vnhost plugins show " + name + " lists them)");
+    map[key] = value;
   }
   // "params" makes the messages say "parameter"; the --set itself names the bare key.
   const Locate where = [](const std::string& path) { return "--set " + path.substr(path.find('.') + 1); };

@@ -4,6 +4,7 @@
 #include <set>
 #include <sstream>
 #include <vn/error.hpp>
+#include <vn/params_yaml.hpp>
 
 namespace vn::host {
 namespace fs = std::filesystem;
@@ -127,28 +128,17 @@ Config Config::load(const fs::path& file) {
 
 void Config::set(std::string_view assignment) {
   const std::string text(assignment);
-  const auto equals = text.find('=');
-  // What messages echo of it: a pasted 100k-character value must not bury them.
+  const std::string usage = "expected KEY.PATH=VALUE, e.g. --set agent.params.gamma=0.98";
+  const auto [key_path, value] = parse_assignment(text, usage);
   const std::string shown = shorten(text);
-  const std::string usage = "--set '" + shown + "': expected KEY.PATH=VALUE, e.g. --set agent.params.gamma=0.98";
-  if (equals == std::string::npos || equals == 0) throw Error(usage);
-  const std::string key_path = text.substr(0, equals);
-  const std::string value_text = text.substr(equals + 1);
 
   std::vector<std::string> keys;
   std::stringstream split(key_path);
   for (std::string key; std::getline(split, key, '.');) {
-    if (key.empty()) throw Error(usage);
+    if (key.empty()) throw Error("--set '" + shown + "': " + usage);
     keys.push_back(key);
   }
-  if (key_path.back() == '.') throw Error(usage);
-
-  YAML::Node value;
-  try {
-    value = YAML::Load(value_text);
-  } catch (const YAML::ParserException& e) {
-    throw Error("--set '" + shown + "': the value is not valid YAML: " + shorten(e.msg));
-  }
+  if (key_path.back() == '.') throw Error("--set '" + shown + "': " + usage);
 
   // Walk down, making sections that do not exist yet; validation later names any key
   // that the config does not know.

@@ -66,11 +66,9 @@ Logger& logger() {
 Params params(const std::vector<std::string>& extra) {
   YAML::Node map(YAML::NodeType::Map);
   auto put = [&](const std::string& assignment, bool if_absent) {
-    const auto equals = assignment.find('=');
-    if (equals == std::string::npos || equals == 0) throw Error("--set '" + assignment + "': expected key=value");
-    const std::string key = assignment.substr(0, equals);
+    auto [key, value] = parse_assignment(assignment, "expected key=value, a parameter of the plugin");
     if (if_absent && (map[key] || !plugin().schema.find(key))) return;
-    map[key] = YAML::Load(assignment.substr(equals + 1));
+    map[key] = value;
   };
   for (const auto& s : g_options.sets) put(s, false);
   for (const auto& s : extra) put(s, true);

@@ -22,6 +22,20 @@ std::string join(const std::string& parent, const std::string& key) {
 
 }  // namespace
 
+Assignment parse_assignment(const std::string& text, const std::string& usage) {
+  // What messages echo of it: a pasted 100k-character value must not bury them.
+  const std::string shown = "--set '" + shorten(text) + "': ";
+  const auto equals = text.find('=');
+  if (equals == std::string::npos || equals == 0) throw Error(shown + usage);
+  Assignment a{text.substr(0, equals), {}};
+  try {
+    a.value = YAML::Load(text.substr(equals + 1));
+  } catch (const YAML::Exception& e) {
+    throw Error(shown + "the value is not valid YAML: " + shorten(e.msg));
+  }
+  return a;
+}
+
 std::string describe(const YAML::Node& node) {
   if (node.IsMap()) return "a map";
   if (node.IsSequence()) return "a list";

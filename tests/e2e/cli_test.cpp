@@ -88,6 +88,24 @@ TEST(Cli, ConformRefusesBadCountsAsVnhostDoes) {
   EXPECT_NE(listed.out.find("Env."), std::string::npos) << listed.out;
 }
 
+// One --set parser serves the three commands that take --set: each says of a value that is
+// not YAML the same one line.
+TEST(Cli, ASetValueThatIsNotYamlIsOneLineInEveryCommand) {
+  const std::string quickstart = VN_SOURCE_DIR "/configs/quickstart.yaml";
+  const vn::test::Outcome outcomes[] = {
+      run_vnhost("run " + quickstart + " --set 'run.seed=[1,'"),
+      run_vnhost("plugins show collision --set 'rho=['"),
+      vn::test::run_program(VN_CONFORM, VN_FIXTURE_DIR "/env_counter.so --set 'terminate_at=['"),
+  };
+  for (const auto& outcome : outcomes) {
+    EXPECT_NE(outcome.exit_code, 0) << outcome.err;
+    const auto lines = lines_of(outcome.err);
+    ASSERT_EQ(lines.size(), 1u) << outcome.err;
+    EXPECT_NE(lines[0].find("': the value is not valid YAML: end of sequence flow not found"), std::string::npos)
+        << lines[0];
+  }
+}
+
 TEST(Cli, ACutShortPluginIsSkippedInTheListingAndTheRestAreListed) {
   const auto dir = vn::test::test_dir();
   const auto& random = vn::PluginFinder::standard().find(vn::Kind::agent, "random").file;

@@ -24,6 +24,16 @@ Params params_from_yaml(const YAML::Node& node, const std::string& key_path, con
                         const Locate& where, const std::string& owner, const std::string& help,
                         const std::vector<std::string>& sections = {});
 
+// One `--set KEY=VALUE`, as vnhost, `vnhost plugins show` and vn-conform all take it: the
+// key and the value read as YAML (3, 0.5, true, [400, 300], text). No '=', an empty key, or
+// a value that is not YAML throws vn::Error naming the assignment (shortened); `usage`
+// ends the first message, saying what is expected ("expected KEY.PATH=VALUE, e.g. ...").
+struct Assignment {
+  std::string key;
+  YAML::Node value;
+};
+Assignment parse_assignment(const std::string& text, const std::string& usage);
+
 // `node` as a value of `type`; false when it is not one. Booleans are true/false only.
 bool value_from_yaml(const YAML::Node& node, ParamType type, ParamValue& out);
 
