@@ -75,6 +75,13 @@ const Schema& run_schema() {
           .integer("total_steps", 0, "training steps; 0: no limit; the run stops on whichever limit comes first",
                    {.min = 0})
           .integer("max_steps", 1000, "steps per episode before it is truncated (the paper's tau)", {.min = 1})
+          // Pardo et al. 2018: a time limit that belongs to the task (the paper's ten steps) ends
+          // it, and bootstrapping through it values a flight that ran out as one that goes on.
+          .string("time_limit", "bootstrap",
+                  "what reaching max_steps stores in the buffer: bootstrap, a cut-off the agent's target bootstraps "
+                  "through (sfujim/TD3, SB3); terminal, the end of the task, worth nothing after (pair it with the "
+                  "env's observe_step, so that the policy knows the time left)",
+                  {"bootstrap", "terminal"})
           .integer("learn_start", 256, "transitions in the buffer before agent.learn() is called", {.min = 1})
           // Stable-Baselines3's names and meaning; 1 and 1 are Algorithm 1's one update per step.
           .integer("train_freq", 1, "learn every train_freq training steps (once the buffer holds learn_start)",
@@ -178,6 +185,7 @@ RunSettings read_run(const Config& config) {
       .episodes = p.integer("episodes"),
       .total_steps = p.integer("total_steps"),
       .max_steps = p.integer("max_steps"),
+      .time_limit_ends_task = p.string("time_limit") == "terminal",
       .learn_start = p.integer("learn_start"),
       .train_freq = p.integer("train_freq"),
       .gradient_steps = p.integer("gradient_steps"),

@@ -163,7 +163,8 @@ EpisodeResult Trainer::run_episode(std::int64_t episode, std::uint64_t seed, std
     const bool truncated = !terminated && t >= limit;
     for (RunObserver* o : observers) o->on_step(episode, t, *next, terminated || truncated);
     if (training) {
-      ex_.buffer->add({now->obs, action_, static_cast<float>(r), next->obs, terminated, truncated});  // line 20
+      const bool ends = terminated || (truncated && ex_.run.time_limit_ends_task);  // run.time_limit
+      ex_.buffer->add({now->obs, action_, static_cast<float>(r), next->obs, ends, truncated && !ends});  // line 20
       ++totals_.steps;
       // Line 22, every train_freq-th step, gradient_steps times.
       if (ex_.buffer->size() >= static_cast<std::size_t>(ex_.run.learn_start) &&

@@ -76,6 +76,28 @@ TEST(Trainer, TerminationEndsTheEpisodeAndIsStoredAsTerminal) {
   }
 }
 
+// run.time_limit: bootstrap stores the cut-off at max_steps as not terminal, as sfujim/TD3
+// does; terminal stores it as the end of the task.
+TEST(Trainer, TheTimeLimitIsACutOffOrTheEndOfTheTaskAsTheRunSays) {
+  for (const std::string limit : {"bootstrap", "terminal"}) {
+    Config config = Config::parse(counter_config(), "counter.yaml");
+    config.set("run.time_limit=" + limit);
+    auto ex = build(config);
+    const auto episodes = train(ex);
+    for (const auto& e : episodes) EXPECT_EQ(e.steps, 5);
+    vn::Rng rng(1);
+    vn::Batch batch;
+    ex.buffer->sample(20, rng, batch);
+    int last = 0;
+    for (int j = 0; j < batch.size(); ++j) {
+      const bool at_limit = batch.next_features(0, j) == 5;  // the counter's feature is t
+      last += at_limit;
+      EXPECT_EQ(batch.terminated[j], at_limit && limit == "terminal" ? 1.0f : 0.0f) << limit;
+    }
+    EXPECT_GT(last, 0) << "no transition at the step limit was sampled";
+  }
+}
+
 TEST(Trainer, StopsOnWhicheverLimitComesFirst) {
   Config config = Config::parse(counter_config(), "counter.yaml");
   config.set("run.episodes=0");

@@ -139,6 +139,11 @@ vn::Schema DroneEnv::schema() {
       .boolean("observe_velocity", false, "append the linear velocity (NED, m/s) to the Eq. (5) features")
       .boolean("observe_command", false,
                "append the flight command the drone holds (pitch, roll, yaw, throttle) to the Eq. (5) features")
+      // A memoryless policy under a step limit cannot tell a state with time to spare from
+      // the same state at the last step: the time left is part of the state (Pardo et al.
+      // 2018, "Time Limits in Reinforcement Learning"). With run.time_limit: terminal too,
+      // running out of steps is what it is, the end of the task.
+      .boolean("observe_step", false, "append the step count of the episode (0 at the reset) to the Eq. (5) features")
       .integer("obstacle_profile", 0,
                "append N features obstacle_1..N read from the depth map: for each of N equal vertical strips of "
                "the image, left to right, the horizontal distance (m) to the nearest surface it shows more than "
@@ -175,6 +180,7 @@ DroneEnv::DroneEnv(const vn::Params& p, const vn::Context& context, WorldSource 
       course_speeds_(range(p, "course_speeds", {0, 14})),
       observe_velocity_(p.boolean("observe_velocity")),
       observe_command_(p.boolean("observe_command")),
+      observe_step_(p.boolean("observe_step")),
       obstacle_profile_(obstacle_strips(p)),
       image_width_(static_cast<int>(p.integer("width"))),
       fov_(p.number("fov")),
@@ -212,6 +218,7 @@ DroneEnv::DroneEnv(const vn::Params& p, const vn::Context& context, WorldSource 
   std::vector<std::string>& names = observation_.feature_names;
   if (observe_velocity_) names.insert(names.end(), {"velocity_n", "velocity_e", "velocity_d"});
   if (observe_command_) names.insert(names.end(), {"command_pitch", "command_roll", "command_yaw", "command_throttle"});
+  if (observe_step_) names.push_back("step");
   for (int i = 1; i <= obstacle_profile_; ++i) names.push_back("obstacle_" + std::to_string(i));
 
   make_action_spec();
@@ -404,6 +411,7 @@ void DroneEnv::observe(vn::EnvStep& out) {
         static_cast<float>(command_.yaw), static_cast<float>(command_.throttle);
     f += 4;
   }
+  if (observe_step_) out.obs.features[f++] = static_cast<float>(steps_);
   if (obstacle_profile_ > 0) obstacle_profile(range, position, q, out.obs.features.segment(f, obstacle_profile_));
 
   auto put = [&](Signal k, double value) { out.signals[static_cast<std::size_t>(k)] = value; };

@@ -305,4 +305,28 @@ TEST(DroneFlight, TheObstacleProfileReadsTheNearestSurfaceInEachStripOfTheDepthM
   for (int i = 1; i <= 4; ++i) EXPECT_EQ(open.feature("obstacle_" + std::to_string(i)), 100) << i;
 }
 
+// observe_step: the step count as a feature, after the velocity and the command and
+// before the obstacle profile; 0 at the reset, one more each step, again 0 at a reset.
+TEST(DroneFlight, ObserveStepCountsTheEpisodesSteps) {
+  const auto all = [](vn::Params& p) {
+    p.set("observe_velocity", true);
+    p.set("observe_command", true);
+    p.set("observe_step", true);
+    p.set("obstacle_profile", std::int64_t{2});
+  };
+  Flight f(drone_env("open_field", all));
+  const auto& names = f.env->observation_spec().feature_names;
+  ASSERT_EQ(names.size(), 18u + 3 + 4 + 1 + 2);
+  EXPECT_EQ(names[25], "step");
+  EXPECT_EQ(names[26], "obstacle_1");
+  EXPECT_EQ(f.feature("step"), 0);
+  for (int t = 1; t <= 3; ++t) {
+    f.hold(1);
+    EXPECT_EQ(f.feature("step"), t);
+    EXPECT_EQ(f.signal("step"), t);
+  }
+  f.env->reset(2, f.now);
+  EXPECT_EQ(f.feature("step"), 0);
+}
+
 }  // namespace

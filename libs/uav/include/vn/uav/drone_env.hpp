@@ -15,7 +15,8 @@
 // (3, m/s², of the last physics step, gravity not included), orientation quaternion (4:
 // w, x, y, z, body FRD to NED, w ≥ 0), position (3), destination (3), remaining distance
 // (m) and angle to the destination (rad, Eqs. 3-4). observe_velocity appends the velocity
-// (velocity_n/e/d, m/s) and observe_command the command held (command_pitch/roll/yaw/throttle);
+// (velocity_n/e/d, m/s), observe_command the command held (command_pitch/roll/yaw/throttle)
+// and observe_step the episode's step count (step);
 // action_mode absolute makes an action the command itself rather than its change;
 // action_mode course makes it a course, (turn, altitude, speed): the heading turned from the
 // destination's bearing (rad, within ±max_turn), the altitude to hold (m, within
@@ -108,7 +109,7 @@ class DroneEnv : public vn::Environment {
   vn::pilots::VelocityLaw law_;  // flies a course's actions
   double max_turn_;
   Eigen::Vector2d course_altitudes_, course_speeds_;  // a course's [low, high]
-  bool observe_velocity_, observe_command_;
+  bool observe_velocity_, observe_command_, observe_step_;
   int obstacle_profile_;  // strips of the depth map read into features
   int image_width_;
   double fov_;
