@@ -512,11 +512,11 @@ class Vector {
       infos[py::str(key)] = std::move(values);
       infos[py::str("_" + key)] = std::move(mask);
     };
-    auto ones = [&] {
-      py::array_t<bool> m(N);
-      std::fill(m.mutable_data(), m.mutable_data() + N, true);
-      return m;
-    };
+    // Every env has every signal and term: one read-only mask serves their "_key"s.
+    py::array_t<bool> every(N);
+    std::fill(every.mutable_data(), every.mutable_data() + N, true);
+    every.attr("setflags")("write"_a = false);
+    auto ones = [&] { return every; };
     for (std::size_t k = 0; k < signal_names.size(); ++k) put(signal_names[k], signals[k], ones());
     for (std::size_t k = 0; k < terms.size(); ++k) put("r_" + terms[k].name, term_values[k], ones());
     put("step", step, ones());
