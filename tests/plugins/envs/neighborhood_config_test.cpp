@@ -1,4 +1,4 @@
-// The shipped neighbourhood config, trained for a few episodes as vnhost would, with the
+// The paper's neighbourhood config (PER DRGB), trained for a few episodes as vnhost would, with the
 // random agent and ER standing in for TD3 and PER.
 #include <gtest/gtest.h>
 
@@ -13,7 +13,7 @@ using vn::host::Config;
 using vn::host::EpisodeResult;
 
 Config shipped(const std::vector<std::string>& sets = {}) {
-  Config config = Config::load(VN_SOURCE_DIR "/configs/neighborhood/td3_per_drgb.yaml");
+  Config config = Config::load(VN_SOURCE_DIR "/configs/paper/neighborhood/td3_per_drgb.yaml");
   config.set("agent={plugin: random}");
   config.set("buffer={plugin: er, params: {capacity: 1000}}");
   config.set("run.episodes=4");
