@@ -12,14 +12,14 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <cstring>
 #include <exception>
 #include <functional>
 #include <mutex>
-#include <thread>
-#include <utility>
-#include <cstring>
 #include <optional>
 #include <string>
+#include <thread>
+#include <utility>
 #include <vector>
 #include <vn/error.hpp>
 
@@ -99,7 +99,7 @@ std::string shape_text(const std::vector<py::ssize_t>& shape) {
 // Numbers of another kind are converted (float64 features, int actions) unless `exact`.
 template <class T>
 py::array_t<T, py::array::c_style> checked_array(const py::handle& value, const std::string& what,
-                                                  const std::vector<py::ssize_t>& shape, bool exact) {
+                                                 const std::vector<py::ssize_t>& shape, bool exact) {
   py::array a = py::array::ensure(value);
   if (!a) throw Error(what + " must be a numpy array or a list of numbers");
   const char kind = a.dtype().kind();
@@ -108,10 +108,11 @@ py::array_t<T, py::array::c_style> checked_array(const py::handle& value, const 
     throw Error(what + " must be " + (exact ? std::string(py::str(py::dtype::of<T>())) : "numbers") + ", not dtype " +
                 std::string(py::str(a.dtype())));
   }
-  const bool same = a.ndim() == static_cast<py::ssize_t>(shape.size()) &&
-                    std::equal(shape.begin(), shape.end(), a.shape());
-  if (!same) throw Error(what + " must have shape " + shape_text(shape) + ", not " +
-                           shape_text({a.shape(), a.shape() + a.ndim()}));
+  const bool same =
+      a.ndim() == static_cast<py::ssize_t>(shape.size()) && std::equal(shape.begin(), shape.end(), a.shape());
+  if (!same)
+    throw Error(what + " must have shape " + shape_text(shape) + ", not " +
+                shape_text({a.shape(), a.shape() + a.ndim()}));
   return py::array_t<T, py::array::c_style | py::array::forcecast>::ensure(a);
 }
 
@@ -128,8 +129,8 @@ void from_python(const py::handle& value, const ObservationSpec& spec, Observati
     if (!d.contains(key)) throw Error(std::string("the observation has no '") + key + "'");
     return d[key];
   };
-  auto f = checked_array<float>(part("features"), images ? "obs['features']" : "the observation",
-                                {spec.features()}, false);
+  auto f =
+      checked_array<float>(part("features"), images ? "obs['features']" : "the observation", {spec.features()}, false);
   std::memcpy(obs.features.data(), f.data(), sizeof(float) * static_cast<std::size_t>(spec.features()));
   if (spec.rgb.present()) {
     auto rgb = checked_array<std::uint8_t>(part("rgb"), "obs['rgb']", {spec.rgb.height, spec.rgb.width, 3}, true);
@@ -168,12 +169,13 @@ class Session {
 
   static std::unique_ptr<Session> from(const std::string& yaml_or_path, bool is_text, const std::string& name,
                                        const std::vector<std::string>& sets) {
-    return std::make_unique<Session>(host::build_env_with_rewards(config_from(yaml_or_path, is_text, name, sets), python_log()));
+    return std::make_unique<Session>(
+        host::build_env_with_rewards(config_from(yaml_or_path, is_text, name, sets), python_log()));
   }
 
   // vnhost's episode `index` (0-based) of this config's run: its reset seed and world.
   std::pair<std::uint64_t, std::optional<std::uint64_t>> vnhost_episode(const std::string& mode,
-                                                                         std::int64_t index) const {
+                                                                        std::int64_t index) const {
     if (index < 0) throw Error("a vnhost episode's index counts from 0, not " + std::to_string(index));
     if (mode == "train") return {host::train_episode_seed(ex_.run.seed, index), host::train_world(ex_.run, index)};
     if (mode == "eval") return {host::eval_episode_seed(ex_.run.seed, index), host::eval_world(ex_.run, index)};
@@ -405,7 +407,10 @@ class Vector {
       cv.notify_all();
     }
     void post(std::function<void()> j) {
-      if (j) job = std::move(j); else stop = true;
+      if (j)
+        job = std::move(j);
+      else
+        stop = true;
       done.store(false, std::memory_order_relaxed);
       set(posted);
     }
@@ -434,7 +439,8 @@ class Vector {
       const ObservationSpec& o = s->env().observation_spec();
       if (o.feature_names != first.observation_spec().feature_names || !(o.rgb == first.observation_spec().rgb) ||
           !(o.depth == first.observation_spec().depth) || s->env().action_spec().names != first.action_spec().names ||
-          s->env().signal_names() != first.signal_names() || s->built().rewards.size() != sessions_[0]->built().rewards.size()) {
+          s->env().signal_names() != first.signal_names() ||
+          s->built().rewards.size() != sessions_[0]->built().rewards.size()) {
         throw Error("a VectorEnv's envs must be alike: the same observation, actions, signals and reward terms");
       }
     }
@@ -478,7 +484,7 @@ class Vector {
     const auto N = static_cast<py::ssize_t>(n);
     py::array_t<float> features({N, static_cast<py::ssize_t>(o.features())});
     py::array_t<std::uint8_t> rgb(o.rgb.present() ? std::vector<py::ssize_t>{N, o.rgb.height, o.rgb.width, 3}
-                                                   : std::vector<py::ssize_t>{0});
+                                                  : std::vector<py::ssize_t>{0});
     py::array_t<float> depth(o.depth.present() ? std::vector<py::ssize_t>{N, o.depth.height, o.depth.width}
                                                : std::vector<py::ssize_t>{0});
     py::array_t<double> reward(N);
@@ -496,7 +502,8 @@ class Vector {
       const Observation& obs = s.current().obs;
       std::memcpy(features.mutable_data(i), obs.features.data(), sizeof(float) * obs.features.size());
       if (o.rgb.present()) std::memcpy(rgb.mutable_data(i), obs.rgb.data.data(), obs.rgb.data.size());
-      if (o.depth.present()) std::memcpy(depth.mutable_data(i), obs.depth.data.data(), sizeof(float) * obs.depth.data.size());
+      if (o.depth.present())
+        std::memcpy(depth.mutable_data(i), obs.depth.data.data(), sizeof(float) * obs.depth.data.size());
       reward.mutable_at(i) = f.reward;
       terminated.mutable_at(i) = f.terminated;
       truncated.mutable_at(i) = f.truncated;
@@ -522,7 +529,8 @@ class Vector {
     put("step", step, ones());
     if (any_ended) {
       py::module_ np = py::module_::import("numpy");
-      py::array finals = np.attr("empty")(N, "dtype"_a = "object"), final_infos = np.attr("empty")(N, "dtype"_a = "object");
+      py::array finals = np.attr("empty")(N, "dtype"_a = "object"),
+                final_infos = np.attr("empty")(N, "dtype"_a = "object");
       py::array_t<std::uint64_t> seeds(N);
       for (std::size_t i = 0; i < n; ++i) {
         const Final& f = finals_[i];
@@ -659,7 +667,8 @@ py::object to_python(const YAML::Node& node) {
   bool b = false;
   long long i = 0;
   double x = 0;
-  if (node.Tag() != "!" && YAML::convert<bool>::decode(node, b) && (text == "true" || text == "false")) return py::bool_(b);
+  if (node.Tag() != "!" && YAML::convert<bool>::decode(node, b) && (text == "true" || text == "false"))
+    return py::bool_(b);
   if (node.Tag() != "!" && YAML::convert<long long>::decode(node, i)) return py::int_(i);
   if (node.Tag() != "!" && YAML::convert<double>::decode(node, x)) return py::float_(x);
   return py::str(text);
@@ -693,11 +702,14 @@ PYBIND11_MODULE(_viznav, m) {
   });
 
   py::class_<Session>(m, "Session")
-      .def_static("from_text", [](const std::string& yaml, const std::string& name,
-                                  const std::vector<std::string>& sets) { return Session::from(yaml, true, name, sets); })
-      .def_static("from_file", [](const std::string& path, const std::vector<std::string>& sets) {
-        return Session::from(path, false, path, sets);
-      })
+      .def_static("from_text",
+                  [](const std::string& yaml, const std::string& name, const std::vector<std::string>& sets) {
+                    return Session::from(yaml, true, name, sets);
+                  })
+      .def_static("from_file",
+                  [](const std::string& path, const std::vector<std::string>& sets) {
+                    return Session::from(path, false, path, sets);
+                  })
       .def("reset", &Session::reset, py::arg("seed"), py::arg("world") = py::none())
       .def("step", &Session::step)
       .def("render", &Session::render)
