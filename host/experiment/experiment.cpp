@@ -306,7 +306,7 @@ Experiment build_experiment(const Config& config, Logger& log) {
 }
 
 EnvWithRewards build_env_with_rewards(const Config& config, Logger& log) {
-  check_keys(config, "", {"plugin_path", "run", "exploration", "env", "agent", "buffer", "rewards"});
+  check_top_level_keys(config);
   EnvWithRewards out;
   out.run = read_run(config);
   const PluginFinder finder = plugin_finder(config);
@@ -321,7 +321,7 @@ EnvWithRewards build_env_with_rewards(const Config& config, Logger& log) {
 
 std::vector<WeightedTerm> build_rewards(const Config& config, const std::vector<std::string>& signals,
                                         const std::string& publisher, Logger& log) {
-  check_keys(config, "", {"plugin_path", "run", "exploration", "env", "agent", "buffer", "rewards"});
+  check_top_level_keys(config);
   const RunSettings run = read_run(config);
   const RewardPlan rewards = plan_rewards(config, plugin_finder(config));
   return make_rewards(config, rewards, signals, publisher, {}, {}, log, run.seed);

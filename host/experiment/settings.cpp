@@ -164,8 +164,12 @@ void check_folder_name(const Config& config, const std::string& key_path, const 
   }
 }
 
-void check_top_level(const Config& config) {
+void check_top_level_keys(const Config& config) {
   check_keys(config, "", {"plugin_path", "run", "exploration", "env", "agent", "buffer", "rewards"});
+}
+
+void check_top_level(const Config& config) {
+  check_top_level_keys(config);
   for (const char* section : {"env", "agent", "buffer", "rewards"}) {
     if (!config.root()[section]) {
       throw Error(config.file().string() + ": the config has no '" + section + "' section (" +

@@ -90,7 +90,11 @@ std::vector<RewardConfig> read_rewards(const Config& config);
 // somewhere else, and --overwrite would then delete files there.
 void check_folder_name(const Config& config, const std::string& key_path, const std::string& name);
 
-// The top level: these sections and no others.
+// The top level holds no section but plugin_path, run, exploration, env, agent, buffer and
+// rewards (what builds only an env and its rewards needs no more).
+void check_top_level_keys(const Config& config);
+
+// The top level: those sections and no others, env, agent, buffer and rewards among them.
 void check_top_level(const Config& config);
 
 }  // namespace vn::host
