@@ -25,7 +25,7 @@ void eval_command(const EvalOptions& options) {
   }
   const fs::path folder = options.out ? *options.out : options.checkpoint / "evaluation";
   fs::create_directories(folder);
-  log.add_file(folder / "log.txt");
+  log.add_file(folder / "log.txt", false);
 
   Trainer trainer(ex);
   EpisodeCsv csv(folder / "eval.csv", reward_names(ex));

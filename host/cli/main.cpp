@@ -1,5 +1,6 @@
 // vnhost: reads an experiment config and runs it with the plugins it names.
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -178,8 +179,12 @@ struct PluginsCommand {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A write past the file size limit (ulimit -f) then fails as a write to a full disk does,
+  // and is reported in one line, instead of killing vnhost with a core dump.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"vnhost: train vision-based drone navigation agents with off-policy deep RL"};
-  app.set_version_flag("--version", std::string("vnhost ") + VN_VERSION + " (plugin API " + std::to_string(VN_PLUGIN_ABI_VERSION) + ")");
+  app.set_version_flag(
+      "--version", std::string("vnhost ") + VN_VERSION + " (plugin API " + std::to_string(VN_PLUGIN_ABI_VERSION) + ")");
   app.require_subcommand(1);
   RunCommand run(app);
   EvalCommand eval(app);

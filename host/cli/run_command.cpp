@@ -69,8 +69,8 @@ EarlierRun resume(const fs::path& folder, Experiment& ex, Trainer& trainer) {
   try {
     started_with = emitted(resolve_config(Config::load(saved)));
   } catch (const Error& e) {
-    throw Error("run " + folder.string() + " cannot be resumed: the config it started with no longer reads: " +
-                e.what());
+    throw Error("run " + folder.string() +
+                " cannot be resumed: the config it started with no longer reads: " + e.what());
   }
   if (started_with != emitted(ex.resolved)) {
     throw Error("the config differs from the one run " + folder.string() +
@@ -118,10 +118,11 @@ struct Training {
         video(folder, ex.env->observation_spec(), ex.run.video_every, log) {
     RunObservers observers{&episodes, &last, &progress, &paths, &video};
     paths.restore(earlier.trajectories);
-    if (!ex.agent->stat_names().empty()) observers.push_back(&learn.emplace(folder / "learn.csv", ex.agent->stat_names(), resumed));
+    if (!ex.agent->stat_names().empty())
+      observers.push_back(&learn.emplace(folder / "learn.csv", ex.agent->stat_names(), resumed));
     if (ex.run.eval_every > 0) {
-      observers.push_back(&evaluation.emplace(trainer, ex.run, folder / "eval_during_training.csv",
-                                              std::move(earlier.evals), log));
+      observers.push_back(
+          &evaluation.emplace(trainer, ex.run, folder / "eval_during_training.csv", std::move(earlier.evals), log));
     }
     checkpoint.emplace(folder, trainer, ex, observers);
     observers.push_back(&*checkpoint);
@@ -181,7 +182,7 @@ void run_command(const RunOptions& options) {
     make_run_folder(folder, options.overwrite || options.resume);
     write_config(folder / "config.yaml", ex.resolved, provenance_comment(provenance));
   }
-  log.add_file(folder / "log.txt");
+  log.add_file(folder / "log.txt", resumed);
   log.info(fmt::format("run {}: env {}, agent {}, buffer {}, {} reward term(s); seed {}{}", ex.run.name,
                        ex.resolved["env"]["plugin"].Scalar(), ex.resolved["agent"]["plugin"].Scalar(),
                        ex.resolved["buffer"]["plugin"].Scalar(), ex.rewards.size(), ex.run.seed,

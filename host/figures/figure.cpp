@@ -10,6 +10,8 @@
 #include <vector>
 #include <vn/error.hpp>
 
+#include "outputs/file_writes.hpp"
+
 namespace vn::host::figure {
 
 TextBox measure(const std::string& text, double scale, int thickness) {
@@ -54,6 +56,7 @@ std::string tick_label(double value, double step) {
 void write_png(const cv::Mat& bgr, const std::filesystem::path& png, const std::string& what) {
   std::vector<unsigned char> bytes;
   cv::imencode(".png", bgr, bytes);
+  refuse_link(png);
   std::ofstream out(png, std::ios::binary);
   if (out) out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
   if (out) out.close();

@@ -1,15 +1,39 @@
 #include "outputs/console.hpp"
 
 #include <fmt/format.h>
-#include <spdlog/sinks/basic_file_sink.h>
+#include <spdlog/sinks/base_sink.h>
 #include <spdlog/sinks/stdout_sinks.h>
 #include <unistd.h>
 
 #include <cstdio>
+#include <mutex>
 #include <numeric>
 #include <vn/error.hpp>
 
+#include "outputs/file_writes.hpp"
+
 namespace vn::host {
+namespace {
+
+// log.txt through LineFile, as every run file is written: checked writes, no link followed,
+// and continued (not truncated) by a resumed run.
+class LineFileSink final : public spdlog::sinks::base_sink<std::mutex> {
+ public:
+  LineFileSink(const std::filesystem::path& file, bool append) : file_(file, append) {}
+
+ protected:
+  void sink_it_(const spdlog::details::log_msg& message) override {
+    spdlog::memory_buf_t line;
+    formatter_->format(message, line);
+    file_.write({line.data(), line.size()});
+  }
+  void flush_() override {}  // each write is flushed
+
+ private:
+  LineFile file_;
+};
+
+}  // namespace
 
 RunLog::RunLog() {
   auto console = std::make_shared<spdlog::sinks::stdout_sink_mt>();
@@ -18,8 +42,8 @@ RunLog::RunLog() {
   logger_->set_level(spdlog::level::info);
 }
 
-void RunLog::add_file(const std::filesystem::path& file) {
-  auto sink = std::make_shared<spdlog::sinks::basic_file_sink_mt>(file.string(), true);
+void RunLog::add_file(const std::filesystem::path& file, bool append) {
+  auto sink = std::make_shared<LineFileSink>(file, append);
   sink->set_pattern("[%Y-%m-%d %H:%M:%S.%e] [%l] %v");
   sink->set_level(spdlog::level::debug);
   logger_->sinks().push_back(sink);
@@ -33,9 +57,15 @@ void RunLog::add_file(const std::filesystem::path& file) {
 
 void RunLog::log(Level level, std::string_view message) {
   switch (level) {
-    case Level::debug: logger_->debug(message); break;
-    case Level::info: logger_->info(message); break;
-    case Level::warn: logger_->warn(message); break;
+    case Level::debug:
+      logger_->debug(message);
+      break;
+    case Level::info:
+      logger_->info(message);
+      break;
+    case Level::warn:
+      logger_->warn(message);
+      break;
   }
 }
 
@@ -55,7 +85,8 @@ void Progress::on_episode(const EpisodeResult& e) {
   // A terminal gets a fresh line a few times a second; a log gets one line per tenth
   // of the run (or every 100 episodes when the run stops on steps).
   const std::int64_t every = total_ > 0 ? std::max<std::int64_t>(1, total_ / 10) : 100;
-  const bool due = terminal_ ? now - last_print_ > std::chrono::milliseconds(200) : e.episode - last_line_episode_ >= every;
+  const bool due =
+      terminal_ ? now - last_print_ > std::chrono::milliseconds(200) : e.episode - last_line_episode_ >= every;
   if (!due && !last) return;
   last_print_ = now;
   last_line_episode_ = e.episode;

@@ -21,7 +21,8 @@ class RunLog final : public Logger {
  public:
   RunLog();
   void log(Level level, std::string_view message) override;
-  void add_file(const std::filesystem::path& file);  // log.txt, once the run folder exists
+  // log.txt, once the run folder exists; `append` for a resumed run, whose log goes on.
+  void add_file(const std::filesystem::path& file, bool append);
   spdlog::logger& spd() { return *logger_; }
 
  private:

@@ -55,6 +55,7 @@ void EpisodeVideo::on_step(std::int64_t episode, std::int64_t step, const EnvSte
               0.5, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
   if (step == 0) {
     const fs::path file = file_of(folder_, episode);
+    refuse_link(file);
     add_run_file(folder_, file.filename().string());  // --overwrite removes it with the run
     writer_ =
         std::make_unique<cv::VideoWriter>(file.string(), cv::CAP_OPENCV_MJPEG,

@@ -60,7 +60,20 @@ class FileOut final : public std::streambuf {
   std::vector<char> buffer_;
 };
 
+[[noreturn]] void refuse_written_link(const fs::path& file) {
+  std::error_code ec;
+  const fs::path target = fs::read_symlink(file, ec);
+  throw Error(file.string() + " is a symbolic link" + (ec ? "" : " (to " + target.string() + ")") +
+              ": vnhost writes only regular files of its own, never through a link; remove the link, or name "
+              "another folder");
+}
+
 }  // namespace
+
+void refuse_link(const fs::path& file) {
+  std::error_code ec;
+  if (fs::is_symlink(fs::symlink_status(file, ec))) refuse_written_link(file);
+}
 
 void write_atomically(const fs::path& file, std::string_view bytes) {
   write_atomically(file,
@@ -68,8 +81,13 @@ void write_atomically(const fs::path& file, std::string_view bytes) {
 }
 
 void write_atomically(const fs::path& file, const std::function<void(std::ostream&)>& write) {
+  refuse_link(file);
+  // The temporary is made new, never opened through what is there: a stale one (or a link
+  // by its name) is removed first, and O_EXCL | O_NOFOLLOW refuse anything that appears
+  // in between.
   const fs::path temporary = file.string() + ".tmp";
-  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (::unlink(temporary.c_str()) != 0 && errno != ENOENT) cannot_write(temporary, errno);
+  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
   if (fd < 0) cannot_write(temporary, errno);
   try {
     FileOut buffer(temporary, fd);
@@ -89,8 +107,17 @@ void write_atomically(const fs::path& file, const std::function<void(std::ostrea
   if (::rename(temporary.c_str(), file.c_str()) != 0) cannot_write(file, errno);
 }
 
-LineFile::LineFile(const fs::path& file, bool append) : path_(file), file_(std::fopen(file.c_str(), append ? "a" : "w")) {
-  if (!file_) cannot_write(path_, errno);
+LineFile::LineFile(const fs::path& file, bool append) : path_(file) {
+  const int fd =
+      ::open(file.c_str(), O_WRONLY | O_CREAT | O_NOFOLLOW | O_CLOEXEC | (append ? O_APPEND : O_TRUNC), 0644);
+  if (fd < 0 && errno == ELOOP) refuse_written_link(file);
+  if (fd < 0) cannot_write(path_, errno);
+  file_.reset(::fdopen(fd, append ? "a" : "w"));
+  if (!file_) {
+    const int error = errno;
+    ::close(fd);
+    cannot_write(path_, error);
+  }
 }
 
 void LineFile::write(std::string_view text) {

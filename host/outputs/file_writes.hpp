@@ -12,6 +12,12 @@
 
 namespace vn::host {
 
+// Throws a vn::Error when `file` is a symbolic link. vnhost writes only regular files of its
+// own: a link planted where a run file belongs (log.txt -> ~/notes.txt) would have it write
+// over a file outside the folder. Every write below checks this, and opens without
+// following links.
+void refuse_link(const std::filesystem::path& file);
+
 // Writes `bytes` to a temporary file beside `file`, flushes it to disk and renames it over
 // `file`: `file` is its old self or the whole new text, never half written, even when the
 // disk fills or the power goes.
@@ -23,8 +29,8 @@ void write_atomically(const std::filesystem::path& file, std::string_view bytes)
 // `file` stays as it was.
 void write_atomically(const std::filesystem::path& file, const std::function<void(std::ostream&)>& write);
 
-// A file written a line at a time (episodes.csv and the like). Each write is flushed to
-// the kernel, so a killed run keeps its rows, and checked.
+// A file written a line at a time (episodes.csv, log.txt and the like). Each write is
+// flushed to the kernel, so a killed run keeps its rows, and checked.
 class LineFile {
  public:
   // append: continue the file; otherwise it is truncated.

@@ -110,8 +110,18 @@ RunFolderLock::RunFolderLock(const fs::path& folder) {
   std::error_code ec;
   fs::create_directories(folder, ec);
   if (ec) throw Error("cannot create run folder " + folder.string() + ": " + ec.message());
+  // Before anything is written: a link where a run file belongs is refused now, not after
+  // training (every write refuses links as well, this only says it early).
   const fs::path file = folder / ".vnrun.lock";
-  fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  std::vector<std::string> names = kRunFiles;
+  names.push_back(kMarker);
+  for (auto& name : named_files(folder)) names.push_back(std::move(name));
+  refuse_link(file);
+  for (const auto& name : names) {
+    refuse_link(folder / name);
+    refuse_link(folder / (name + ".tmp"));
+  }
+  fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644);
   if (fd_ < 0) throw Error("cannot open " + file.string() + ": " + std::strerror(errno));
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     char pid[32] = {};
@@ -277,7 +287,6 @@ std::vector<EpisodeResult> read_episodes(const fs::path& file) {
   }
   return rows;
 }
-
 
 void add_world_seed_column(const fs::path& file) {
   std::ifstream in(file);

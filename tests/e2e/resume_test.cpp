@@ -1,14 +1,14 @@
 // Checkpoint and resume: a run killed with SIGKILL part way resumes from its last
 // checkpoint and ends with the rows an uninterrupted run writes, none lost or repeated.
-#include <gtest/gtest.h>
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <yaml-cpp/yaml.h>
 
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <fstream>
 #include <set>
 #include <thread>
@@ -25,7 +25,8 @@ using vn::test::run_vnhost;
 using vn::test::split;
 
 const std::string kConfig =
-    "plugin_path: [" VN_FIXTURE_DIR "]\n"
+    "plugin_path: [" VN_FIXTURE_DIR
+    "]\n"
     "run: {name: resume, seed: 3, episodes: 60, max_steps: 20, learn_start: 1, checkpoint_every: 10,"
     " eval_episodes: 2, eval_every: 5}\n"
     "env: {plugin: pendulum}\n"
@@ -82,13 +83,19 @@ TEST(Resume, AKilledRunResumesToTheRowsOfAnUninterruptedOne) {
   const fs::path killed = dir / "killed";
   kill_past_a_checkpoint(config, killed, 10);
   if (HasFatalFailure()) return;
+  const std::string log_before = read_file(killed / "log.txt");
+  ASSERT_NE(log_before.find("run resume:"), std::string::npos) << log_before;
 
   const auto resumed = run_vnhost("run " + killed.string() + " --resume");
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   EXPECT_NE(resumed.out.find("resumed after episode"), std::string::npos) << resumed.out;
+  // log.txt goes on: the killed process's lines, then the resumed one's.
+  const std::string log_after = read_file(killed / "log.txt");
+  EXPECT_EQ(log_after.rfind(log_before, 0), 0u) << log_after;
+  EXPECT_NE(log_after.find("resumed after episode", log_before.size()), std::string::npos) << log_after;
 
-  const auto reference = run_vnhost("run " + config.string() + " --set agent.params.learn_ms=0 --out " +
-                                    (dir / "reference").string());
+  const auto reference =
+      run_vnhost("run " + config.string() + " --set agent.params.learn_ms=0 --out " + (dir / "reference").string());
   ASSERT_EQ(reference.exit_code, 0) << reference.err;
 
   const auto rows = rows_without_time(killed / "episodes.csv");
@@ -125,7 +132,8 @@ TEST(Resume, AKilledRunResumesToTheRowsOfAnUninterruptedOne) {
 TEST(Resume, AKilledRunOnAWorldPerEpisodeResumesToTheRowsOfAnUninterruptedOne) {
   const fs::path dir = vn::test::test_dir();
   const fs::path config = dir / "worlds.yaml";
-  std::ofstream(config) << "plugin_path: [" VN_FIXTURE_DIR "]\n"
+  std::ofstream(config) << "plugin_path: [" VN_FIXTURE_DIR
+                           "]\n"
                            "run: {name: worlds, seed: 3, episodes: 40, max_steps: 10, learn_start: 1,"
                            " checkpoint_every: 10, eval_episodes: 3, eval_every: 20, trajectories: 5,"
                            " train_worlds: [1, 1000], eval_worlds: [5001, 5010]}\n"
@@ -138,8 +146,8 @@ TEST(Resume, AKilledRunOnAWorldPerEpisodeResumesToTheRowsOfAnUninterruptedOne) {
   if (HasFatalFailure()) return;
   const auto resumed = run_vnhost("run " + killed.string() + " --resume");
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
-  const auto reference = run_vnhost("run " + config.string() + " --set agent.params.learn_ms=0 --out " +
-                                    (dir / "reference").string());
+  const auto reference =
+      run_vnhost("run " + config.string() + " --set agent.params.learn_ms=0 --out " + (dir / "reference").string());
   ASSERT_EQ(reference.exit_code, 0) << reference.err;
 
   const auto rows = rows_without_time(killed / "episodes.csv");
@@ -187,8 +195,10 @@ TEST(Resume, ADamagedCheckpointIsAClearError) {
   EXPECT_NE(truncated.exit_code, 0);
   EXPECT_NE(truncated.err.find("truncated"), std::string::npos) << truncated.err;
 
-  const auto changed = run_vnhost("run " + config.string() + " --set run.episodes=13 --set agent.params.learn_ms=0 "
-                                  "--resume --out " + (dir / "run").string());
+  const auto changed = run_vnhost("run " + config.string() +
+                                  " --set run.episodes=13 --set agent.params.learn_ms=0 "
+                                  "--resume --out " +
+                                  (dir / "run").string());
   EXPECT_NE(changed.exit_code, 0);
   EXPECT_NE(changed.err.find("the config differs"), std::string::npos) << changed.err;
 }
@@ -214,8 +224,10 @@ TEST(Resume, ARunOfAnEarlierVnhostWithoutANewerSettingResumes) {
       const auto at = row.find(",world_seed");
       if (at != std::string::npos) row.erase(at, std::string(",world_seed").size());
       const auto empty = row.find(",,");
-      if (empty != std::string::npos) row.erase(empty, 1);
-      else if (!row.empty() && row.back() == ',') row.pop_back();
+      if (empty != std::string::npos)
+        row.erase(empty, 1);
+      else if (!row.empty() && row.back() == ',')
+        row.pop_back();
       text += row + "\n";
     }
     std::ofstream(csv) << text;
@@ -248,10 +260,10 @@ TEST(Eval, ACheckpointEvaluatesDeterministically) {
   const fs::path config = dir / "experiment.yaml";
   std::ofstream(config) << kConfig;
   const fs::path run = dir / "run";
-  ASSERT_EQ(run_vnhost("run " + config.string() + " --set run.episodes=5 --set agent.params.learn_ms=0 --out " +
-                       run.string())
-                .exit_code,
-            0);
+  ASSERT_EQ(
+      run_vnhost("run " + config.string() + " --set run.episodes=5 --set agent.params.learn_ms=0 --out " + run.string())
+          .exit_code,
+      0);
   const auto eval = run_vnhost("eval " + run.string() + " --checkpoint " + run.string() + " --episodes 3");
   ASSERT_EQ(eval.exit_code, 0) << eval.err;
   EXPECT_NE(eval.out.find("evaluated 3 episodes after 5 trained"), std::string::npos) << eval.out;

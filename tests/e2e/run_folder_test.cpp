@@ -1,8 +1,8 @@
 // The run folder is the one place vnhost writes and deletes: a name never leads it out of
 // run.output, it deletes only what it wrote, a full disk is an error and never a finished
 // run, two processes never share a folder, and every CSV it writes reads back.
-#include <gtest/gtest.h>
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -51,8 +51,9 @@ TEST_P(RunNames, ANameThatIsNotOnePlainFolderNameIsRefusedAndNothingIsWritten) {
   // run.name ".." once deleted everything here.
   const fs::path dir = vn::test::test_dir();
   std::ofstream(dir / "precious.txt") << "keep me";
-  const fs::path config = write_config(dir, "run: {name: '" + GetParam() + "', output: " + (dir / "runs/deep").string() +
-                                                ", episodes: 2, max_steps: 5}\n" + kConfig.substr(kConfig.find('\n') + 1));
+  const fs::path config =
+      write_config(dir, "run: {name: '" + GetParam() + "', output: " + (dir / "runs/deep").string() +
+                            ", episodes: 2, max_steps: 5}\n" + kConfig.substr(kConfig.find('\n') + 1));
   for (const char* flags : {"", " --overwrite"}) {
     expect_refusal(run_vnhost("run " + config.string() + flags),
                    {"experiment.yaml:1:", "run.name '" + GetParam() + "' must be one plain folder name"});
@@ -130,35 +131,47 @@ TEST(RunFolder, ARunOfAnEarlierVersionWithoutAMarkerIsAdopted) {
 
 // A full disk, without root: the file the run writes is a link to /dev/full, whose every
 // write fails with ENOSPC.
+// A full disk, made here by the file size limit (prlimit --fsize): vnhost ignores SIGXFSZ,
+// so a write past the limit fails with EFBIG where one past a full disk's end fails with
+// ENOSPC, and takes the same path. (Links to /dev/full, which once made the full disk, are
+// refused now as every link where a run file belongs is: LineFiles.AFullDeviceIsAnError
+// writes to /dev/full itself.)
 TEST(RunFolder, AFullDiskStopsTheRunWithOneLineAndNeverLooksFinished) {
   const fs::path dir = vn::test::test_dir();
   const fs::path config = write_config(dir);
   const fs::path out = dir / "run";
   ASSERT_EQ(run_vnhost("run " + config.string() + " --out " + out.string()).exit_code, 0);
+  ASSERT_GT(fs::file_size(out / "summary.json"), 1300u);
 
   // The summary, written last: the run resumes from its final checkpoint to write it.
   fs::remove(out / "summary.json");
-  fs::create_symlink("/dev/full", out / "summary.json.tmp");
-  const auto full = run_vnhost("run " + out.string() + " --resume");
-  expect_refusal(full, {"cannot write " + (out / "summary.json.tmp").string() + ": No space left on device"});
+  const auto full = run_vnhost("run " + out.string() + " --resume", "prlimit --fsize=1300");
+  expect_refusal(full, {"cannot write " + out.string() + "/", ": File too large"});
   EXPECT_FALSE(vn::host::run_finished(out));
 
   // Not "finished already": --resume writes the summary once there is room.
-  fs::remove(out / "summary.json.tmp");
   const auto resumed = run_vnhost("run " + out.string() + " --resume");
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   EXPECT_EQ(resumed.out.find("finished already"), std::string::npos) << resumed.out;
   EXPECT_TRUE(vn::host::run_finished(out));
 
-  // The rows of episodes.csv: the first one that does not fit stops the run. (A marker that
-  // names no file, so that --overwrite leaves the link.)
+  // The rows of episodes.csv: the first one that does not fit stops the run.
   const fs::path rows = dir / "rows";
-  fs::create_directories(rows);
-  std::ofstream(rows / ".vnrun") << "# names nothing\n";
-  fs::create_symlink("/dev/full", rows / "episodes.csv");
-  expect_refusal(run_vnhost("run " + config.string() + " --out " + rows.string() + " --overwrite"),
-                 {"cannot write " + (rows / "episodes.csv").string() + ": No space left on device"});
+  const auto stopped = run_vnhost("run " + config.string() + " --out " + rows.string() + " --set run.episodes=300",
+                                  "prlimit --fsize=3000");
+  expect_refusal(stopped, {"cannot write " + rows.string() + "/", ": File too large"});
   EXPECT_FALSE(vn::host::run_finished(rows));
+  EXPECT_LE(fs::file_size(rows / "episodes.csv"), 3000u);
+}
+
+TEST(LineFiles, AFullDeviceIsAnError) {
+  vn::host::LineFile full("/dev/full", false);
+  try {
+    full.write("a row\n");
+    ADD_FAILURE() << "a write to /dev/full went through";
+  } catch (const vn::Error& e) {
+    EXPECT_STREQ(e.what(), "cannot write /dev/full: No space left on device");
+  }
 }
 
 TEST(RunFolder, AnEmptySummaryIsAnUnfinishedRunThatResumes) {
@@ -187,14 +200,14 @@ TEST(RunFolder, ACheckpointThatIsAFolderIsNamedAsSuch) {
 
 TEST(RunFolder, ASecondProcessOnALiveRunFolderIsRefusedWithTheFirstOnesPid) {
   const fs::path dir = vn::test::test_dir();
-  const fs::path config = write_config(dir,
-                                       "plugin_path: [" VN_FIXTURE_DIR "]\n"
-                                       "run: {episodes: 100000, max_steps: 10, learn_start: 1}\n"
-                                       "env: {plugin: pendulum}\n"
-                                       "agent: {plugin: slow, params: {learn_ms: 1}}\n"
-                                       "buffer: {plugin: er}\n"
-                                       "rewards:\n"
-                                       "  - {plugin: env_reward}\n");
+  const fs::path config = write_config(dir, "plugin_path: [" VN_FIXTURE_DIR
+                                            "]\n"
+                                            "run: {episodes: 100000, max_steps: 10, learn_start: 1}\n"
+                                            "env: {plugin: pendulum}\n"
+                                            "agent: {plugin: slow, params: {learn_ms: 1}}\n"
+                                            "buffer: {plugin: er}\n"
+                                            "rewards:\n"
+                                            "  - {plugin: env_reward}\n");
   const fs::path out = dir / "run";
   std::vector<std::string> args{VNHOST, "run", config.string(), "--out", out.string()};
   std::vector<char*> argv;
@@ -235,8 +248,9 @@ TEST(RunFolder, EveryCsvOfARunReadsBackWithItsReader) {
                        " --set 'rewards=[{plugin: env_reward, name: swing_up_2}, {plugin: env_reward, name: again}]'")
                 .exit_code,
             0);
-  EXPECT_EQ(lines_of(read_file(out / "episodes.csv"))[0],
-            "episode,steps,return,discounted_return,success,collided,epsilon,wall_time_s,world_seed,r_swing_up_2,r_again");
+  EXPECT_EQ(
+      lines_of(read_file(out / "episodes.csv"))[0],
+      "episode,steps,return,discounted_return,success,collided,epsilon,wall_time_s,world_seed,r_swing_up_2,r_again");
   const auto train = vn::host::read_episodes(out / "episodes.csv");
   ASSERT_EQ(train.size(), 3u);
   EXPECT_EQ(train[2].episode, 3);
@@ -244,6 +258,58 @@ TEST(RunFolder, EveryCsvOfARunReadsBackWithItsReader) {
   const auto eval = vn::host::read_episodes(out / "eval.csv");
   ASSERT_EQ(eval.size(), 2u);
   EXPECT_EQ(eval[1].terms.size(), 2u);
+}
+
+// A link planted where a run file belongs, to a file of the user's outside the folder: the
+// run, starting over or resumed, is refused in one line before it writes anything, and the
+// user's file keeps its text (a planted .vnrun.lock once received vnhost's pid).
+class LinkedRunFiles : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(LinkedRunFiles, ALinkWhereARunFileBelongsIsRefusedAndItsTargetKeepsItsText) {
+  const fs::path dir = vn::test::test_dir();
+  const fs::path config = write_config(dir);
+  const fs::path out = dir / "run";
+  ASSERT_EQ(run_vnhost("run " + config.string() + " --out " + out.string()).exit_code, 0);
+  fs::remove(out / "summary.json");  // unfinished, so that --resume goes on to write
+  const fs::path precious = dir / "precious.txt";
+  std::ofstream(precious) << "keep me";
+  const fs::path planted = out / GetParam();
+  for (const char* flag : {" --overwrite", " --resume"}) {
+    fs::remove(planted);
+    fs::create_symlink(precious, planted);
+    expect_refusal(run_vnhost("run " + config.string() + " --out " + out.string() + flag),
+                   {planted.string() + " is a symbolic link (to " + precious.string() + ")", "remove the link"});
+    EXPECT_EQ(read_file(precious), "keep me") << flag;
+    EXPECT_TRUE(fs::is_symlink(planted)) << flag;
+  }
+  EXPECT_FALSE(fs::exists(out / "summary.json"));
+}
+
+INSTANTIATE_TEST_SUITE_P(Files, LinkedRunFiles,
+                         ::testing::Values(".vnrun.lock", ".vnrun", "log.txt", "episodes.csv", "config.yaml",
+                                           "checkpoint.bin", "checkpoint.bin.tmp", "summary.json.tmp", "eval.csv"),
+                         [](const auto& info) { return "case_" + std::to_string(info.index); });
+
+TEST(RunFolder, NoRunFileIsWrittenThroughALinkEvenWhenOneAppearsAfterTheChecks) {
+  // What the checks at the start cannot see, the writes themselves refuse: a link by a
+  // temporary file's name is removed, never opened; a link at a line file is not followed.
+  const fs::path dir = vn::test::test_dir();
+  const fs::path precious = dir / "precious.txt";
+  std::ofstream(precious) << "keep me";
+  fs::create_symlink(precious, dir / "out.json.tmp");
+  vn::host::write_atomically(dir / "out.json", "{}\n");
+  EXPECT_EQ(read_file(dir / "out.json"), "{}\n");
+  EXPECT_FALSE(fs::exists(fs::symlink_status(dir / "out.json.tmp")));
+  fs::create_symlink(precious, dir / "rows.csv");
+  for (bool append : {false, true}) {
+    try {
+      vn::host::LineFile file(dir / "rows.csv", append);
+      ADD_FAILURE() << "a LineFile opened through a link";
+    } catch (const vn::Error& e) {
+      EXPECT_NE(std::string(e.what()).find("is a symbolic link"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_EQ(read_file(precious), "keep me");
 }
 
 }  // namespace
