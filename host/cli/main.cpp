@@ -230,6 +230,11 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
     std::cerr << "vnhost: error: " << e.what() << "\n";
     return 1;
+  } catch (...) {  // the calls into plugins name theirs; this is the net under any other
+    std::fflush(stdout);
+    std::cerr << "vnhost: error: something threw what is not a std::exception (an int, a string literal?); "
+                 "plugins throw vn::Error with a message\n";
+    return 1;
   }
   return 0;
 }

@@ -110,15 +110,18 @@ Json image_json(const ImageSpec& image) {
 
 Json plugin_json(const LoadedPlugin& p, const PluginContract& c) {
   const Descriptor& d = *p.descriptor;
-  Json j = {{"kind", to_string(d.kind)}, {"name", d.name},         {"version", d.version},
-            {"description", d.description}, {"file", p.file.string()}};
+  Json j = {{"kind", to_string(d.kind)},
+            {"name", d.name},
+            {"version", d.version},
+            {"description", d.description},
+            {"file", p.file.string()}};
   Json params = Json::array();
   for (const ParamSpec& s : p.schema.specs()) {
-    Json param = {{"name", s.name}, {"type", to_string(s.type)}, {"default", param_value_json(s.default_value)},
-                  {"doc", s.doc}};
+    Json param = {
+        {"name", s.name}, {"type", to_string(s.type)}, {"default", param_value_json(s.default_value)}, {"doc", s.doc}};
     // Limits are kept as doubles; an integer parameter's are integers.
-    const bool integral = s.type == ParamType::integer || s.type == ParamType::integer_list ||
-                          s.type == ParamType::integer_table;
+    const bool integral =
+        s.type == ParamType::integer || s.type == ParamType::integer_list || s.type == ParamType::integer_table;
     auto limit = [&](double x) { return integral ? Json(static_cast<std::int64_t>(x)) : Json(x); };
     if (s.range.min) param["min"] = limit(*s.range.min);
     if (s.range.max) param["max"] = limit(*s.range.max);
@@ -228,7 +231,7 @@ void plugins_show_command(const PluginsShowOptions& options) {
     Json all = Json::array();
     for (std::size_t i = 0; i < matches.size(); ++i) all.push_back(plugin_json(*matches[i], contracts[i]));
     // One object for one plugin; a list only when a name is shared by plugins of two kinds.
-    std::cout << (all.size() == 1 ? all[0] : all).dump(2) << "\n";
+    std::cout << (all.size() == 1 ? all[0] : all).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     return;
   }
   for (std::size_t i = 0; i < matches.size(); ++i) {

@@ -1,8 +1,11 @@
 #include "experiment/config.hpp"
 
+#include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <vector>
 #include <vn/error.hpp>
 #include <vn/params_yaml.hpp>
 
@@ -15,10 +18,49 @@ std::string location(const std::string& file, const YAML::Mark& mark) {
   return file + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
 }
 
-YAML::Node parse_yaml(std::string_view text, const std::string& file) {
+// How deeply `text` nests, roughly: open brackets outside quotes and comments, plus the
+// block levels of its indentation and "- " items. Only asked once yaml-cpp has failed, to
+// say why: past a thousand levels or so it gives up with "bad file".
+int nesting_depth(std::string_view text) {
+  int deepest = 0, flow = 0;
+  std::vector<std::size_t> indents;
+  std::stringstream lines{std::string(text)};
+  for (std::string line; std::getline(lines, line);) {
+    std::size_t at = line.find_first_not_of(' ');
+    if (at == std::string::npos || line[at] == '#') continue;
+    if (flow == 0) {
+      while (!indents.empty() && indents.back() >= at) indents.pop_back();
+      indents.push_back(at);
+      for (; line.compare(at, 2, "- ") == 0; at = line.find_first_not_of(' ', at + 1)) indents.push_back(at + 1);
+    }
+    char quote = 0;
+    for (; at < line.size(); ++at) {
+      const char c = line[at];
+      if (quote) {
+        if (c == quote) quote = 0;
+      } else if (c == '\'' || c == '"') {
+        quote = c;
+      } else if (c == '#') {
+        break;
+      } else if (c == '[' || c == '{') {
+        deepest = std::max(deepest, static_cast<int>(indents.size()) + ++flow);
+      } else if ((c == ']' || c == '}') && flow > 0) {
+        --flow;
+      }
+    }
+    deepest = std::max(deepest, static_cast<int>(indents.size()) + flow);
+  }
+  return deepest;
+}
+
+YAML::Node parse_yaml(std::string_view text, const std::string& file, int max_depth) {
   try {
     return YAML::Load(std::string(text));
   } catch (const YAML::ParserException& e) {
+    if (nesting_depth(text) > max_depth) {
+      throw Error(location(file, e.mark) + ": the config is nested deeper than " + std::to_string(max_depth) +
+                  " levels (a config is a few levels deep; look for runaway brackets or indentation)");
+    }
     // yaml-cpp's message can quote the offending character raw: a NUL, a newline.
     throw Error(location(file, e.mark) + ": YAML syntax error: " + shorten(e.msg));
   }
@@ -30,10 +72,24 @@ YAML::Node merge(const YAML::Node& base, const YAML::Node& over) {
   YAML::Node out = YAML::Clone(base);
   for (const auto& entry : over) {
     const std::string key = entry.first.Scalar();
-    if (out[key]) out[key] = merge(out[key], entry.second);
-    else out[key] = YAML::Clone(entry.second);
+    if (out[key])
+      out[key] = merge(out[key], entry.second);
+    else
+      out[key] = YAML::Clone(entry.second);
   }
   return out;
+}
+
+// A config's text reaches config.yaml, summary.json and the CSV headers; JSON is UTF-8, and
+// a byte that is not (a name typed in Latin-1, $'n\xff') once failed the run's last write
+// after every episode had trained. So it is refused where it is read.
+std::string not_utf8(std::string_view text) {
+  const std::size_t at = first_non_utf8(text);
+  if (at == text.size()) return {};
+  char byte[8];
+  std::snprintf(byte, sizeof byte, "0x%02x", static_cast<unsigned char>(text[at]));
+  return std::string("'") + shorten(text) + "' is not UTF-8 text (byte " + byte + " at position " +
+         std::to_string(at + 1) + "); a config is UTF-8, as vnhost's JSON outputs are: write it in UTF-8";
 }
 
 }  // namespace
@@ -55,10 +111,18 @@ void Config::record_origins(const YAML::Node& node, const std::string& path, con
                 " values (do YAML aliases repeat each other?)");
   }
   origins_[path] = location(file, node.Mark());
+  if (node.IsScalar()) {
+    if (const std::string bad = not_utf8(node.Scalar()); !bad.empty()) {
+      throw Error(location(file, node.Mark()) + ": the value at " + shorten(path) + " " + bad);
+    }
+  }
   if (node.IsMap()) {
     std::set<std::string> keys;
     for (const auto& entry : node) {
       const std::string key = entry.first.Scalar();
+      if (const std::string bad = not_utf8(key); !bad.empty()) {
+        throw Error(location(file, entry.first.Mark()) + ": the key " + bad);
+      }
       // yaml-cpp keeps the first of two equal keys and drops the second without a word.
       if (!keys.insert(key).second) {
         throw Error(location(file, entry.first.Mark()) + ": key '" + shorten(join_path(path, key)) +
@@ -76,7 +140,7 @@ void Config::record_origins(const YAML::Node& node, const std::string& path, con
 Config Config::parse(std::string_view yaml, const fs::path& name) {
   Config config;
   config.file_ = name;
-  config.root_ = parse_yaml(yaml, name.string());
+  config.root_ = parse_yaml(yaml, name.string(), kMaxDepth);
   if (config.root_.IsNull()) config.root_ = YAML::Node(YAML::NodeType::Map);
   if (!config.root_.IsMap()) {
     throw Error(location(name.string(), config.root_.Mark()) +
@@ -129,8 +193,9 @@ Config Config::load(const fs::path& file) {
 void Config::set(std::string_view assignment) {
   const std::string text(assignment);
   const std::string usage = "expected KEY.PATH=VALUE, e.g. --set agent.params.gamma=0.98";
-  const auto [key_path, value] = parse_assignment(text, usage);
   const std::string shown = shorten(text);
+  if (const std::string bad = not_utf8(text); !bad.empty()) throw Error("--set " + bad);
+  const auto [key_path, value] = parse_assignment(text, usage);
 
   std::vector<std::string> keys;
   std::stringstream split(key_path);
@@ -154,17 +219,20 @@ void Config::set(std::string_view assignment) {
         index = std::stoul(key, &used);
         if (used != key.size()) throw std::invalid_argument(key);
       } catch (const std::exception&) {
-        throw Error("--set '" + shown + "': " + walked + " is a list; address its entries by position (" +
-                    walked + ".0)");
+        throw Error("--set '" + shown + "': " + walked + " is a list; address its entries by position (" + walked +
+                    ".0)");
       }
       if (index >= node.size()) {
         throw Error("--set '" + shown + "': " + walked + " has " + std::to_string(node.size()) +
                     " entries, so there is no entry " + key);
       }
-      if (last) node[index] = value;
-      else node.reset(node[index]);
+      if (last)
+        node[index] = value;
+      else
+        node.reset(node[index]);
     } else if (node.IsMap() || node.IsNull()) {
-      if (last) node[key] = value;
+      if (last)
+        node[key] = value;
       else {
         if (!node[key]) node[key] = YAML::Node(YAML::NodeType::Map);
         node.reset(node[key]);

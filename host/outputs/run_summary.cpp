@@ -1,9 +1,8 @@
 #include "outputs/run_summary.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <tuple>
 
 namespace vn::host {
@@ -21,8 +20,12 @@ json to_json(const Provenance& p) {
 }
 
 // NaN and infinity are written as null (nlohmann's dump), the figures a person reads with
-// no more digits than a double needs.
-void write_json(const std::filesystem::path& file, const json& value) { write_atomically(file, value.dump(2) + "\n"); }
+// no more digits than a double needs. The config's text is checked for UTF-8 when it is
+// read; a path that is not (a plugin's file) is written with U+FFFD for its odd bytes
+// rather than fail the run's last write.
+void write_json(const std::filesystem::path& file, const json& value) {
+  write_atomically(file, value.dump(2, ' ', false, json::error_handler_t::replace) + "\n");
+}
 
 }  // namespace
 
@@ -52,11 +55,10 @@ void write_run_summary(const std::filesystem::path& file, const RunSummary& r) {
   // The best evaluation during training: the highest success, then the highest return.
   const EvalPoint none{0, 0, NAN, NAN, NAN, NAN, NAN};
   const EvalPoint& latest = r.evals.empty() ? none : r.evals.back();
-  const EvalPoint& best = r.evals.empty() ? none
-                                          : *std::max_element(r.evals.begin(), r.evals.end(), [](const auto& a, const auto& b) {
-                                              return std::tie(a.success_rate, a.return_mean) <
-                                                     std::tie(b.success_rate, b.return_mean);
-                                            });
+  const EvalPoint& best =
+      r.evals.empty() ? none : *std::max_element(r.evals.begin(), r.evals.end(), [](const auto& a, const auto& b) {
+        return std::tie(a.success_rate, a.return_mean) < std::tie(b.success_rate, b.return_mean);
+      });
   const TrainingTotals& t = r.totals;
   const json summary = {
       {"run", r.run},

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <fstream>
 #include <vn/checkpoint_io.hpp>
+#include <vn/loader.hpp>
 
 #include "outputs/file_writes.hpp"
 
@@ -49,8 +50,10 @@ void write_checkpoint(const fs::path& run_folder, const TrainerState& state, con
       s.value(state.explore_rng);
       s.value(state.learn_rng);
     });
-    write_section(out, "agent", [&](CheckpointWriter& s) { agent.save(s.stream()); });
-    write_section(out, "buffer", [&](CheckpointWriter& s) { buffer.save(s.stream()); });
+    write_section(out, "agent",
+                  [&](CheckpointWriter& s) { plugin_call("the agent", "save()", [&] { agent.save(s.stream()); }); });
+    write_section(out, "buffer",
+                  [&](CheckpointWriter& s) { plugin_call("the buffer", "save()", [&] { buffer.save(s.stream()); }); });
   });
 }
 
@@ -74,8 +77,11 @@ bool read_checkpoint(const fs::path& run_folder, TrainerState& state, Agent& age
     read.explore_rng = s.value<Rng::State>();
     read.learn_rng = s.value<Rng::State>();
   });
-  read_section(in, "agent", name, [&](CheckpointReader& s) { agent.load(s.stream()); });
-  if (buffer) read_section(in, "buffer", name, [&](CheckpointReader& s) { buffer->load(s.stream()); });
+  read_section(in, "agent", name,
+               [&](CheckpointReader& s) { plugin_call("the agent", "load()", [&] { agent.load(s.stream()); }); });
+  if (buffer)
+    read_section(in, "buffer", name,
+                 [&](CheckpointReader& s) { plugin_call("the buffer", "load()", [&] { buffer->load(s.stream()); }); });
   state = read;
   return true;
 }

@@ -26,21 +26,27 @@ FiniteChecks::FiniteChecks(const Experiment& ex)
       stat_names_(ex.agent->stat_names()),
       env_("env '" + plugin_of(ex.resolved["env"]) + "'"),
       agent_("agent '" + plugin_of(ex.resolved["agent"]) + "'"),
-      guide_("exploration guide '" + (ex.guide ? plugin_of(ex.resolved["exploration"]["guide"]) : "") + "'") {
-  for (std::size_t i = 0; i < ex.rewards.size(); ++i) reward_plugins_.push_back(plugin_of(ex.resolved["rewards"][i]));
+      guide_("exploration guide '" + (ex.guide ? plugin_of(ex.resolved["exploration"]["guide"]) : "") + "'"),
+      buffer_("buffer '" + plugin_of(ex.resolved["buffer"]) + "'") {
+  for (std::size_t i = 0; i < ex.rewards.size(); ++i) {
+    reward_plugins_.push_back(plugin_of(ex.resolved["rewards"][i]));
+    reward_labels_.push_back("reward term '" + ex.rewards[i].name + "' (plugin '" + reward_plugins_[i] + "')");
+  }
 }
 
 void FiniteChecks::found(const std::string& what, double value) {
   const std::string where =
       fmt::format("{} episode {}, step {}", evaluating_ ? "evaluation" : "training", episode_, step_);
   if (ex_.run.stop_on_non_finite) {
-    throw Error(fmt::format("{}: {} = {}: the run stops here (run.on_non_finite: error); the episodes before it and "
-                            "the last checkpoint are kept",
-                            where, what, value));
+    throw Error(
+        fmt::format("{}: {} = {}: the run stops here (run.on_non_finite: error); the episodes before it and "
+                    "the last checkpoint are kept",
+                    where, what, value));
   }
   if (!ex_.log || warned_ > kWarnings) return;
   if (++warned_ <= kWarnings) {
-    ex_.log->log(Logger::Level::warn, fmt::format("{}: {} = {} (run.on_non_finite: warn, going on)", where, what, value));
+    ex_.log->log(Logger::Level::warn,
+                 fmt::format("{}: {} = {} (run.on_non_finite: warn, going on)", where, what, value));
   } else {
     ex_.log->log(Logger::Level::warn, "more non-finite values follow; they are not reported");
   }
@@ -54,7 +60,8 @@ void FiniteChecks::env_wrote(const EnvStep& out, const char* call) {
     }
   }
   for (std::size_t i = 0; i < out.signals.size(); ++i) {
-    if (!std::isfinite(out.signals[i])) found(fmt::format("{} wrote signal {} in {}()", env_, signals_[i], call), out.signals[i]);
+    if (!std::isfinite(out.signals[i]))
+      found(fmt::format("{} wrote signal {} in {}()", env_, signals_[i], call), out.signals[i]);
   }
   const auto& depth = out.obs.depth.data;
   for (std::size_t i = 0; i < depth.size(); ++i) {
@@ -67,7 +74,9 @@ void FiniteChecks::env_wrote(const EnvStep& out, const char* call) {
 
 void FiniteChecks::action(const Eigen::VectorXf& action, const std::string& who) {
   for (Eigen::Index i = 0; i < action.size(); ++i) {
-    if (!std::isfinite(action[i])) found(fmt::format("{} chose action {}", who, ex_.env->action_spec().names[static_cast<std::size_t>(i)]), action[i]);
+    if (!std::isfinite(action[i]))
+      found(fmt::format("{} chose action {}", who, ex_.env->action_spec().names[static_cast<std::size_t>(i)]),
+            action[i]);
   }
 }
 
@@ -78,7 +87,8 @@ void FiniteChecks::reward_term(std::size_t term, double value) {
 }
 
 void FiniteChecks::reward(double weighted_sum) {
-  if (!std::isfinite(weighted_sum)) found("the weighted reward (Eq. 12: Σ weight × term; check rewards.*.weight)", weighted_sum);
+  if (!std::isfinite(weighted_sum))
+    found("the weighted reward (Eq. 12: Σ weight × term; check rewards.*.weight)", weighted_sum);
 }
 
 void FiniteChecks::learn_stats(const std::vector<double>& stats) {

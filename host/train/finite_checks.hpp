@@ -31,14 +31,18 @@ class FiniteChecks {
     step_ = step;
     evaluating_ = evaluating;
   }
-  void env_wrote(const EnvStep& out, const char* call);           // call: "reset" or "step"
+  void env_wrote(const EnvStep& out, const char* call);                // call: "reset" or "step"
   void action(const Eigen::VectorXf& action, const std::string& who);  // who: "agent 'td3'"
   void reward_term(std::size_t term, double value);
   void reward(double weighted_sum);
   void learn_stats(const std::vector<double>& stats);
 
+  // The plugins by role and name ("agent 'td3'"), for messages about them.
+  const std::string& env() const { return env_; }
   const std::string& agent() const { return agent_; }
   const std::string& guide() const { return guide_; }
+  const std::string& buffer() const { return buffer_; }
+  const std::string& reward_term_plugin(std::size_t term) const { return reward_labels_[term]; }
 
  private:
   void found(const std::string& what, double value);
@@ -47,8 +51,9 @@ class FiniteChecks {
   const std::vector<std::string>& features_;
   const std::vector<std::string>& signals_;
   std::vector<std::string> stat_names_;
-  std::string env_, agent_, guide_;
+  std::string env_, agent_, guide_, buffer_;
   std::vector<std::string> reward_plugins_;
+  std::vector<std::string> reward_labels_;  // "reward term 'x' (plugin 'distance')"
   std::int64_t episode_ = 0, step_ = 0;
   bool evaluating_ = false;
   int warned_ = 0;

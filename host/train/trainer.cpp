@@ -87,7 +87,8 @@ double Trainer::reward(const Signals& now, const Signals& before, std::vector<do
   double r = 0;
   for (std::size_t i = 0; i < ex_.rewards.size(); ++i) {
     const WeightedTerm& w = ex_.rewards[i];
-    const double term = w.term->compute(now, before);
+    const double term =
+        plugin_call(checks_.reward_term_plugin(i), "compute()", [&] { return w.term->compute(now, before); });
     checks_.reward_term(i, term);
     term_sums[i] += term;
     r += w.weight * term;  // Eq. (12)
@@ -100,10 +101,10 @@ double Trainer::reward(const Signals& now, const Signals& before, std::vector<do
 // training, noise and clipping.
 void Trainer::act(const Observation& obs, bool explores, bool training) {
   if (!explores) {
-    ex_.agent->policy(obs, action_);
+    plugin_call(checks_.agent(), "policy()", [&] { ex_.agent->policy(obs, action_); });
     checks_.action(action_, checks_.agent());
   } else if (ex_.guide) {
-    ex_.guide->policy(obs, action_);
+    plugin_call(checks_.guide(), "policy()", [&] { ex_.guide->policy(obs, action_); });
     checks_.action(action_, checks_.guide());
   } else {
     exploration_.random_action(action_, explore_rng_);
@@ -112,8 +113,7 @@ void Trainer::act(const Observation& obs, bool explores, bool training) {
 }
 
 EpisodeResult Trainer::run_episode(std::int64_t episode, std::uint64_t seed, std::optional<std::uint64_t> world,
-                                   double epsilon, Mode mode, std::int64_t step_budget,
-                                   const RunObservers& observers) {
+                                   double epsilon, Mode mode, std::int64_t step_budget, const RunObservers& observers) {
   Environment& env = *ex_.env;
   Agent& agent = *ex_.agent;
   const bool training = mode == Mode::train;
@@ -128,14 +128,18 @@ EpisodeResult Trainer::run_episode(std::int64_t episode, std::uint64_t seed, std
   EnvStep* next = &steps_[1];
   checks_.at(episode, 0, !training);
   // build_experiment made sure the env draws worlds when the run asks for them.
-  if (world) env.select_world(*world);
+  if (world) plugin_call(checks_.env(), "select_world()", [&] { env.select_world(*world); });
   poison(*now);
-  env.reset(seed, *now);  // lines 10-12
+  plugin_call(checks_.env(), "reset()", [&] { env.reset(seed, *now); });  // lines 10-12
   checks_.env_wrote(*now, "reset");
   const std::uint64_t policy_seed = derive_seed(seed, seed_stream::episode_policy);
-  agent.begin_episode(policy_seed);
-  if (training && ex_.guide) ex_.guide->begin_episode(policy_seed);
-  for (auto& w : ex_.rewards) w.term->reset();
+  plugin_call(checks_.agent(), "begin_episode()", [&] { agent.begin_episode(policy_seed); });
+  if (training && ex_.guide) {
+    plugin_call(checks_.guide(), "begin_episode()", [&] { ex_.guide->begin_episode(policy_seed); });
+  }
+  for (std::size_t i = 0; i < ex_.rewards.size(); ++i) {
+    plugin_call(checks_.reward_term_plugin(i), "reset()", [&] { ex_.rewards[i].term->reset(); });
+  }
   for (RunObserver* o : observers) o->on_step(episode, 0, *now, false);
 
   const std::int64_t limit = std::min(ex_.run.max_steps, step_budget);
@@ -152,7 +156,7 @@ EpisodeResult Trainer::run_episode(std::int64_t episode, std::uint64_t seed, std
     act(now->obs, explores(), training);  // lines 14-16
 
     poison(*next);
-    env.step(action_, *next);  // lines 17-18
+    plugin_call(checks_.env(), "step()", [&] { env.step(action_, *next); });  // lines 17-18
     checks_.env_wrote(*next, "step");
     const double r = reward(next->signals, now->signals, result.terms);  // line 19
     result.total_return += r;
@@ -164,13 +168,15 @@ EpisodeResult Trainer::run_episode(std::int64_t episode, std::uint64_t seed, std
     for (RunObserver* o : observers) o->on_step(episode, t, *next, terminated || truncated);
     if (training) {
       const bool ends = terminated || (truncated && ex_.run.time_limit_ends_task);  // run.time_limit
-      ex_.buffer->add({now->obs, action_, static_cast<float>(r), next->obs, ends, truncated && !ends});  // line 20
+      plugin_call(checks_.buffer(), "add()", [&] {                                  // line 20
+        ex_.buffer->add({now->obs, action_, static_cast<float>(r), next->obs, ends, truncated && !ends});
+      });
       ++totals_.steps;
       // Line 22, every train_freq-th step, gradient_steps times.
       if (ex_.buffer->size() >= static_cast<std::size_t>(ex_.run.learn_start) &&
           totals_.steps % ex_.run.train_freq == 0) {
         for (std::int64_t g = 0; g < ex_.run.gradient_steps; ++g) {
-          agent.learn(*ex_.buffer, learn_rng_, stats_);
+          plugin_call(checks_.agent(), "learn()", [&] { agent.learn(*ex_.buffer, learn_rng_, stats_); });
           checks_.learn_stats(stats_);
           for (std::size_t i = 0; i < stats_.size(); ++i) result.learn_stats[i] += stats_[i];
           ++result.learn_calls;
@@ -223,8 +229,8 @@ std::vector<EpisodeResult> Trainer::evaluate(std::int64_t episodes, const RunObs
   elapsed_before_ = 0;
   std::vector<EpisodeResult> results;
   for (std::int64_t i = 0; i < episodes; ++i) {
-    results.push_back(run_episode(i + 1, eval_episode_seed(ex_.run.seed, i), eval_world(ex_.run, i), 0,
-                                  Mode::evaluate, ex_.run.max_steps, observers));
+    results.push_back(run_episode(i + 1, eval_episode_seed(ex_.run.seed, i), eval_world(ex_.run, i), 0, Mode::evaluate,
+                                  ex_.run.max_steps, observers));
   }
   start_ = training_start;
   elapsed_before_ = training_before;

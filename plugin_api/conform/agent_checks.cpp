@@ -139,9 +139,9 @@ TEST(Agent, ActionsAreFiniteAndWithinBounds) {
 }
 
 TEST(Agent, DeterministicPolicy) {
-  if (options().fixed_policy) {
-    GTEST_SKIP() << "--fixed-policy: a fixed policy may draw at random; Agent.TheSameSeedGivesTheSameActions "
-                    "checks that it repeats from its seed";
+  if (options().random_policy) {
+    GTEST_SKIP() << "--random-policy: its actions are draws, not a function of the observation; "
+                    "Agent.TheSameSeedGivesTheSameActions checks that they repeat from its seed";
   }
   auto agent = make_agent();
   Rng rng(2);
@@ -179,9 +179,9 @@ TEST(Agent, TheSameSeedGivesTheSameActions) {
 // actions, whatever episodes came before (a frame stack not cleared, a detour not redrawn,
 // fail here).
 TEST(Agent, AnEpisodeIsItsSeedsAlone) {
-  if (options().fixed_policy) {
-    GTEST_SKIP() << "--fixed-policy: a fixed policy may draw at random; Agent.TheSameSeedGivesTheSameActions "
-                    "checks that it repeats from its seed";
+  if (options().random_policy) {
+    GTEST_SKIP() << "--random-policy: its draws go on from episode to episode; "
+                    "Agent.TheSameSeedGivesTheSameActions checks that they repeat from its seed";
   }
   auto one = make_agent();
   auto two = make_agent();

@@ -1,5 +1,6 @@
-// vn-conform PLUGIN.so [--set key=value]... [--env NAME] [--deterministic] [--never-terminates]
-//            [--fixed-policy] [--episodes N] [--max-steps N] [gtest flags]
+// vn-conform PLUGIN.so [--set key=value]... [--env NAME [--env-set key=value]...] [--deterministic]
+//            [--never-terminates] [--fixed-policy] [--random-policy] [--episodes N] [--max-steps N]
+//            [gtest flags]
 //
 // Loads the plugin, finds its kind, and runs the checks of that kind (and those of every
 // plugin) with GoogleTest: its output, and a non-zero exit when a check fails.
@@ -11,7 +12,6 @@
 #include <cstring>
 #include <iostream>
 #include <vn/params_yaml.hpp>
-
 
 namespace vn::conform {
 namespace {
@@ -46,7 +46,15 @@ void specs_from_env(const std::string& env) {
   const PluginFinder finder = PluginFinder::standard({g_options.plugin.parent_path()});
   const LoadedPlugin& p = finder.find(Kind::env, env);
   g_env_name = p.descriptor->name;
-  g_env = create<Environment>(p, p.schema.defaults(), Context{logger(), 1, {}, {}});
+  YAML::Node map(YAML::NodeType::Map);
+  for (const auto& assignment : g_options.env_sets) {
+    auto [key, value] = parse_assignment(assignment, "expected key=value, a parameter of the --env");
+    map[key] = value;
+  }
+  const Params env_params = params_from_yaml(
+      map, "params", p.schema, [](const std::string& path) { return "--env-set " + path; },
+      "env '" + std::string(p.descriptor->name) + "'", "vnhost plugins show " + std::string(p.descriptor->name));
+  g_env = create<Environment>(p, env_params, Context{logger(), 1, {}, {}});
   g_observation = g_env->observation_spec();
   g_action = g_env->action_spec();
 }
@@ -72,9 +80,10 @@ Params params(const std::vector<std::string>& extra) {
   };
   for (const auto& s : g_options.sets) put(s, false);
   for (const auto& s : extra) put(s, true);
-  return params_from_yaml(map, "params", plugin().schema, [](const std::string& path) { return "--set " + path; },
-                          std::string(to_string(plugin().descriptor->kind)) + " '" + plugin().descriptor->name + "'",
-                          "vnhost plugins show " + std::string(plugin().descriptor->name));
+  return params_from_yaml(
+      map, "params", plugin().schema, [](const std::string& path) { return "--set " + path; },
+      std::string(to_string(plugin().descriptor->kind)) + " '" + plugin().descriptor->name + "'",
+      "vnhost plugins show " + std::string(plugin().descriptor->name));
 }
 
 Observation random_observation(const ObservationSpec& spec, Rng& rng) {
@@ -129,11 +138,16 @@ int main(int argc, char** argv) {
   app.add_option("--env", g_options.env,
                  "agents and buffers: take the specs from this env (name or .so); agents and reward terms are "
                  "also checked on its observations and signals");
+  app.add_option("--env-set", g_options.env_sets, "a parameter of the --env, key=value (repeatable)");
   app.add_flag("--deterministic", g_options.deterministic_env, "envs: the episode does not depend on the seed");
   app.add_flag("--never-terminates", g_options.never_terminates,
                "envs: no terminal state (only a step limit ends an episode), so the checks that need one skip");
   app.add_flag("--fixed-policy", g_options.fixed_policy,
-               "agents: learns nothing (a scripted or random policy), so the checks of learning skip");
+               "agents: learns nothing (a scripted or random policy), so the checks of learning skip; its policy "
+               "is still checked to be a function of the observation and of its episode's seed");
+  app.add_flag("--random-policy", g_options.random_policy,
+               "agents: its actions are draws from its seed, not a function of the observation (the random "
+               "agent), so those two checks skip; the same seed must still give the same actions");
   app.add_option("--episodes", g_options.episodes, "envs, and the --env's recording: random episodes to run")
       ->check(CLI::Range(1, 10000));
   app.add_option("--max-steps", g_options.max_steps, "envs, and the --env's recording: steps per episode")

@@ -14,13 +14,15 @@ namespace vn::conform {
 
 struct Options {
   std::filesystem::path plugin;
-  std::vector<std::string> sets;  // --set key=value, for the plugin's params
-  std::string env;                // --env NAME|PATH: specs for agents and buffers, episodes for agents and rewards
-  bool deterministic_env = false; // --deterministic: the env does not depend on its seed
-  int episodes = 5;               // --episodes: random episodes an env must run (and --env's)
-  int max_steps = 50;             // --max-steps: steps per episode in env checks (and --env's)
-  bool never_terminates = false;  // --never-terminates: the env has no terminal state
-  bool fixed_policy = false;      // --fixed-policy: the agent does not learn
+  std::vector<std::string> sets;      // --set key=value, for the plugin's params
+  std::string env;                    // --env NAME|PATH: specs for agents and buffers, episodes for agents and rewards
+  std::vector<std::string> env_sets;  // --env-set key=value, for the --env's params
+  bool deterministic_env = false;     // --deterministic: the env does not depend on its seed
+  int episodes = 5;                   // --episodes: random episodes an env must run (and --env's)
+  int max_steps = 50;                 // --max-steps: steps per episode in env checks (and --env's)
+  bool never_terminates = false;      // --never-terminates: the env has no terminal state
+  bool fixed_policy = false;          // --fixed-policy: the agent does not learn
+  bool random_policy = false;         // --random-policy: its actions are draws from its seed, not of the observation
 };
 
 const Options& options();

@@ -76,3 +76,10 @@ vn_conform_must_say(nan_for_negative_on_pendulum reward nan_for_negative Reward.
 add_test(NAME conform_catches.abi_mismatch COMMAND vn-conform ${VN_FIXTURE_DIR}/agent_abi_mismatch.so)
 set_tests_properties(conform_catches.abi_mismatch PROPERTIES
   PASS_REGULAR_EXPRESSION "built against plugin API 999.*rebuild the plugin against plugin API")
+
+# --fixed-policy skips the checks of learning only: a scripted policy that alternates its
+# output or adds noise still fails (it once passed).
+vn_conform_must_say(flips_sign_fixed_policy agent flips_sign Agent.DeterministicPolicy
+  "the policy must be a function of the observation alone" --fixed-policy)
+vn_conform_must_say(saturated_noise_fixed_policy agent saturated_noise Agent.DeterministicPolicy
+  "the all-zero observation gave" --fixed-policy)

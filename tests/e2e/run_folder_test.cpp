@@ -134,7 +134,7 @@ TEST(RunFolder, ARunOfAnEarlierVersionWithoutAMarkerIsAdopted) {
 // A full disk, made here by the file size limit (prlimit --fsize): vnhost ignores SIGXFSZ,
 // so a write past the limit fails with EFBIG where one past a full disk's end fails with
 // ENOSPC, and takes the same path. (Links to /dev/full, which once made the full disk, are
-// refused now as every link where a run file belongs is: LineFiles.AFullDeviceIsAnError
+// refused now as every link where a run file belongs is; tests/unit/file_writes_test.cpp
 // writes to /dev/full itself.)
 TEST(RunFolder, AFullDiskStopsTheRunWithOneLineAndNeverLooksFinished) {
   const fs::path dir = vn::test::test_dir();
@@ -162,16 +162,6 @@ TEST(RunFolder, AFullDiskStopsTheRunWithOneLineAndNeverLooksFinished) {
   expect_refusal(stopped, {"cannot write " + rows.string() + "/", ": File too large"});
   EXPECT_FALSE(vn::host::run_finished(rows));
   EXPECT_LE(fs::file_size(rows / "episodes.csv"), 3000u);
-}
-
-TEST(LineFiles, AFullDeviceIsAnError) {
-  vn::host::LineFile full("/dev/full", false);
-  try {
-    full.write("a row\n");
-    ADD_FAILURE() << "a write to /dev/full went through";
-  } catch (const vn::Error& e) {
-    EXPECT_STREQ(e.what(), "cannot write /dev/full: No space left on device");
-  }
 }
 
 TEST(RunFolder, AnEmptySummaryIsAnUnfinishedRunThatResumes) {

@@ -1,9 +1,11 @@
-// Checked writes against a full disk: /dev/full fails every write with ENOSPC, as a full
-// disk does, without root or a small file system.
+// Checked writes against a full disk, without root or a small file system: the file size
+// limit fails a write past it with EFBIG as a full disk fails one with ENOSPC.
 #include "outputs/file_writes.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
+#include <csignal>
 #include <fstream>
 
 #include "plugin_test_support.hpp"
@@ -18,14 +20,24 @@ TEST(FileWrites, ALineThatDoesNotFitIsAnErrorNamingTheFileAndTheCause) {
 }
 
 TEST(FileWrites, AnAtomicWriteThatDoesNotFitLeavesTheOldFileWhole) {
+  // The file size limit stands in for a full disk (a link to /dev/full, which did, is
+  // refused now): with SIGXFSZ ignored, a write past it fails with EFBIG as one past a full
+  // disk's end fails with ENOSPC.
   const fs::path dir = vn::test::fresh_dir("file_writes");
   const fs::path file = dir / "summary.json";
   vn::host::write_atomically(file, "{\"old\": 1}\n");
-  fs::create_symlink("/dev/full", dir / "summary.json.tmp");
-  EXPECT_EQ(error_of([&] { vn::host::write_atomically(file, "{\"new\": 2}\n"); }),
-            "cannot write " + (dir / "summary.json.tmp").string() + ": No space left on device");
+  rlimit before{};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &before), 0);
+  const auto handler = std::signal(SIGXFSZ, SIG_IGN);
+  const rlimit small{100, before.rlim_max};
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+  const std::string error = error_of([&] { vn::host::write_atomically(file, std::string(1000, 'x')); });
+  ::setrlimit(RLIMIT_FSIZE, &before);
+  std::signal(SIGXFSZ, handler);
+  EXPECT_EQ(error, "cannot write " + (dir / "summary.json.tmp").string() + ": File too large");
   std::ifstream in(file);
   EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "{\"old\": 1}\n");
+  EXPECT_FALSE(fs::exists(dir / "summary.json.tmp")) << "the temporary goes with the failure";
 }
 
 TEST(FileWrites, AFolderInTheWayIsAnErrorNamingIt) {

@@ -1,6 +1,5 @@
-#include <vn/actor_critic/actor_critic.hpp>
-
 #include <algorithm>
+#include <vn/actor_critic/actor_critic.hpp>
 #include <vn/nn/init.hpp>
 #include <vn/nn/parallel.hpp>
 #include <vn/nn/polyak.hpp>
@@ -58,7 +57,7 @@ nn::View view_or_none(const Eigen::MatrixXf& m) { return m.size() ? nn::view(m) 
 
 Schema actor_critic_schema() {
   return Schema{}
-      .integer("batch_size", 256, "transitions per update (Algorithm 2's N)", {.min = 1})
+      .integer("batch_size", 256, "transitions per update (Algorithm 2's N)", {.min = 1, .max = 65536})
       .number("gamma", 0.99, "discount factor γ", {.min = 0, .max = 1})
       .number("tau", 0.005, "target update rate τ: θ′ ← τθ + (1 − τ)θ′", {.min = 0, .max = 1})
       .number("actor_lr", 3e-4, "Adam learning rate of the actor", {.min = 0})
@@ -92,17 +91,19 @@ Schema actor_critic_schema() {
               {"separate", "shared"})
       .integer("encoder_features", 50, "with encoder: shared, the size of the image encoding (tanh outputs)",
                {.min = 1, .max = 4096})
-      .boolean("actor_images", true, "the actor sees the images (Figure 5); false: the features alone, the critics both")
+      .boolean("actor_images", true,
+               "the actor sees the images (Figure 5); false: the features alone, the critics both")
       .integer_table("conv", {{32, 8, 4}, {64, 4, 2}, {64, 3, 1}, {64, 3, 1}},
                      "conv layers of the RGB and the depth stream, each [out_channels, kernel, stride] or "
                      "[out_channels, kernel, stride, padding], each followed by ReLU (unused without images)",
-                     {.min = 0})
+                     {.min = 0, .max = 4096})
       .integer_list("image_fc", {256, 256, 256},
-                    "fully connected layers of each image stream after its flatten (FC1-FC3 of Figure 5)", {.min = 1})
+                    "fully connected layers of each image stream after its flatten (FC1-FC3 of Figure 5)",
+                    {.min = 1, .max = 8192})
       .integer_list("feature_fc", {},
                     "fully connected layers of the feature stream (the critic's features include the action); "
                     "none: the features go to FC4 as they are",
-                    {.min = 1})
+                    {.min = 1, .max = 8192})
       .integer_list("hidden", {256, 256},
                     "fully connected layers from FC4, where the streams are concatenated, to the output layer; "
                     "without images this is the whole MLP",
@@ -152,8 +153,8 @@ ActorCritic::ActorCritic(const Params& p, const Context& context, int critics, s
     conv_only.tanh_penalty = 0;
     nn::NetworkInputs in = network_inputs(obs, 0);
     in.features = 0;
-    encoder_ = std::make_unique<Learner>(in, conv_only, encoding_, nn::OutputActivation::tanh, p.number("critic_lr"),
-                                         rng);
+    encoder_ =
+        std::make_unique<Learner>(in, conv_only, encoding_, nn::OutputActivation::tanh, p.number("critic_lr"), rng);
   }
   // With a shared encoder every network reads [encoding; features] and no image.
   const auto inputs = [&](int extra) {
@@ -167,10 +168,11 @@ ActorCritic::ActorCritic(const Params& p, const Context& context, int critics, s
   // Actor: s → μ(s) in [−1, 1]; critics: (s, a) → Q, the action entering with the features.
   nn::NetworkInputs actor_inputs = inputs(0);
   if (!p.boolean("actor_images")) actor_inputs.rgb = actor_inputs.depth = {0, 0, 0};
-  actor_ = std::make_unique<Learner>(actor_inputs, arch, actions, nn::OutputActivation::tanh, p.number("actor_lr"), rng);
+  actor_ =
+      std::make_unique<Learner>(actor_inputs, arch, actions, nn::OutputActivation::tanh, p.number("actor_lr"), rng);
   for (int i = 0; i < critics; ++i) {
-    critics_.push_back(std::make_unique<Learner>(inputs(actions), arch, 1, nn::OutputActivation::none,
-                                                 p.number("critic_lr"), rng));
+    critics_.push_back(
+        std::make_unique<Learner>(inputs(actions), arch, 1, nn::OutputActivation::none, p.number("critic_lr"), rng));
   }
 }
 
@@ -182,23 +184,24 @@ State ActorCritic::state_of(const Eigen::MatrixXf& rgb, const Eigen::MatrixXf& d
     depth_scaled.resize(depth.rows(), depth.cols()) = depth * depth_scale_;
     nn::rebind(s.depth, depth_scaled.view());
   }
-  if (normalizer_ && features.size()) nn::rebind(s.features, normalizer_->apply(nn::view(features), features_scaled));
-  else nn::rebind(s.features, view_or_none(features));
+  if (normalizer_ && features.size())
+    nn::rebind(s.features, normalizer_->apply(nn::view(features), features_scaled));
+  else
+    nn::rebind(s.features, view_or_none(features));
   return s;
 }
 
 bool ActorCritic::sample(ReplayBuffer& buffer, Rng& rng) {
-  if (buffer.size() < static_cast<std::size_t>(batch_size_)) return false;      // line 2
-  buffer.sample(batch_size_, rng, batch_);                                      // line 3
-  weighted_ = buffer.prioritized();                                             // lines 4-6: batch_.weights
+  if (buffer.size() < static_cast<std::size_t>(batch_size_)) return false;  // line 2
+  buffer.sample(batch_size_, rng, batch_);                                  // line 3
+  weighted_ = buffer.prioritized();                                         // lines 4-6: batch_.weights
   if (shift_.active()) {
     shift_.apply(batch_.rgb, batch_.depth, rng);
     shift_.apply(batch_.next_rgb, batch_.next_depth, rng);
   }
   if (normalizer_ && batch_.features.size()) normalizer_->update(nn::view(batch_.features));
   rebind(state_, state_of(batch_.rgb, batch_.depth, batch_.features, depth_, features_));  // line 7
-  rebind(next_state_,
-         state_of(batch_.next_rgb, batch_.next_depth, batch_.next_features, next_depth_, next_features_));
+  rebind(next_state_, state_of(batch_.next_rgb, batch_.next_depth, batch_.next_features, next_depth_, next_features_));
   if (encoder_) {
     encode(encoder_->net, state_, encoded_);  // with its gradient, for update_encoder()
     encode(encoder_->target, next_state_, next_encoded_);
@@ -352,8 +355,8 @@ void ActorCritic::load(std::istream& in) {
   learner(*actor_);
   for (auto& c : critics_) learner(*c);
   if ((r.u64() != 0) != normalizer_.has_value()) {
-    throw Error(name_ + ": the checkpoint was written with normalize_features " +
-                (normalizer_ ? "false" : "true") + "; resume it with the setting it was trained with");
+    throw Error(name_ + ": the checkpoint was written with normalize_features " + (normalizer_ ? "false" : "true") +
+                "; resume it with the setting it was trained with");
   }
   if (normalizer_) normalizer_->load(r);
   if ((r.u64() != 0) != (encoder_ != nullptr)) {

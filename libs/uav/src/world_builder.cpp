@@ -1,11 +1,11 @@
-#include <vn/uav/world_builder.hpp>
-
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <numbers>
-#include <vn/uav/physics.hpp>
-#include <vn/uav/world_file.hpp>
 #include <vn/error.hpp>
+#include <vn/uav/physics.hpp>
+#include <vn/uav/world_builder.hpp>
+#include <vn/uav/world_file.hpp>
 
 namespace vn::uav {
 namespace {
@@ -17,8 +17,8 @@ constexpr int kRouteTries = 2000;
 
 std::string metres(double x) { return vn::to_string(vn::ParamValue(x)) + " m"; }
 
-Body& add_body(World& w, Shape shape, const char* kind, const Eigen::Vector3d& position,
-               const Eigen::Vector3d& size, double yaw) {
+Body& add_body(World& w, Shape shape, const char* kind, const Eigen::Vector3d& position, const Eigen::Vector3d& size,
+               double yaw) {
   Body b;
   b.shape = shape;
   b.kind = kind;
@@ -64,6 +64,19 @@ void draw_route(World& w, vn::Rng& rng, double route_length, double altitude, co
                   (blocked_altitude > 0 ? " at " + metres(altitude) + " and at " + metres(blocked_altitude) : "") +
                   ", " + metres(kRouteMargin) + " inside the edges); raise size or lower route_length" +
                   (blocked_altitude > 0 ? ", or lower blocked_altitude" : ""));
+}
+
+void check_world_size(const std::string& env, double size, double block, double per_block, double moving) {
+  const double blocks = std::ceil(size / block) * std::ceil(size / block);
+  const double bodies = blocks * per_block + moving;
+  if (bodies <= kMaxWorldBodies) return;
+  char text[256];
+  std::snprintf(
+      text, sizeof text,
+      "%s: a world of size %s with block %s has %.3g blocks, about %.3g bodies: more than the %.0f a world may "
+      "hold (the default world has a few hundred); lower size, or raise block",
+      env.c_str(), metres(size).c_str(), metres(block).c_str(), blocks, bodies, kMaxWorldBodies);
+  throw vn::Error(text);
 }
 
 void add_world_source(vn::Schema& s, const std::string& seed_draws) {

@@ -1,5 +1,3 @@
-#include <vn/uav/world_file.hpp>
-
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -8,6 +6,7 @@
 #include <fstream>
 #include <vn/error.hpp>
 #include <vn/params.hpp>
+#include <vn/uav/world_file.hpp>
 
 namespace vn::uav {
 namespace {
@@ -112,8 +111,12 @@ class Reader {
     YAML::Node loaded;
     // A folder opens as a file would and fails at the first read with the C++ library's
     // words (basic_filebuf::underflow), which name neither the file nor the problem.
+    // A device (/dev/zero) would be read for ever.
     if (std::error_code ec; std::filesystem::exists(file_, ec) && !std::filesystem::is_regular_file(file_, ec)) {
-      throw vn::Error("world file " + file_.string() + " is a folder, not a file; name the world's YAML file");
+      throw vn::Error("world file " + file_.string() +
+                      (std::filesystem::is_directory(file_, ec) ? " is a folder, not a file"
+                                                                : " is not a regular file (a device or a pipe?)") +
+                      "; name the world's YAML file");
     }
     try {
       loaded = YAML::LoadFile(file_.string());

@@ -11,7 +11,9 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
+#include <vn/error.hpp>
 #include <vn/plugin.hpp>
 
 namespace vn {
@@ -55,10 +57,31 @@ class PluginFinder {
 
 // Makes the plugin's object. Its deleter holds the library, so the library is never
 // unloaded while the object lives.
+// "threw something that is not a std::exception from <call>...": what a host says of a
+// plugin that throws an int or a string literal, which it cannot read.
+inline std::string non_standard_exception(const std::string& call) {
+  return "threw something that is not a std::exception from " + call +
+         " (an int, a string literal?); a plugin throws vn::Error with a message";
+}
+
+// Runs `call` into a plugin: what it throws that is not a std::exception becomes a vn::Error
+// naming `who` ("agent 'td3'") and the call ("learn()"), instead of ending the host in std::terminate.
+template <class F>
+decltype(auto) plugin_call(const std::string& who, const char* call, F&& f) {
+  try {
+    return std::forward<F>(f)();
+  } catch (const std::exception&) {
+    throw;
+  } catch (...) {
+    throw Error(who + " " + non_standard_exception(call));
+  }
+}
+
 template <class Interface>
 std::shared_ptr<Interface> create(const LoadedPlugin& plugin, const Params& params, const Context& context) {
   static_assert(std::is_base_of_v<Plugin, Interface>);
-  Plugin* object = plugin.descriptor->create(params, context);
+  Plugin* object = plugin_call(plugin.file.string() + ": plugin '" + plugin.descriptor->name + "'", "its constructor",
+                               [&] { return plugin.descriptor->create(params, context); });
   // The descriptor's kind was checked against Interface by find(); VN_PLUGIN makes an
   // object of the class the kind was deduced from.
   return std::shared_ptr<Interface>(static_cast<Interface*>(object),
@@ -67,10 +90,14 @@ std::shared_ptr<Interface> create(const LoadedPlugin& plugin, const Params& para
 
 template <class Interface>
 constexpr Kind kind_of_interface() {
-  if constexpr (std::is_same_v<Interface, Environment>) return Kind::env;
-  else if constexpr (std::is_same_v<Interface, Agent>) return Kind::agent;
-  else if constexpr (std::is_same_v<Interface, ReplayBuffer>) return Kind::buffer;
-  else return Kind::reward;
+  if constexpr (std::is_same_v<Interface, Environment>)
+    return Kind::env;
+  else if constexpr (std::is_same_v<Interface, Agent>)
+    return Kind::agent;
+  else if constexpr (std::is_same_v<Interface, ReplayBuffer>)
+    return Kind::buffer;
+  else
+    return Kind::reward;
 }
 
 }  // namespace vn

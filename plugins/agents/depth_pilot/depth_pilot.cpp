@@ -83,9 +83,10 @@ using vn::pilots::kGravity;
 using vn::pilots::wrap;
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
-constexpr double kRestart = 20;  // m the remaining distance may grow between calls within one episode
-constexpr double kThin = 0.15;   // m: its half height (0.055 m), tilted
-constexpr double kBody = 0.35;   // m: the drone's half diagonal (0.33 m) and Bullet's margin: nearer, it touches
+constexpr double kRestart = 20;    // m the remaining distance may grow between calls within one episode
+constexpr double kThin = 0.15;     // m: its half height (0.055 m), tilted
+constexpr double kBody = 0.35;     // m: the drone's half diagonal (0.33 m) and Bullet's margin: nearer, it touches
+constexpr int kMaxMapSide = 4096;  // cells a side of its map: 16M cells, about 600 MB
 
 // The env's commanded attitude (vn::uav::commanded_attitude): yaw about the start heading,
 // then pitch (positive: nose down, thrust forward), then roll (positive: thrust right).
@@ -192,7 +193,8 @@ class DepthPilot final : public vn::Agent {
         .number("reach_radius", 15, "the env's reach_radius (m): the destination counts within it", {.min = 0})
         .number("fov", 90, "camera's horizontal field of view (degrees): the env's fov", {.min = 1, .max = 170})
         .number("map_cell", 1.0, "side of a top-down map cell (m)", {.min = 0.1, .max = 10})
-        .number("map_margin", 40, "how far (m) beyond the start and the destination the map reaches", {.min = 1})
+        .number("map_margin", 40, "how far (m) beyond the start and the destination the map reaches",
+                {.min = 1, .max = 1000})
         .number("view_range", 60, "how far (m) along a ray its cells count as seen", {.min = 0})
         .number("view_below", 2.5, "a ray's cells count as seen where it is at most this far (m) under the drone",
                 {.min = 0})
@@ -338,6 +340,13 @@ class DepthPilot final : public vn::Agent {
     const Eigen::Vector2d start = f.segment<2>(position_), goal = destination_seen_.head<2>();
     const Eigen::Vector2d middle = (start + goal) / 2;
     const double half = (goal - start).norm() / 2 + map_margin_;
+    // A map of a route too long for its cells (an unbounded world, a far destination) would
+    // take gigabytes: refused with the figures instead.
+    if (const double side = std::ceil(2 * half / cell_); side > kMaxMapSide) {
+      throw vn::Error("depth_pilot: the map of this route would be " + vn::to_string(vn::ParamValue(side)) +
+                      " cells of " + vn::to_string(vn::ParamValue(cell_)) + " m a side, more than " +
+                      std::to_string(kMaxMapSide) + ": raise map_cell or lower map_margin");
+    }
     map_.reset(middle.x() - half, middle.y() - half, 2 * half, cell_);
     // The held yaw command is 0 at a reset, so the heading is the start heading; an episode
     // seen late takes the heading less the held yaw.

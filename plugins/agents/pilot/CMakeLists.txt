@@ -1,3 +1,4 @@
 vn_add_plugin(pilot agent pilot.cpp)
 target_link_libraries(vn_agent_pilot PRIVATE VizNav::pilots)
-vn_conform_skip(vn_agent_pilot "it needs a drone world that observes its velocity and command, and vn-conform builds --env with its defaults; tests/plugins/agents/pilot_test.cpp flies it")
+# It reads the drone's velocity and command, which the neighbourhood observes when asked.
+vn_conform(vn_agent_pilot --fixed-policy --env neighborhood --env-set observe_velocity=true --env-set observe_command=true)

@@ -9,9 +9,9 @@
 // moment its seed draws (vary_traffic), so the same seed gives the same episode. The
 // drone, camera, features, signals and the end of an episode are vn::uav::DroneEnv's, with the
 // same parameters as the neighborhood env, so one base config serves both.
+#include <vn/plugin.hpp>
 #include <vn/uav/drone_env.hpp>
 #include <vn/uav/world_builder.hpp>
-#include <vn/plugin.hpp>
 
 #include "city_world.hpp"
 
@@ -36,6 +36,10 @@ city::Layout layout_of(const vn::Params& p) {
   layout.pedestrian_speed = p.number("pedestrian_speed");
   layout.route_length = p.number("route_length");
   layout.altitude = p.number("altitude");
+  // A block holds four sidewalks and four lots, each with a building at building_probability;
+  // the traffic comes on top.
+  vn::uav::check_world_size("city", layout.size, layout.block, 4 + 4 * layout.building_probability,
+                            layout.cars + layout.pedestrians);
   return layout;
 }
 
@@ -70,10 +74,12 @@ class City final : public vn::uav::DroneEnv {
   }
 
   City(const vn::Params& p, const vn::Context& context)
-      : DroneEnv(p, context,
-                 vn::uav::world_from(p, context.log,
-                                     [layout = layout_of(p)](std::uint64_t seed) { return city::generate(layout, seed); }),
-                 "city"), vary_traffic_(p.boolean("vary_traffic")) {}
+      : DroneEnv(
+            p, context,
+            vn::uav::world_from(p, context.log,
+                                [layout = layout_of(p)](std::uint64_t seed) { return city::generate(layout, seed); }),
+            "city"),
+        vary_traffic_(p.boolean("vary_traffic")) {}
 
  protected:
   double traffic_start(std::uint64_t seed) const override {

@@ -5,19 +5,22 @@
 // file (see vn/uav/world_file.hpp) that a researcher can edit; save_world writes the world in
 // use, generated or read, to start such a file from. The drone, camera, features, signals
 // and the end of an episode are vn::uav::DroneEnv's.
+#include <vn/plugin.hpp>
 #include <vn/uav/drone_env.hpp>
 #include <vn/uav/world_builder.hpp>
-#include <vn/plugin.hpp>
 
 #include "neighborhood_world.hpp"
 
 namespace {
 
 neighborhood::Layout layout_of(const vn::Params& p) {
-  const neighborhood::Layout layout{p.number("size"),         p.number("block"),      p.number("road_width"),
-                                    p.number("house_probability"), p.number("trees"),    p.number("route_length"),
-                                    p.number("altitude"),          p.number("min_height"), p.number("max_height"),
-                                    p.number("blocked_altitude")};
+  const neighborhood::Layout layout{
+      p.number("size"),       p.number("block"),           p.number("road_width"), p.number("house_probability"),
+      p.number("trees"),      p.number("route_length"),    p.number("altitude"),   p.number("min_height"),
+      p.number("max_height"), p.number("blocked_altitude")};
+  // A block holds four lots, each a house of two bodies (house_probability) and its trees.
+  vn::uav::check_world_size("neighborhood", layout.size, layout.block,
+                            4 * (2 * layout.house_probability + layout.trees));
   if (layout.min_height > layout.max_height) {
     throw vn::Error("neighborhood: min_height (" + vn::uav::metres(layout.min_height) + ") is above max_height (" +
                     vn::uav::metres(layout.max_height) + "): lower min_height or raise max_height");
@@ -30,7 +33,7 @@ class Neighborhood final : public vn::uav::DroneEnv {
   static vn::Schema schema() {
     vn::Schema s = vn::uav::DroneEnv::schema();
     vn::uav::add_world_source(s, "its houses, trees and route");
-    s.number("size", 200, "side of the square world (m)", {.min = 50})
+    s.number("size", 200, "side of the square world (m)", {.min = 50, .max = 5000})
         .number("block", 50, "distance between roads (m)", {.min = 10})
         .number("road_width", 8, "road width (m)", {.min = 1})
         .number("house_probability", 0.85, "chance that a lot has a house", {.min = 0, .max = 1})
@@ -50,8 +53,9 @@ class Neighborhood final : public vn::uav::DroneEnv {
 
   Neighborhood(const vn::Params& p, const vn::Context& context)
       : DroneEnv(p, context,
-                 vn::uav::world_from(p, context.log,
-                                     [layout = layout_of(p)](std::uint64_t seed) { return neighborhood::generate(layout, seed); }),
+                 vn::uav::world_from(
+                     p, context.log,
+                     [layout = layout_of(p)](std::uint64_t seed) { return neighborhood::generate(layout, seed); }),
                  "neighborhood") {}
 };
 

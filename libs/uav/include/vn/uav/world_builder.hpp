@@ -7,10 +7,10 @@
 #include <functional>
 #include <string>
 #include <vector>
-#include <vn/uav/world.hpp>
 #include <vn/logger.hpp>
 #include <vn/params.hpp>
 #include <vn/rng.hpp>
+#include <vn/uav/world.hpp>
 
 namespace vn::uav {
 
@@ -24,8 +24,8 @@ inline constexpr double kRoadTop = 0.04;
 std::string metres(double x);
 
 // Adds a body in its kind's class colour; returns it, so a moving body can be given a path.
-Body& add_body(World& w, Shape shape, const char* kind, const Eigen::Vector3d& position,
-               const Eigen::Vector3d& size, double yaw = 0);
+Body& add_body(World& w, Shape shape, const char* kind, const Eigen::Vector3d& position, const Eigen::Vector3d& size,
+               double yaw = 0);
 
 // Makes w a square world `size` across: the ground, reaching past the bounds so that the
 // camera sees no edge of the world, and a grid of roads `block` apart, from edge to edge.
@@ -40,6 +40,15 @@ std::vector<double> lay_roads(World& w, double size, double block, double road_w
 // such route fits.
 void draw_route(World& w, vn::Rng& rng, double route_length, double altitude, const std::string& env,
                 double blocked_altitude = 0);
+
+// The most bodies a generated world may hold: the worlds shipped hold a few hundred, and a
+// world is rebuilt every episode; a million takes minutes and gigabytes to make.
+inline constexpr double kMaxWorldBodies = 100000;
+
+// Refuses, before anything is made, a layout whose world would hold more than
+// kMaxWorldBodies: (size / block)² blocks of about `per_block` bodies each, and `moving` more. A size of
+// 1e9 once made vnhost silent for minutes while it grew past a gigabyte.
+void check_world_size(const std::string& env, double size, double block, double per_block, double moving = 0);
 
 // Declares world_file, save_world and world_seed; `seed_draws` says what the seed decides.
 void add_world_source(vn::Schema& s, const std::string& seed_draws);
