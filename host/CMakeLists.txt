@@ -13,7 +13,7 @@ add_library(vnhost_core STATIC
   cli/plot_command.cpp cli/snapshot_command.cpp cli/trajectories_command.cpp
   cli/plugins_command.cpp cli/plugin_contract.cpp
   experiment/config.cpp experiment/settings.cpp experiment/experiment.cpp
-  train/trainer.cpp train/exploration.cpp train/checkpoint.cpp train/periodic_checkpoint.cpp
+  train/trainer.cpp train/exploration.cpp train/checkpoint.cpp train/periodic_checkpoint.cpp train/stop_request.cpp
   train/evaluation_during_training.cpp train/finite_checks.cpp
   outputs/run_files.cpp outputs/run_summary.cpp outputs/provenance.cpp outputs/file_writes.cpp outputs/console.cpp
   outputs/trajectories.cpp outputs/episode_video.cpp

@@ -8,6 +8,7 @@
 #include <vn/plugin.hpp>
 
 #include "cli/commands.hpp"
+#include "train/stop_request.hpp"
 
 namespace {
 
@@ -226,6 +227,9 @@ int main(int argc, char** argv) {
     } else if (*plugins.cmd) {
       plugins.execute();
     }
+  } catch (const vn::host::Stopped& stopped) {  // it said what it kept
+    std::fflush(stdout);
+    return 128 + stopped.signal;
   } catch (const std::exception& e) {
     std::fflush(stdout);
     std::cerr << "vnhost: error: " << e.what() << "\n";

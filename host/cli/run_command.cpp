@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <csignal>
 #include <fstream>
 #include <optional>
 
@@ -19,6 +20,7 @@
 #include "train/checkpoint.hpp"
 #include "train/evaluation_during_training.hpp"
 #include "train/periodic_checkpoint.hpp"
+#include "train/stop_request.hpp"
 #include "train/trainer.hpp"
 
 namespace vn::host {
@@ -190,9 +192,18 @@ void run_command(const RunOptions& options) {
 
   RunSummary summary{.run = ex.run.name, .provenance = provenance};
   std::string pictures;
+  watch_for_stop_signals();
   {
     Training training(folder, ex, trainer, earlier, resumed, log);
-    summary.totals = trainer.train(training.all);
+    summary.totals = trainer.train(training.all, [] { return stop_signal() != 0; });
+    if (const int signal = stop_signal(); signal != 0) {
+      // The checkpoint and the rows are on disk (the end of training wrote them).
+      log.info(fmt::format(
+          "stopped by {} after episode {}: checkpoint.bin and the rows so far are in {}/; go on "
+          "with: vnhost run {} --resume",
+          signal == SIGINT ? "Ctrl-C (SIGINT)" : "SIGTERM", summary.totals.episodes, folder.string(), folder.string()));
+      throw Stopped{signal};
+    }
     summary.last_training = training.last.episodes();
     if (training.evaluation) summary.evals = training.evaluation->points();
     if (ex.run.eval_episodes > 0) {

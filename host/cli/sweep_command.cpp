@@ -1,6 +1,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <iostream>
 #include <thread>
 
@@ -10,6 +11,7 @@
 #include "sweep/report.hpp"
 #include "sweep/sweep.hpp"
 #include "sweep/sweep_runner.hpp"
+#include "train/stop_request.hpp"
 
 namespace vn::host {
 namespace fs = std::filesystem;
@@ -35,13 +37,18 @@ void sweep_command(const SweepOptions& options) {
                sweep.variants.size(), sweep.seeds.size(), sweep.runs.size(), sweep.runs.size() - todo.size(), jobs);
     std::fflush(stdout);
     failed = run_locally(todo, jobs, threads);
+    if (const int signal = stop_signal(); signal != 0) {
+      fmt::print("sweep stopped by {}: each run stopped at its checkpoint; go on with: vnhost sweep {}\n",
+                 signal == SIGINT ? "Ctrl-C (SIGINT)" : "SIGTERM", options.file.string());
+      std::fflush(stdout);
+      throw Stopped{signal};
+    }
   }
   if (report) write_manifest(sweep);
   if (!failed.empty()) {
     std::string which;
     for (const auto* run : failed) which += (which.empty() ? "" : ", ") + run->folder.string() + ".log";
-    throw Error(std::to_string(failed.size()) + " run(s) failed; see " + which +
-                " (vnhost sweep again resumes them)");
+    throw Error(std::to_string(failed.size()) + " run(s) failed; see " + which + " (vnhost sweep again resumes them)");
   }
   write_report(sweep);
   fmt::print("report in {}/: summary.csv summary.md learning_curves.png\n", sweep.folder.string());

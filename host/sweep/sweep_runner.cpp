@@ -5,9 +5,13 @@
 #include <sys/wait.h>
 
 #include <boost/dll/runtime_symbol_info.hpp>
+#include <cerrno>
+#include <csignal>
 #include <cstdlib>
 #include <map>
 #include <vn/error.hpp>
+
+#include "train/stop_request.hpp"
 
 extern char** environ;
 
@@ -71,16 +75,25 @@ int run_child(const SweepRun& run, int threads) {
 }
 
 std::vector<const SweepRun*> run_locally(const std::vector<const SweepRun*>& todo, int jobs, int threads) {
+  // Ctrl-C reaches the runs from the terminal; a SIGTERM to the sweep alone is passed on.
+  // Each run then stops after its episode with its checkpoint, and no new run starts.
+  watch_for_stop_signals(true);
   std::vector<const SweepRun*> failed;
   std::map<pid_t, const SweepRun*> running;
   std::size_t next = 0;
-  while (next < todo.size() || !running.empty()) {
-    while (next < todo.size() && static_cast<int>(running.size()) < jobs) {
+  bool passed_on = false;
+  while ((next < todo.size() && stop_signal() == 0) || !running.empty()) {
+    while (next < todo.size() && stop_signal() == 0 && static_cast<int>(running.size()) < jobs) {
       running[spawn(*todo[next], threads)] = todo[next];
       ++next;
     }
+    if (const int signal = stop_signal(); signal != 0 && !passed_on) {
+      for (const auto& [pid, run] : running) ::kill(pid, signal);
+      passed_on = true;
+    }
     int status = 0;
     const pid_t done = ::waitpid(-1, &status, 0);
+    if (done < 0 && errno != EINTR) break;
     auto it = running.find(done);
     if (it == running.end()) continue;
     if (exit_code(status) != 0) failed.push_back(it->second);

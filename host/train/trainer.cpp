@@ -204,12 +204,12 @@ EpisodeResult Trainer::run_episode(std::int64_t episode, std::uint64_t seed, std
   return result;
 }
 
-TrainingTotals Trainer::train(const RunObservers& observers) {
+TrainingTotals Trainer::train(const RunObservers& observers, const std::function<bool()>& stop) {
   start_ = std::chrono::steady_clock::now();
   const RunSettings& run = ex_.run;
   auto more_episodes = [&] { return run.episodes == 0 || totals_.episodes < run.episodes; };
   auto more_steps = [&] { return run.total_steps == 0 || totals_.steps < run.total_steps; };
-  while (more_episodes() && more_steps()) {  // line 9
+  while (more_episodes() && more_steps() && !(stop && stop())) {  // line 9
     const std::int64_t budget = run.total_steps == 0 ? run.max_steps : run.total_steps - totals_.steps;
     const std::int64_t index = totals_.episodes++;
     run_episode(index + 1, train_episode_seed(run.seed, index), train_world(run, index), exploration_.epsilon(index),

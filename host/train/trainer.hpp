@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 #include <vn/plugin.hpp>
@@ -25,9 +26,10 @@ struct EpisodeResult {
   bool collided = false;         // the env's `collided` signal at the last step, if it has one
   bool out_of_bounds = false;    // the env's `out_of_bounds` signal at the last step, if it has one
   double epsilon = 0;
-  double wall_time_s = 0;        // since training started
-  std::optional<std::uint64_t> world_seed;  // the world it flew (run.train_worlds, run.eval_worlds); none: the env's own
-  std::vector<double> terms;     // Σ_t term_i, unweighted, in the config's order
+  double wall_time_s = 0;  // since training started
+  std::optional<std::uint64_t>
+      world_seed;                   // the world it flew (run.train_worlds, run.eval_worlds); none: the env's own
+  std::vector<double> terms;        // Σ_t term_i, unweighted, in the config's order
   std::int64_t learn_calls = 0;     // learn() calls in this episode
   std::vector<double> learn_stats;  // agent.stat_names(): mean over the episode's learn() calls, NaN if none
 };
@@ -69,8 +71,10 @@ class Trainer {
 
   // Algorithm 1: episodes of ε-greedy, noisy actions, every transition stored, and
   // agent.learn() after every step once the buffer holds run.learn_start transitions.
-  // Each observer sees every step and episode, then the end of training.
-  TrainingTotals train(const RunObservers& observers = {});
+  // Each observer sees every step and episode, then the end of training. `stop`, asked
+  // after every episode, ends training early when it says true (Ctrl-C): the observers see
+  // the end of training all the same, so the checkpoint counts what was written.
+  TrainingTotals train(const RunObservers& observers = {}, const std::function<bool()>& stop = {});
 
   // Deterministic episodes: the policy's own actions, no noise, no storing, no learning,
   // on episode seeds apart from training's. Between training episodes (run.eval_every) it

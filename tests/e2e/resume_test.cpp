@@ -76,6 +76,73 @@ void kill_past_a_checkpoint(const fs::path& config, const fs::path& killed, std:
   ASSERT_FALSE(fs::exists(killed / "summary.json"));
 }
 
+// Runs `config` into `out`, sends `signal` once `rows` episodes are written (a second one
+// `again` ms later, if given), and returns the exit status; stdout goes to out.stdout.
+int signal_a_run(const fs::path& config, const fs::path& out, int signal, std::size_t rows = 5, int again = -1) {
+  std::vector<std::string> args{VNHOST, "run", config.string(), "--out", out.string()};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  fs::create_directories(out.parent_path());
+  const std::string printed = out.string() + ".stdout";
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, printed.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  pid_t pid;
+  EXPECT_EQ(posix_spawn(&pid, VNHOST, &actions, nullptr, argv.data(), environ), 0);
+  for (int i = 0; i < 4000 && lines_of(read_file(out / "episodes.csv")).size() < rows + 1; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  ::kill(pid, signal);
+  if (again >= 0) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(again));
+    ::kill(pid, signal);
+  }
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  posix_spawn_file_actions_destroy(&actions);
+  return status;
+}
+
+// Ctrl-C (a real SIGINT) and SIGTERM: the run ends its episode, writes its checkpoint and
+// rows, says how to go on, and exits 130 / 143; resumed, it ends with the rows of a run that
+// was never interrupted. A second Ctrl-C ends it at once.
+TEST(Resume, CtrlCKeepsTheRunAndItsResumeEndsAsAnUninterruptedOne) {
+  const fs::path dir = vn::test::test_dir();
+  const fs::path config = dir / "experiment.yaml";
+  std::ofstream(config) << kConfig;
+  const auto reference =
+      run_vnhost("run " + config.string() + " --set agent.params.learn_ms=0 --out " + (dir / "reference").string());
+  ASSERT_EQ(reference.exit_code, 0) << reference.err;
+  for (const int signal : {SIGINT, SIGTERM}) {
+    const fs::path out = dir / ("stopped_" + std::to_string(signal));
+    const int status = signal_a_run(config, out, signal);
+    ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
+    EXPECT_EQ(WEXITSTATUS(status), 128 + signal);
+    EXPECT_FALSE(fs::exists(out / "summary.json"));
+    const std::string said = read_file(out.string() + ".stdout");
+    EXPECT_NE(said.find("go on with: vnhost run " + out.string() + " --resume"), std::string::npos) << said;
+    // The checkpoint counts every row written: nothing to cut on resume.
+    const std::size_t rows = lines_of(read_file(out / "episodes.csv")).size() - 1;
+    EXPECT_NE(said.find("after episode " + std::to_string(rows) + ":"), std::string::npos) << said;
+    EXPECT_LT(rows, 60u);
+    const auto resumed = run_vnhost("run " + out.string() + " --resume");
+    ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+    EXPECT_NE(resumed.out.find("resumed after episode " + std::to_string(rows)), std::string::npos) << resumed.out;
+    EXPECT_EQ(rows_without_time(out / "episodes.csv"), rows_without_time(dir / "reference/episodes.csv"));
+    EXPECT_EQ(rows_without_time(out / "eval.csv"), rows_without_time(dir / "reference/eval.csv"));
+    EXPECT_EQ(read_file(out / "learn.csv"), read_file(dir / "reference/learn.csv"));
+  }
+  // Episodes of 1 s (50 ms a step), so that the second Ctrl-C comes within the first's.
+  const fs::path slow = dir / "slow.yaml";
+  std::string text = kConfig;
+  text.replace(text.find("learn_ms: 0.5"), 13, "learn_ms: 50.");
+  std::ofstream(slow) << text;
+  const int twice = signal_a_run(slow, dir / "twice", SIGINT, 1, 100);
+  ASSERT_TRUE(WIFSIGNALED(twice)) << "a second Ctrl-C must end the run at once; it exited " << WEXITSTATUS(twice);
+  EXPECT_EQ(WTERMSIG(twice), SIGINT);
+}
+
 TEST(Resume, AKilledRunResumesToTheRowsOfAnUninterruptedOne) {
   const fs::path dir = vn::test::test_dir();
   const fs::path config = dir / "experiment.yaml";

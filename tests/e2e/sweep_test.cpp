@@ -1,8 +1,14 @@
 // vnhost sweep and report as a user runs them: parallel runs into their own folders, a
 // restarted sweep skips what finished, and the same sweep over MPI ranks reports the same.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
 
+#include <chrono>
 #include <fstream>
+#include <thread>
 
 #include "run_vnhost.hpp"
 
@@ -12,6 +18,7 @@ using vn::test::lines_of;
 using vn::test::read_file;
 using vn::test::run_vnhost;
 using vn::test::split;
+extern "C" char** environ;
 
 // 2 variants × 2 seeds of a small pendulum run.
 void write_sweep(const fs::path& dir, const std::string& output) {
@@ -63,10 +70,11 @@ TEST(Sweep, RunsInParallelIntoTheirOwnFoldersAndReports) {
 
   const auto summary = lines_of(read_file(sweep / "summary.csv"));
   ASSERT_EQ(summary.size(), 3u);
-  EXPECT_EQ(summary[0],
-            "variant,seeds,unfinished,final_discounted_return_mean,final_discounted_return_std,final_discounted_return_ci95,"
-            "success_rate,success_rate_ci95,collision_rate,eval_success_rate,eval_success_rate_ci95,"
-            "episodes_to_50pct_success,episodes_to_50pct_success_ci95,reached_50pct_success,wall_time_s");
+  EXPECT_EQ(
+      summary[0],
+      "variant,seeds,unfinished,final_discounted_return_mean,final_discounted_return_std,final_discounted_return_ci95,"
+      "success_rate,success_rate_ci95,collision_rate,eval_success_rate,eval_success_rate_ci95,"
+      "episodes_to_50pct_success,episodes_to_50pct_success_ci95,reached_50pct_success,wall_time_s");
   EXPECT_EQ(summary[1].rfind("\"exploration.noise_sigma=0.0\",2,0,", 0), 0u) << summary[1];
   // The one pair, 0.3 against 0.0, in each of the four figures.
   const auto compared = lines_of(read_file(sweep / "comparisons.csv"));
@@ -126,9 +134,9 @@ TEST(Sweep, OverMpiRanksReportsWhatALocalSweepReports) {
   const fs::path dir = vn::test::test_dir();
   write_sweep(dir, (dir / "local").string());
   ASSERT_EQ(run_vnhost("sweep " + (dir / "sweep.yaml").string() + " --jobs 2").exit_code, 0);
-  std::ofstream(dir / "mpi.yaml") << read_file(dir / "sweep.yaml").replace(
-      read_file(dir / "sweep.yaml").find((dir / "local").string()), (dir / "local").string().size(),
-      (dir / "mpi").string());
+  std::ofstream(dir / "mpi.yaml") << read_file(dir / "sweep.yaml")
+                                         .replace(read_file(dir / "sweep.yaml").find((dir / "local").string()),
+                                                  (dir / "local").string().size(), (dir / "mpi").string());
 
   // Rank 0 deals, ranks 1 and 2 run.
   const std::string command = "mpirun --allow-run-as-root --oversubscribe -n 3 " VNHOST " sweep " +
@@ -138,6 +146,68 @@ TEST(Sweep, OverMpiRanksReportsWhatALocalSweepReports) {
   for (const char* run : {"exploration.noise_sigma=0.0/seed_1", "exploration.noise_sigma=0.3/seed_2"}) {
     EXPECT_EQ(returns_of(dir / "mpi/small" / run), returns_of(dir / "local/small" / run)) << run;
   }
+}
+
+// SIGTERM to a sweep alone is passed on to its runs: each stops at its checkpoint, no new
+// one starts, and the sweep exits 143 saying how to go on; the same command then finishes it.
+TEST(Sweep, ASigtermStopsTheRunsAtTheirCheckpointsAndTheSweepGoesOnLater) {
+  const fs::path dir = vn::test::test_dir();
+  write_sweep(dir, (dir / "out").string());
+  std::ofstream(dir / "experiment.yaml") << "plugin_path: [" VN_FIXTURE_DIR
+                                            "]\n"
+                                            "run: {episodes: 12, max_steps: 50, learn_start: 1}\n"
+                                            "env: {plugin: pendulum}\n"
+                                            "agent: {plugin: slow, params: {learn_ms: 10}}\n"
+                                            "buffer: {plugin: er, params: {capacity: 1000}}\n"
+                                            "rewards:\n"
+                                            "  - {plugin: env_reward}\n";
+  std::vector<std::string> args{VNHOST, "sweep", (dir / "sweep.yaml").string(), "--jobs", "1"};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const std::string printed = (dir / "sweep.stdout").string();
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, printed.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  pid_t pid;
+  ASSERT_EQ(posix_spawn(&pid, VNHOST, &actions, nullptr, argv.data(), environ), 0);
+  // Once the first run has written two episodes (a second of its six).
+  auto first_run = [&]() -> fs::path {
+    std::error_code ec;
+    for (auto it = fs::recursive_directory_iterator(dir / "out", ec); !ec && it != fs::recursive_directory_iterator();
+         it.increment(ec)) {
+      if (it->path().filename() == "episodes.csv") return it->path().parent_path();
+    }
+    return {};
+  };
+  fs::path run;
+  for (int i = 0; i < 5000; ++i) {
+    run = first_run();
+    if (!run.empty() && lines_of(read_file(run / "episodes.csv")).size() >= 3) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  ASSERT_FALSE(run.empty());
+  ::kill(pid, SIGTERM);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  posix_spawn_file_actions_destroy(&actions);
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
+  EXPECT_EQ(WEXITSTATUS(status), 143);
+  EXPECT_NE(read_file(printed).find("sweep stopped by SIGTERM: each run stopped at its checkpoint; go on with: vnhost "
+                                    "sweep " +
+                                    (dir / "sweep.yaml").string()),
+            std::string::npos)
+      << read_file(printed);
+  EXPECT_TRUE(fs::exists(run / "checkpoint.bin"));
+  EXPECT_FALSE(fs::exists(run / "summary.json")) << "the run stopped before its end";
+  EXPECT_LT(lines_of(read_file(run / "episodes.csv")).size(), 13u);
+  EXPECT_NE(read_file(run.string() + ".log").find("stopped by SIGTERM after episode"), std::string::npos);
+
+  const auto again = run_vnhost("sweep " + (dir / "sweep.yaml").string() + " --jobs 2");
+  ASSERT_EQ(again.exit_code, 0) << again.err << again.out;
+  EXPECT_NE(again.out.find("4 runs, 0 finished already"), std::string::npos) << again.out;
+  EXPECT_EQ(lines_of(read_file(run / "episodes.csv")).size(), 13u);
+  EXPECT_TRUE(fs::exists(run / "summary.json"));
 }
 
 }  // namespace
