@@ -98,9 +98,10 @@ struct PlotCommand {
   explicit PlotCommand(CLI::App& app) : cmd(app.add_subcommand("plot", "learning curves of runs, one line per run")) {
     cmd->add_option("runs", options.runs, "run folders")->required();
     cmd->add_option("-o,--out", options.out, "PNG file (default: learning_curves.png)");
-    cmd->add_option(
-        "--metric", options.metric,
-        "discounted_return, return, success, collided, steps, or eval_success and eval_return (run.eval_every)");
+    cmd->add_option("--metric", options.metric,
+                    "any column of episodes.csv (return, discounted_return, success, r_<term>, ...) or learn.csv "
+                    "(critic_loss, ...), or eval_<column> of eval_during_training.csv (eval_success, eval_return, "
+                    "eval_collision_rate, ...; run.eval_every)");
     cmd->add_option("--smooth", options.smooth, "moving-average window in episodes (default 10)")
         ->check(CLI::Range(1, 1000000));
     cmd->add_option("--x", options.x, "the axis: episodes (default) or steps, the runs at equal environment steps")

@@ -1,7 +1,11 @@
 // vnhost plot: learning curves of runs, one per run folder.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
 
 #include "cli/commands.hpp"
 #include "figures/plot.hpp"
@@ -10,39 +14,107 @@
 namespace vn::host {
 namespace fs = std::filesystem;
 
+namespace {
+
+// A CSV a run writes (episodes.csv, learn.csv, eval_during_training.csv): its header and
+// its rows split at commas (none of them quotes a cell).
+struct Table {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+
+  static Table read(const fs::path& file) {
+    Table t;
+    std::ifstream in(file);
+    for (std::string line; std::getline(in, line);) {
+      std::vector<std::string> cells;
+      std::stringstream split(line);
+      for (std::string cell; std::getline(split, cell, ',');) cells.push_back(cell);
+      if (t.header.empty())
+        t.header = std::move(cells);
+      else
+        t.rows.push_back(std::move(cells));
+    }
+    return t;
+  }
+  int column(const std::string& name) const {
+    const auto it = std::find(header.begin(), header.end(), name);
+    return it == header.end() ? -1 : static_cast<int>(it - header.begin());
+  }
+  // Column `name` by episode: a blank or unreadable cell is NaN (a learn.csv row of an
+  // episode that did not learn).
+  std::map<std::int64_t, double> by_episode(const std::string& name) const {
+    std::map<std::int64_t, double> values;
+    const int c = column(name), e = column("episode");
+    for (const auto& row : rows) {
+      if (c < 0 || e < 0 || static_cast<std::size_t>(std::max(c, e)) >= row.size()) continue;
+      double v = NAN;
+      try {
+        v = row[static_cast<std::size_t>(c)].empty() ? NAN : std::stod(row[static_cast<std::size_t>(c)]);
+      } catch (const std::exception&) {
+      }
+      values[std::stoll(row[static_cast<std::size_t>(e)])] = v;
+    }
+    return values;
+  }
+};
+
+// The metric of one run by episode, and whether it is an evaluation's (held from its episode
+// until the next one, never smoothed): a column of episodes.csv, of learn.csv, or of
+// eval_during_training.csv as eval_<column> (eval_success and eval_return name its
+// success_rate and return_mean).
+std::pair<std::map<std::int64_t, double>, bool> metric_of(const fs::path& run, const std::string& metric) {
+  const Table episodes = Table::read(run / "episodes.csv");
+  if (metric != "episode" && episodes.column(metric) >= 0) return {episodes.by_episode(metric), false};
+  const Table learn = Table::read(run / "learn.csv");
+  if (metric != "episode" && metric != "step" && learn.column(metric) >= 0) return {learn.by_episode(metric), false};
+  const Table evals = Table::read(run / "eval_during_training.csv");
+  std::string column = metric.starts_with("eval_") ? metric.substr(5) : "";
+  if (column == "success") column = "success_rate";
+  if (column == "return") column = "return_mean";
+  if (!column.empty() && evals.column(column) >= 0 && column != "episode" && column != "step" &&
+      column != "world_seed") {
+    return {evals.by_episode(column), true};
+  }
+  if (!column.empty() && evals.header.empty()) {
+    throw Error(run.string() + " has no eval_during_training.csv: run it with run.eval_every set");
+  }
+  std::string known;
+  for (const auto& c : episodes.header) {
+    if (c != "episode" && c != "world_seed") known += (known.empty() ? "" : ", ") + c;
+  }
+  for (const auto& c : learn.header) {
+    if (c != "episode" && c != "step") known += ", " + c;
+  }
+  known += ", eval_success, eval_return";
+  for (const auto& c : evals.header) {
+    if (c != "episode" && c != "step" && c != "world_seed" && c != "success_rate" && c != "return_mean") {
+      known += ", eval_" + c;
+    }
+  }
+  throw Error("--metric " + shorten(metric) + ": " + run.string() + " has no such column; choose one of " + known);
+}
+
+}  // namespace
+
 void plot_command(const PlotCommandOptions& options) {
   std::vector<Curve> curves;
+  bool evaluation = false;
   for (const auto& run : options.runs) {
     const auto rows = read_episodes(run / "episodes.csv");
-    Curve curve{run.filename().string() == "" ? run.parent_path().filename().string() : run.filename().string(), {}, {}};
+    Curve curve{
+        run.filename().string() == "" ? run.parent_path().filename().string() : run.filename().string(), {}, {}};
+    const auto [values, held] = metric_of(run, options.metric);
+    evaluation = held;
     std::vector<double> y, steps;
-    double taken = 0;
-    // The evaluations during training hold from their episode until the next one.
-    const bool during_training = options.metric == "eval_success" || options.metric == "eval_return";
-    std::vector<EvalPoint> evals;
-    if (during_training) {
-      if (!fs::exists(run / "eval_during_training.csv")) {
-        throw Error(run.string() + " has no eval_during_training.csv: run it with run.eval_every set");
-      }
-      evals = read_evals_during_training(run / "eval_during_training.csv");
-    }
-    std::size_t next_eval = 0;
-    double held = NAN;
+    double taken = 0, last = NAN;
     for (const auto& e : rows) {
       steps.push_back(taken += static_cast<double>(e.steps));
-      while (next_eval < evals.size() && evals[next_eval].episode <= e.episode) {
-        held = options.metric == "eval_success" ? evals[next_eval].success_rate : evals[next_eval].return_mean;
-        ++next_eval;
-      }
-      if (during_training) y.push_back(held);
-      else if (options.metric == "discounted_return") y.push_back(e.discounted_return);
-      else if (options.metric == "return") y.push_back(e.total_return);
-      else if (options.metric == "success") y.push_back(e.success);
-      else if (options.metric == "collided") y.push_back(e.collided);
-      else if (options.metric == "steps") y.push_back(static_cast<double>(e.steps));
-      else {
-        throw Error("--metric " + options.metric +
-                    ": choose discounted_return, return, success, collided, steps, eval_success or eval_return");
+      const auto it = values.find(e.episode);
+      if (held) {
+        if (it != values.end()) last = it->second;
+        y.push_back(last);
+      } else {
+        y.push_back(it == values.end() ? NAN : it->second);
       }
     }
     curve.runs.push_back(std::move(y));
@@ -53,12 +125,15 @@ void plot_command(const PlotCommandOptions& options) {
   plot.y_label = options.metric == "discounted_return" ? "discounted return" : options.metric;
   plot.title = "learning curves";
   // Evaluations are not smoothed: each is already a mean over its episodes.
-  plot.smooth = options.metric.starts_with("eval_") ? 1 : options.smooth;
+  plot.smooth = evaluation ? 1 : options.smooth;
   plot.band = PlotOptions::Band::none;
   if (options.x == "steps") {
     plot.x_step = resample_to_steps(curves, plot.smooth, 500);
     plot.smooth = 1;
     plot.x_label = "environment steps";
+  }
+  if (std::error_code ec; !options.out.parent_path().empty()) {
+    fs::create_directories(options.out.parent_path(), ec);  // as snapshot --out does; a failure is the write's
   }
   write_learning_curves(curves, plot, options.out);
   fmt::print("plot in {}\n", options.out.string());

@@ -1,12 +1,11 @@
 // vnhost run end to end, checked through the files it writes: pendulum with the random
 // agent, whose numbers are known in closed form, and the quickstart as `make run` runs it.
 #include <gtest/gtest.h>
-
-#include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <numeric>
 
 #include "run_vnhost.hpp"
@@ -37,7 +36,8 @@ TEST(PendulumRun, WritesEveryOutputWithSaneNumbers) {
 
   const auto rows = lines_of(read_file(dir / "episodes.csv"));
   ASSERT_EQ(rows.size(), 51u);  // header + 50 episodes
-  EXPECT_EQ(rows[0], "episode,steps,return,discounted_return,success,collided,epsilon,wall_time_s,world_seed,r_env_reward");
+  EXPECT_EQ(rows[0],
+            "episode,steps,return,discounted_return,success,collided,epsilon,wall_time_s,world_seed,r_env_reward");
   std::vector<double> returns;
   for (std::size_t i = 1; i < rows.size(); ++i) {
     const auto f = split(rows[i], ',');
@@ -76,7 +76,9 @@ TEST(PendulumRun, WritesEveryOutputWithSaneNumbers) {
 // the run, each file with its XXH3-128 hash.
 TEST(PendulumRun, SaysWhatMadeIt) {
   const fs::path dir = vn::test::test_dir() / "run";
-  ASSERT_EQ(run_vnhost("run " VN_SOURCE_DIR "/configs/pendulum.yaml --set run.episodes=2 --out " + dir.string()).exit_code, 0);
+  ASSERT_EQ(
+      run_vnhost("run " VN_SOURCE_DIR "/configs/pendulum.yaml --set run.episodes=2 --out " + dir.string()).exit_code,
+      0);
   const auto summary = nlohmann::json::parse(read_file(dir / "summary.json"));
   const auto& p = summary.at("provenance");
   EXPECT_EQ(p.at("vnhost"), VN_VERSION);
@@ -191,6 +193,23 @@ TEST(PendulumRun, EvaluationDuringTrainingLeavesTrainingAsItWas) {
   EXPECT_NE(run_vnhost("plot " + (dir / "plain").string() + " --metric eval_success")
                 .err.find("has no eval_during_training.csv"),
             std::string::npos);
+  // Any column of learn.csv, episodes.csv or eval_during_training.csv plots, into a folder
+  // the plot makes (critic_loss was refused, and a missing plots/ failed the write).
+  for (const std::string metric : {"critic_loss", "actor_loss", "epsilon", "eval_return_std", "eval_collision_rate"}) {
+    const fs::path png = dir / "plots" / metric / "curve.png";
+    const auto plotted =
+        run_vnhost("plot " + (dir / "evaluated").string() + " --metric " + metric + " -o " + png.string());
+    EXPECT_EQ(plotted.exit_code, 0) << metric << ": " << plotted.err;
+    EXPECT_GT(fs::exists(png) ? fs::file_size(png) : 0, 5000u) << metric;
+  }
+  const auto unknown = run_vnhost("plot " + (dir / "evaluated").string() + " --metric critic_los");
+  EXPECT_EQ(unknown.exit_code, 1);
+  EXPECT_NE(
+      unknown.err.find("--metric critic_los: " + (dir / "evaluated").string() + " has no such column; choose one of"),
+      std::string::npos)
+      << unknown.err;
+  EXPECT_NE(unknown.err.find("critic_loss"), std::string::npos) << unknown.err;
+  EXPECT_NE(unknown.err.find("eval_collision_rate"), std::string::npos) << unknown.err;
 
   const auto refused =
       run_vnhost(run + (dir / "refused").string() + " --set run.eval_every=2 --set run.eval_episodes=0");
@@ -232,9 +251,10 @@ TEST(Quickstart, FliesTheDroneAndWritesEveryOutput) {
   EXPECT_NE(outcome.out.find("outputs in " + dir.string()), std::string::npos) << outcome.out;
   const auto rows = lines_of(read_file(dir / "episodes.csv"));
   ASSERT_EQ(rows.size(), 13u);
-  EXPECT_EQ(rows[0],
-            "episode,steps,return,discounted_return,success,collided,epsilon,wall_time_s,world_seed,r_collision,r_distance,"
-            "r_orientation,r_time_step,r_progress");
+  EXPECT_EQ(
+      rows[0],
+      "episode,steps,return,discounted_return,success,collided,epsilon,wall_time_s,world_seed,r_collision,r_distance,"
+      "r_orientation,r_time_step,r_progress");
   for (std::size_t i = 1; i < rows.size(); ++i) {
     const auto f = split(rows[i], ',');
     const int steps = std::stoi(f[1]);
@@ -265,8 +285,9 @@ TEST(Quickstart, FliesTheDroneAndWritesEveryOutput) {
 TEST(Quickstart, TheDroneLearnsToReachTheDestination) {
   for (const int seed : {1, 4}) {
     const fs::path dir = vn::test::test_dir() / ("learned_" + std::to_string(seed));
-    const auto learned = run_vnhost("run " VN_SOURCE_DIR "/configs/quickstart.yaml --set run.seed=" +
-                                    std::to_string(seed) + " --out " + dir.string());
+    const auto learned =
+        run_vnhost("run " VN_SOURCE_DIR "/configs/quickstart.yaml --set run.seed=" + std::to_string(seed) + " --out " +
+                   dir.string());
     ASSERT_EQ(learned.exit_code, 0) << learned.err;
     const YAML::Node summary = YAML::LoadFile((dir / "summary.json").string());
     EXPECT_GE(summary["eval_success_rate"].as<double>(), 0.9) << "seed " << seed;  // 100% each (docs/results.md)
