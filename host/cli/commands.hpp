@@ -25,6 +25,7 @@ struct EvalOptions {
   std::filesystem::path checkpoint;  // the run folder whose checkpoint.bin holds the agent
   std::optional<std::int64_t> episodes;
   std::optional<std::filesystem::path> out;  // default: CHECKPOINT/evaluation
+  bool overwrite = false;                     // replace an evaluation already there
 };
 
 // vnhost eval: the checkpoint's deterministic policy, no learning: eval.csv and eval.json.

@@ -24,6 +24,13 @@ void eval_command(const EvalOptions& options) {
     throw Error(options.checkpoint.string() + " holds no checkpoint.bin: name the folder of a run");
   }
   const fs::path folder = options.out ? *options.out : options.checkpoint / "evaluation";
+  // A second evaluation replaced the first without a word; as a run folder, it is kept
+  // unless --overwrite says otherwise.
+  if (std::error_code ec; !options.overwrite && fs::exists(folder / "eval.json", ec)) {
+    throw Error(folder.string() +
+                " already holds an evaluation (eval.json): pass --overwrite to replace it, or --out "
+                "DIR for another folder");
+  }
   fs::create_directories(folder);
   log.add_file(folder / "log.txt", false);
 

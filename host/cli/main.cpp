@@ -57,6 +57,7 @@ struct EvalCommand {
         ->check(CLI::Range(std::int64_t{1}, kMaxEpisodes));
     cmd->add_option("--set", options.sets, "override a config value (repeatable)");
     cmd->add_option("--out", out, "output folder (default: CHECKPOINT/evaluation)");
+    cmd->add_flag("--overwrite", options.overwrite, "replace the evaluation already in the output folder");
   }
   void execute() {
     if (!out.empty()) options.out = out;

@@ -1,5 +1,6 @@
 // vnhost report: a sweep's tables and figures again, from its run folders.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "cli/commands.hpp"
 #include "sweep/report.hpp"
@@ -11,8 +12,7 @@ namespace fs = std::filesystem;
 void report_command(const fs::path& folder, const std::string& x) {
   Sweep sweep = read_manifest(folder);
   if (!x.empty()) sweep.report.x = x;
-  write_report(sweep);
-  fmt::print("report in {}/: summary.csv summary.md learning_curves.png\n", folder.string());
+  fmt::print("report in {}/: {}\n", folder.string(), fmt::join(write_report(sweep), " "));
 }
 
 }  // namespace vn::host

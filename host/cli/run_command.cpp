@@ -217,8 +217,11 @@ void run_command(const RunOptions& options) {
   write_run_summary(folder / "summary.json", summary);
 
   const TrainingTotals& t = summary.totals;
-  log.info(fmt::format("trained {} episodes, {} steps in {:.1f} s ({:.0f} steps/s), {} learn() calls", t.episodes,
-                       t.steps, t.wall_time_s, t.wall_time_s > 0 ? t.steps / t.wall_time_s : 0.0, t.learn_calls));
+  // An agent that names no learning statistics is a fixed policy: its learn() calls change nothing.
+  const std::string learnt = ex.agent->stat_names().empty() ? "a fixed policy, nothing learnt"
+                                                            : fmt::format("{} learn() calls", t.learn_calls);
+  log.info(fmt::format("trained {} episodes, {} steps in {:.1f} s ({:.0f} steps/s), {}", t.episodes, t.steps,
+                       t.wall_time_s, t.wall_time_s > 0 ? t.steps / t.wall_time_s : 0.0, learnt));
   if (!summary.eval.empty()) {
     const EpisodeStats s = episode_stats(summary.eval);
     log.info(fmt::format(

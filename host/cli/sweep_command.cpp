@@ -1,4 +1,5 @@
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <unistd.h>
 
 #include <csignal>
@@ -50,8 +51,7 @@ void sweep_command(const SweepOptions& options) {
     for (const auto* run : failed) which += (which.empty() ? "" : ", ") + run->folder.string() + ".log";
     throw Error(std::to_string(failed.size()) + " run(s) failed; see " + which + " (vnhost sweep again resumes them)");
   }
-  write_report(sweep);
-  fmt::print("report in {}/: summary.csv summary.md learning_curves.png\n", sweep.folder.string());
+  fmt::print("report in {}/: {}\n", sweep.folder.string(), fmt::join(write_report(sweep), " "));
 }
 
 }  // namespace vn::host

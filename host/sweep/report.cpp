@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <sstream>
 
@@ -31,7 +32,8 @@ void read_summary(const SweepRun& run, RunFigures& f) {
     const YAML::Node eval = json["eval_success_rate"];
     if (eval && !eval.IsNull()) f.eval_success = eval.as<double>();
     if (const YAML::Node p = json["provenance"]; p && p.IsMap()) {
-      f.made_by = fmt::format("vnhost {} (source {})", p["vnhost"].as<std::string>(), p["source_commit"].as<std::string>());
+      f.made_by =
+          fmt::format("vnhost {} (source {})", p["vnhost"].as<std::string>(), p["source_commit"].as<std::string>());
       for (const auto& b : p["plugins"]) {
         f.made_by += fmt::format("; {} {} {} {}", b["role"].as<std::string>(), b["name"].as<std::string>(),
                                  b["version"].as<std::string>(), b["xxh3"].as<std::string>().substr(0, 8));
@@ -134,7 +136,8 @@ std::string md_estimate(const Estimate& e, double scale, const char* format, con
 
 void write_summary_csv(const fs::path& file, const std::vector<VariantSummary>& summaries) {
   std::ostringstream csv;
-  csv << "variant,seeds,unfinished,final_discounted_return_mean,final_discounted_return_std,final_discounted_return_ci95,"
+  csv << "variant,seeds,unfinished,final_discounted_return_mean,final_discounted_return_std,final_discounted_return_"
+         "ci95,"
          "success_rate,success_rate_ci95,collision_rate,eval_success_rate,eval_success_rate_ci95,"
          "episodes_to_50pct_success,episodes_to_50pct_success_ci95,reached_50pct_success,wall_time_s\n";
   for (const auto& s : summaries) {
@@ -186,7 +189,8 @@ void write_summary_md(const Sweep& sweep, const std::vector<VariantSummary>& sum
      << sweep.report.smooth
      << " episodes reaches 50% (over the seeds that reach it: n of them). Only finished runs count (those with a "
         "summary.json); runs part-way are counted under unfinished and drawn in the learning curves.\n\n"
-     << "| variant | seeds | unfinished | discounted return | success | collisions | eval success | episodes to 50% | wall time (s) "
+     << "| variant | seeds | unfinished | discounted return | success | collisions | eval success | episodes to 50% | "
+        "wall time (s) "
         "|\n"
      << "|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& s : summaries) {
@@ -266,8 +270,7 @@ void put_on_axis(std::vector<Curve>& curves, const ReportSettings& report, PlotO
 
 // A grid of panels, four wide, each of its curves mean and band over seeds, into `file`;
 // `width` a panel (its legend takes up to a quarter).
-void write_panels(const Sweep& sweep, std::vector<Panel> panels, bool success, const fs::path& file,
-                  int width = 560) {
+void write_panels(const Sweep& sweep, std::vector<Panel> panels, bool success, const fs::path& file, int width = 560) {
   if (panels.empty()) return;
   PlotOptions options = plot_options(sweep.report);
   if (sweep.report.x == "steps") {
@@ -410,13 +413,17 @@ std::vector<SettingsPanel> settings_panels(const Sweep& sweep, const ComparePair
   return panels;
 }
 
-void write_report(const Sweep& sweep) {
+std::vector<std::string> write_report(const Sweep& sweep) {
+  // A file's time comes from the kernel's coarse clock, a few ms behind this one.
+  const auto started = fs::file_time_type::clock::now() - std::chrono::seconds(2);
   const auto summaries = summarize_sweep(sweep);
   int unfinished = 0;
   for (const auto& s : summaries) unfinished += s.unfinished;
   if (unfinished > 0) {
-    fmt::print(stderr, "note: {} run(s) have not finished: the tables leave them out, the learning curves show them "
-                       "(summary.md: unfinished)\n", unfinished);
+    fmt::print(stderr,
+               "note: {} run(s) have not finished: the tables leave them out, the learning curves show them "
+               "(summary.md: unfinished)\n",
+               unfinished);
   }
   for (const auto& s : summaries) {
     if (s.builds.size() > 1) {
@@ -439,6 +446,20 @@ void write_report(const Sweep& sweep) {
   options.title = "sweep " + sweep.name + ": mean across " + std::to_string(sweep.seeds.size()) + " seed(s)";
   put_on_axis(curves, sweep.report, options);
   write_learning_curves(curves, options, sweep.folder / "learning_curves.png");
+
+  // What was written now: the files of the folder made since the report began, the tables
+  // first, then the figures by name.
+  std::vector<std::string> written;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(sweep.folder, ec)) {
+    const std::string name = entry.path().filename().string();
+    const bool report_file = name.ends_with(".csv") || name.ends_with(".md") || name.ends_with(".png");
+    if (report_file && entry.is_regular_file(ec) && entry.last_write_time(ec) >= started) written.push_back(name);
+  }
+  std::sort(written.begin(), written.end(), [](const std::string& a, const std::string& b) {
+    return std::pair(a.ends_with(".png"), a) < std::pair(b.ends_with(".png"), b);
+  });
+  return written;
 }
 
 }  // namespace vn::host

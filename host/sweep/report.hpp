@@ -58,8 +58,9 @@ std::vector<SettingsPanel> settings_panels(const Sweep& sweep, const ComparePair
 
 std::vector<PairComparison> compare_variants(const Sweep& sweep, const std::vector<VariantSummary>& summaries);
 
-// Writes summary.csv, summary.md, comparisons.csv (with `compare:`) and learning_curves.png
-// into the sweep folder.
-void write_report(const Sweep& sweep);
+// Writes summary.csv, summary.md, comparisons.csv and compare_*.png (with `compare:`),
+// learning_curves.png and the settings' figures into the sweep folder; returns the names of
+// the files it wrote, for the closing line.
+std::vector<std::string> write_report(const Sweep& sweep);
 
 }  // namespace vn::host

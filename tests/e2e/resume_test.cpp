@@ -346,6 +346,20 @@ TEST(Eval, ACheckpointEvaluatesDeterministically) {
   for (int i = 1; i <= 3; ++i) sum += std::stod(split(rows[static_cast<std::size_t>(i)], ',')[2]);
   EXPECT_NEAR(json["return_mean"].as<double>(), sum / 3, 1e-3);
 
+  // A second evaluation does not replace the first without --overwrite (it once did, silently).
+  const std::string first = read_file(run / "evaluation/eval.json");
+  const auto again = run_vnhost("eval " + run.string() + " --checkpoint " + run.string() + " --episodes 2");
+  EXPECT_EQ(again.exit_code, 1);
+  EXPECT_NE(
+      again.err.find((run / "evaluation").string() + " already holds an evaluation (eval.json): pass --overwrite"),
+      std::string::npos)
+      << again.err;
+  EXPECT_EQ(read_file(run / "evaluation/eval.json"), first);
+  const auto replaced =
+      run_vnhost("eval " + run.string() + " --checkpoint " + run.string() + " --episodes 2 --overwrite");
+  ASSERT_EQ(replaced.exit_code, 0) << replaced.err;
+  EXPECT_EQ(YAML::LoadFile((run / "evaluation/eval.json").string())["episodes"].as<int>(), 2);
+
   const auto missing = run_vnhost("eval " + run.string() + " --checkpoint " + dir.string() + " --episodes 3");
   EXPECT_NE(missing.exit_code, 0);
   EXPECT_NE(missing.err.find("holds no checkpoint.bin"), std::string::npos) << missing.err;

@@ -57,6 +57,12 @@ TEST(Sweep, RunsInParallelIntoTheirOwnFoldersAndReports) {
   EXPECT_NE(first.out.find("2 variant(s) × 2 seed(s) = 4 runs, 0 finished already; 2 at a time"), std::string::npos)
       << first.out;
   const fs::path sweep = dir / "out/small";
+  // The closing line names every file the report wrote, the comparisons and their figure too.
+  EXPECT_NE(first.out.find("report in " + sweep.string() +
+                           "/: comparisons.csv summary.csv summary.md compare_exploration.noise_sigma_return.png "),
+            std::string::npos)
+      << first.out;
+  EXPECT_NE(first.out.find(" learning_curves.png"), std::string::npos) << first.out;
   for (const char* variant : {"exploration.noise_sigma=0.0", "exploration.noise_sigma=0.3"}) {
     for (const char* seed : {"seed_1", "seed_2"}) {
       const fs::path run = sweep / variant / seed;
