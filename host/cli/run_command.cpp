@@ -115,7 +115,7 @@ struct Training {
   Training(const fs::path& folder, Experiment& ex, Trainer& trainer, EarlierRun& earlier, bool resumed, RunLog& log)
       : episodes(folder / "episodes.csv", reward_names(ex), resumed),
         last(kLastTraining, earlier.episodes),
-        progress(log, ex.run.episodes),
+        progress(log, ex.run.episodes, ex.run.total_steps),
         paths(*ex.env, static_cast<std::size_t>(ex.run.trajectories), folder / "trajectories.csv"),
         video(folder, ex.env->observation_spec(), ex.run.video_every, log) {
     RunObservers observers{&episodes, &last, &progress, &paths, &video};

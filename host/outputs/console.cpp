@@ -5,6 +5,7 @@
 #include <spdlog/sinks/stdout_sinks.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <mutex>
 #include <numeric>
@@ -69,36 +70,55 @@ void RunLog::log(Level level, std::string_view message) {
   }
 }
 
-Progress::Progress(RunLog& log, std::int64_t total_episodes)
+Progress::Progress(RunLog& log, std::int64_t total_episodes, std::int64_t total_steps)
     : log_(log),
-      total_(total_episodes),
+      total_episodes_(total_episodes),
+      total_steps_(total_steps),
       terminal_(isatty(STDOUT_FILENO) != 0),
       start_(std::chrono::steady_clock::now()),
       last_print_(start_) {}
 
+double Progress::done(const EpisodeResult& e) const {
+  double f = 0;
+  if (total_episodes_ > 0) f = std::max(f, static_cast<double>(e.episode) / static_cast<double>(total_episodes_));
+  if (total_steps_ > 0) f = std::max(f, static_cast<double>(e.total_steps) / static_cast<double>(total_steps_));
+  return std::min(f, 1.0);
+}
+
 void Progress::on_episode(const EpisodeResult& e) {
+  if (done_at_start_ < 0) {
+    EpisodeResult before = e;
+    before.episode -= 1;
+    before.total_steps -= e.steps;
+    done_at_start_ = done(before);
+    last_tenth_ = static_cast<int>(done_at_start_ * 10);
+  }
   steps_ += e.steps;
   last_returns_.push_back(e.total_return);
   if (last_returns_.size() > 10) last_returns_.pop_front();
   const auto now = std::chrono::steady_clock::now();
-  const bool last = total_ > 0 && e.episode >= total_;
-  // A terminal gets a fresh line a few times a second; a log gets one line per tenth
-  // of the run (or every 100 episodes when the run stops on steps).
-  const std::int64_t every = total_ > 0 ? std::max<std::int64_t>(1, total_ / 10) : 100;
-  const bool due =
-      terminal_ ? now - last_print_ > std::chrono::milliseconds(200) : e.episode - last_line_episode_ >= every;
+  const double fraction = done(e);
+  const bool last = fraction >= 1;
+  // A terminal gets a fresh line a few times a second; a log gets one line per tenth of the
+  // budget, or every 100 episodes when the run has none.
+  const bool budget = total_episodes_ > 0 || total_steps_ > 0;
+  const bool due = terminal_ ? now - last_print_ > std::chrono::milliseconds(200)
+                   : budget  ? static_cast<int>(fraction * 10) > last_tenth_
+                             : e.episode % 100 == 0;
   if (!due && !last) return;
   last_print_ = now;
-  last_line_episode_ = e.episode;
+  last_tenth_ = static_cast<int>(fraction * 10);
 
   const double seconds = std::chrono::duration<double>(now - start_).count();
   const double mean = std::accumulate(last_returns_.begin(), last_returns_.end(), 0.0) / last_returns_.size();
   const double steps_per_s = seconds > 0 ? steps_ / seconds : 0;
-  std::string eta = "";
-  if (total_ > 0 && e.episode > 0) {
-    eta = fmt::format("  ETA {:.0f}s", seconds / e.episode * (total_ - e.episode));
+  std::string of, eta;
+  if (total_episodes_ > 0) of = fmt::format("/{}", total_episodes_);
+  if (total_steps_ > 0) of += fmt::format(", step {}/{}", e.total_steps, total_steps_);
+  if (budget) of += fmt::format(" ({:.0f}%)", 100 * fraction);
+  if (budget && fraction > done_at_start_ && !last) {
+    eta = fmt::format("  ETA {:.0f}s", seconds / (fraction - done_at_start_) * (1 - fraction));
   }
-  const std::string of = total_ > 0 ? fmt::format("/{}", total_) : "";
   const std::string line = fmt::format("episode {}{}  {:.0f} steps/s  mean return (last {}) {:.2f}  eps {:.3f}{}",
                                        e.episode, of, steps_per_s, last_returns_.size(), mean, e.epsilon, eta);
   if (terminal_) {

@@ -1,11 +1,13 @@
 #include "sweep/sweep_runner.hpp"
 
 #include <fcntl.h>
+#include <fmt/format.h>
 #include <spawn.h>
 #include <sys/wait.h>
 
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <cerrno>
+#include <chrono>
 #include <csignal>
 #include <cstdlib>
 #include <map>
@@ -82,6 +84,7 @@ std::vector<const SweepRun*> run_locally(const std::vector<const SweepRun*>& tod
   std::map<pid_t, const SweepRun*> running;
   std::size_t next = 0;
   bool passed_on = false;
+  const auto start = std::chrono::steady_clock::now();
   while ((next < todo.size() && stop_signal() == 0) || !running.empty()) {
     while (next < todo.size() && stop_signal() == 0 && static_cast<int>(running.size()) < jobs) {
       running[spawn(*todo[next], threads)] = todo[next];
@@ -98,6 +101,14 @@ std::vector<const SweepRun*> run_locally(const std::vector<const SweepRun*>& tod
     if (it == running.end()) continue;
     if (exit_code(status) != 0) failed.push_back(it->second);
     running.erase(it);
+    // Progress: the runs ended of this sweep's, and an ETA from their pace.
+    const std::size_t ended = next - running.size();
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const std::string eta =
+        ended < todo.size() ? fmt::format(", ETA {:.0f} s", seconds / ended * (todo.size() - ended)) : "";
+    fmt::print("sweep: {}/{} runs done{}{}\n", ended, todo.size(),
+               failed.empty() ? "" : fmt::format(" ({} failed)", failed.size()), eta);
+    std::fflush(stdout);
   }
   return failed;
 }

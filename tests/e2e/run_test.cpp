@@ -302,4 +302,26 @@ TEST(Quickstart, TheDroneLearnsToReachTheDestination) {
   EXPECT_EQ(YAML::LoadFile((random / "summary.json").string())["eval_success_rate"].as<double>(), 0.0);
 }
 
+// A run limited by steps reports its progress every tenth of its steps, as one limited by
+// episodes does every tenth of its episodes (it printed one line, or none, before).
+TEST(PendulumRun, ProgressComesEveryTenthOfTheBudgetEpisodesOrSteps) {
+  const fs::path dir = vn::test::test_dir();
+  for (const std::string budget : {"--set run.episodes=0 --set run.total_steps=4000", "--set run.episodes=30"}) {
+    const auto outcome = run_vnhost("run " VN_SOURCE_DIR "/configs/pendulum.yaml " + budget + " --out " +
+                                    (dir / "run").string() + " --overwrite");
+    ASSERT_EQ(outcome.exit_code, 0) << outcome.err;
+    std::vector<std::string> progress;
+    for (const auto& line : lines_of(outcome.out)) {
+      if (line.rfind("episode ", 0) == 0 && line.find("steps/s") != std::string::npos) progress.push_back(line);
+    }
+    ASSERT_EQ(progress.size(), 10u) << outcome.out;
+    for (int tenth = 1; tenth <= 10; ++tenth) {
+      EXPECT_NE(progress[static_cast<std::size_t>(tenth - 1)].find("(" + std::to_string(10 * tenth) + "%)"),
+                std::string::npos)
+          << progress[static_cast<std::size_t>(tenth - 1)];
+    }
+    EXPECT_NE(progress[0].find("ETA"), std::string::npos) << progress[0];
+  }
+}
+
 }  // namespace

@@ -63,6 +63,8 @@ TEST(Sweep, RunsInParallelIntoTheirOwnFoldersAndReports) {
             std::string::npos)
       << first.out;
   EXPECT_NE(first.out.find(" learning_curves.png"), std::string::npos) << first.out;
+  EXPECT_NE(first.out.find("sweep: 1/4 runs done, ETA "), std::string::npos) << first.out;
+  EXPECT_NE(first.out.find("sweep: 4/4 runs done\n"), std::string::npos) << first.out;
   for (const char* variant : {"exploration.noise_sigma=0.0", "exploration.noise_sigma=0.3"}) {
     for (const char* seed : {"seed_1", "seed_2"}) {
       const fs::path run = sweep / variant / seed;
