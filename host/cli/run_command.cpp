@@ -190,7 +190,7 @@ void run_command(const RunOptions& options) {
                        ex.resolved["buffer"]["plugin"].Scalar(), ex.rewards.size(), ex.run.seed,
                        resumed ? fmt::format(", resumed after episode {}", earlier.episodes.size()) : ""));
 
-  RunSummary summary{.run = ex.run.name, .provenance = provenance};
+  RunSummary summary{.run = ex.run.name, .env_signals = ex.env->signal_names(), .provenance = provenance};
   std::string pictures;
   watch_for_stop_signals();
   {

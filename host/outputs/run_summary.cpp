@@ -83,6 +83,7 @@ void write_run_summary(const std::filesystem::path& file, const RunSummary& r) {
       {"best_eval_return_mean", best.return_mean},
       {"last_eval_success_rate", latest.success_rate},
       {"last_eval_return_mean", latest.return_mean},
+      {"env_signals", r.env_signals},
       {"provenance", to_json(r.provenance)},
   };
   write_json(file, summary);

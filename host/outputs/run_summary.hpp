@@ -25,6 +25,7 @@ struct RunSummary {
   std::vector<EpisodeResult> last_training;  // the last 10 training episodes
   std::vector<EpisodeResult> eval;           // run.eval_episodes after training
   std::vector<EvalPoint> evals;              // run.eval_every's, during training
+  std::vector<std::string> env_signals;      // what the env publishes: a report shows success only where it can be
   Provenance provenance;
 };
 

@@ -24,6 +24,7 @@ std::vector<EpisodeResult> episodes_of(const SweepRun& run) {
 // What a report reads of a run's summary.json: its eval success and what made it.
 void read_summary(const SweepRun& run, RunFigures& f) {
   f.eval_success = NAN;
+  f.eval_return = NAN;
   f.made_by = "not known: the run has not finished, or an older vnhost wrote its summary.json";
   const fs::path summary = run.folder / "summary.json";
   if (!fs::exists(summary)) return;
@@ -31,6 +32,12 @@ void read_summary(const SweepRun& run, RunFigures& f) {
     const YAML::Node json = YAML::LoadFile(summary.string());  // JSON is YAML
     const YAML::Node eval = json["eval_success_rate"];
     if (eval && !eval.IsNull()) f.eval_success = eval.as<double>();
+    if (const YAML::Node r = json["eval_return_mean"]; r && !r.IsNull()) f.eval_return = r.as<double>();
+    if (const YAML::Node signals = json["env_signals"]; signals && signals.IsSequence()) {
+      f.outcomes = false;
+      for (const auto& name : signals)
+        f.outcomes = f.outcomes || name.Scalar() == "reached" || name.Scalar() == "collided";
+    }
     if (const YAML::Node p = json["provenance"]; p && p.IsMap()) {
       f.made_by =
           fmt::format("vnhost {} (source {})", p["vnhost"].as<std::string>(), p["source_commit"].as<std::string>());
@@ -139,15 +146,19 @@ void write_summary_csv(const fs::path& file, const std::vector<VariantSummary>& 
   csv << "variant,seeds,unfinished,final_discounted_return_mean,final_discounted_return_std,final_discounted_return_"
          "ci95,"
          "success_rate,success_rate_ci95,collision_rate,eval_success_rate,eval_success_rate_ci95,"
-         "episodes_to_50pct_success,episodes_to_50pct_success_ci95,reached_50pct_success,wall_time_s\n";
+         "episodes_to_50pct_success,episodes_to_50pct_success_ci95,reached_50pct_success,eval_return_mean,"
+         "eval_return_ci95,wall_time_s\n";
   for (const auto& s : summaries) {
+    // Success and collisions are empty where the env publishes neither (pendulum): 0% would
+    // read as a failure.
+    const auto outcome = [&](double x) { return s.outcomes ? csv_number(x, "{:.6g}") : std::string(); };
     // Variant names hold commas: quoted, as CSV readers expect.
-    csv << fmt::format("\"{}\",{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", s.variant, s.seeds, s.unfinished,
+    csv << fmt::format("\"{}\",{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", s.variant, s.seeds, s.unfinished,
                        csv_number(s.final_return.mean), csv_number(s.final_return.std), csv_number(s.final_return.ci95),
-                       csv_number(s.success.mean, "{:.6g}"), csv_number(s.success.ci95, "{:.6g}"),
-                       csv_number(s.collision.mean, "{:.6g}"), csv_number(s.eval_success.mean, "{:.6g}"),
-                       csv_number(s.eval_success.ci95, "{:.6g}"), csv_number(s.episodes_to_half.mean, "{:.6g}"),
-                       csv_number(s.episodes_to_half.ci95, "{:.6g}"), s.episodes_to_half.n,
+                       outcome(s.success.mean), outcome(s.success.ci95), outcome(s.collision.mean),
+                       outcome(s.eval_success.mean), outcome(s.eval_success.ci95), outcome(s.episodes_to_half.mean),
+                       outcome(s.episodes_to_half.ci95), s.outcomes ? std::to_string(s.episodes_to_half.n) : "",
+                       csv_number(s.eval_return.mean), csv_number(s.eval_return.ci95),
                        csv_number(s.wall_time_s.mean, "{:.3f}"));
   }
   write_atomically(file, csv.str());
@@ -184,20 +195,30 @@ void write_summary_md(const Sweep& sweep, const std::vector<VariantSummary>& sum
      << "Per variant, mean ± the half-width of the 95% confidence interval (Student's t) across seeds: the "
         "discounted return (Eq. 1) and the success and collision rates over each run's last "
      << sweep.report.last_episodes
-     << " training episodes; eval success, the deterministic policy's after training; the first episode at which "
+     << " training episodes; eval success and eval return, the deterministic policy's after training; the first "
+        "episode at which "
         "the success rate over "
      << sweep.report.smooth
      << " episodes reaches 50% (over the seeds that reach it: n of them). Only finished runs count (those with a "
         "summary.json); runs part-way are counted under unfinished and drawn in the learning curves.\n\n"
-     << "| variant | seeds | unfinished | discounted return | success | collisions | eval success | episodes to 50% | "
-        "wall time (s) "
-        "|\n"
-     << "|---|---|---|---|---|---|---|---|---|\n";
+     << "Success and collisions are shown where an env publishes them (its `reached` and `collided` signals).\n\n";
+  // The outcome columns only where some variant's env has outcomes (a drone world, not pendulum).
+  const bool outcomes = std::any_of(summaries.begin(), summaries.end(), [](const auto& s) { return s.outcomes; });
+  md << "| variant | seeds | unfinished | discounted return | "
+     << (outcomes ? "success | collisions | eval success | episodes to 50% | " : "")
+     << "eval return | wall time (s) |\n"
+     << (outcomes ? "|---|---|---|---|---|---|---|---|---|---|\n" : "|---|---|---|---|---|---|\n");
   for (const auto& s : summaries) {
-    md << fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} (n={}) | {} |\n", s.variant, s.seeds, s.unfinished,
-                      md_estimate(s.final_return, 1, "{:.2f}"), md_estimate(s.success, 100, "{:.0f}", "%"),
-                      md_estimate(s.collision, 100, "{:.0f}", "%"), md_estimate(s.eval_success, 100, "{:.0f}", "%"),
-                      md_estimate(s.episodes_to_half, 1, "{:.0f}"), s.episodes_to_half.n,
+    md << fmt::format("| {} | {} | {} | {} | ", s.variant, s.seeds, s.unfinished,
+                      md_estimate(s.final_return, 1, "{:.2f}"));
+    if (outcomes) {
+      md << (s.outcomes ? fmt::format("{} | {} | {} | {} (n={}) | ", md_estimate(s.success, 100, "{:.0f}", "%"),
+                                      md_estimate(s.collision, 100, "{:.0f}", "%"),
+                                      md_estimate(s.eval_success, 100, "{:.0f}", "%"),
+                                      md_estimate(s.episodes_to_half, 1, "{:.0f}"), s.episodes_to_half.n)
+                        : "– | – | – | – | ");
+    }
+    md << fmt::format("{} | {} |\n", md_estimate(s.eval_return, 1, "{:.2f}"),
                       s.seeds > 0 ? fmt::format("{:.1f}", s.wall_time_s.mean) : "–");
   }
   if (!pairs.empty()) {
@@ -357,6 +378,8 @@ std::vector<VariantSummary> summarize_sweep(const Sweep& sweep) {
     s.success = estimate(column(s.runs, &RunFigures::success));
     s.collision = estimate(column(s.runs, &RunFigures::collision));
     s.eval_success = estimate(column(s.runs, &RunFigures::eval_success));
+    s.eval_return = estimate(column(s.runs, &RunFigures::eval_return));
+    for (const auto& r : s.runs) s.outcomes = s.outcomes || r.outcomes;
     s.episodes_to_half = estimate(column(s.runs, &RunFigures::episodes_to_half));
     s.wall_time_s = estimate(column(s.runs, &RunFigures::wall_time_s));
     summaries.push_back(std::move(s));

@@ -14,9 +14,13 @@ namespace vn::host {
 
 // One run's final figures.
 struct RunFigures {
-  double final_return = 0;  // mean discounted return (Eq. 1) over the run's last K episodes
+  double final_return = 0;            // mean discounted return (Eq. 1) over the run's last K episodes
   double success = 0, collision = 0;  // rates over the same episodes
-  double eval_success = 0;  // summary.json's eval_success_rate: the deterministic policy; NaN without
+  double eval_success = 0;            // summary.json's eval_success_rate: the deterministic policy; NaN without
+  double eval_return = 0;             // summary.json's eval_return_mean, the same policy's; NaN without
+  // Whether the env publishes `reached` or `collided` (summary.json's env_signals; true for
+  // a run whose summary predates them): success and collisions mean something.
+  bool outcomes = true;
   // The first episode at which the success rate over the last `smooth` episodes reaches
   // 50%, counting from the episode where ε reached its final value; NaN if it never does.
   double episodes_to_half = 0;
@@ -32,7 +36,8 @@ struct VariantSummary {
   int unfinished = 0;  // runs part-way (episodes, no summary.json): left out, as their last
                        // episodes are not their final ones
   std::vector<RunFigures> runs;
-  Estimate final_return, success, collision, eval_success, episodes_to_half, wall_time_s;
+  Estimate final_return, success, collision, eval_success, eval_return, episodes_to_half, wall_time_s;
+  bool outcomes = false;            // any of its runs' envs publishes success or collisions
   std::vector<std::string> builds;  // the distinct made_by of its runs, in seed order
 };
 

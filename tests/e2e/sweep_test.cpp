@@ -22,12 +22,13 @@ extern "C" char** environ;
 
 // 2 variants × 2 seeds of a small pendulum run.
 void write_sweep(const fs::path& dir, const std::string& output) {
-  std::ofstream(dir / "experiment.yaml") << "run: {episodes: 12, max_steps: 50, learn_start: 100000}\n"
-                                            "env: {plugin: pendulum}\n"
-                                            "agent: {plugin: random}\n"
-                                            "buffer: {plugin: er, params: {capacity: 1000}}\n"
-                                            "rewards:\n"
-                                            "  - {plugin: env_reward}\n";
+  std::ofstream(dir / "experiment.yaml")
+      << "run: {episodes: 12, max_steps: 50, learn_start: 100000, eval_episodes: 2}\n"
+         "env: {plugin: pendulum}\n"
+         "agent: {plugin: random}\n"
+         "buffer: {plugin: er, params: {capacity: 1000}}\n"
+         "rewards:\n"
+         "  - {plugin: env_reward}\n";
   std::ofstream(dir / "sweep.yaml") << "name: small\noutput: " << output
                                     << "\nconfig: experiment.yaml\nseeds: [1, 2]\n"
                                        "grid: {exploration.noise_sigma: [0.0, 0.3]}\n"
@@ -82,8 +83,16 @@ TEST(Sweep, RunsInParallelIntoTheirOwnFoldersAndReports) {
       summary[0],
       "variant,seeds,unfinished,final_discounted_return_mean,final_discounted_return_std,final_discounted_return_ci95,"
       "success_rate,success_rate_ci95,collision_rate,eval_success_rate,eval_success_rate_ci95,"
-      "episodes_to_50pct_success,episodes_to_50pct_success_ci95,reached_50pct_success,wall_time_s");
+      "episodes_to_50pct_success,episodes_to_50pct_success_ci95,reached_50pct_success,eval_return_mean,"
+      "eval_return_ci95,wall_time_s");
   EXPECT_EQ(summary[1].rfind("\"exploration.noise_sigma=0.0\",2,0,", 0), 0u) << summary[1];
+  // Pendulum publishes no success or collisions: those cells are empty, not 0, and the
+  // eval return, which every run has, is there.
+  const auto cells = split(summary[1].substr(summary[1].find("\",") + 2), ',');
+  ASSERT_EQ(cells.size(), 16u) << summary[1];
+  for (std::size_t i = 5; i <= 12; ++i) EXPECT_EQ(cells[i], "") << "cell " << i << " of " << summary[1];
+  EXPECT_NE(cells[13], "") << summary[1];
+  EXPECT_LT(std::stod(cells[13]), 0) << "a pendulum's eval return";
   // The one pair, 0.3 against 0.0, in each of the four figures.
   const auto compared = lines_of(read_file(sweep / "comparisons.csv"));
   ASSERT_EQ(compared.size(), 5u);
@@ -108,6 +117,9 @@ TEST(Sweep, RunsInParallelIntoTheirOwnFoldersAndReports) {
   // Made by: one build per variant, the run's own plugin hashes; a run whose plugin build
   // differs from its variant's other run is warned about.
   const std::string md = read_file(sweep / "summary.md");
+  EXPECT_NE(md.find("| variant | seeds | unfinished | discounted return | eval return | wall time (s) |"),
+            std::string::npos)
+      << md;
   EXPECT_NE(md.find("- exploration.noise_sigma=0.0: vnhost " VN_VERSION " (source "), std::string::npos) << md;
   const fs::path changed = sweep / "exploration.noise_sigma=0.3/seed_2/summary.json";
   std::string json = read_file(changed);

@@ -50,7 +50,7 @@ TEST_F(SweepFiles, GridExpandsToEveryCombinationWithReadableNames) {
   EXPECT_EQ(s.runs[1].variant, s.variants[0]);
   EXPECT_EQ(s.runs[1].seed, 2);
   EXPECT_EQ(s.runs[1].sets, (std::vector<std::string>{"buffer.plugin=er", "buffer.params.capacity=100",
-                                                       "exploration.noise_sigma=0.1", "run.seed=2"}));
+                                                      "exploration.noise_sigma=0.1", "run.seed=2"}));
   EXPECT_EQ(s.runs[1].folder, dir_ / "sweep" / s.variants[0] / "seed_2");
 }
 
@@ -58,8 +58,8 @@ TEST_F(SweepFiles, AblationAddsOneVariantPerTermWithExactlyThatTermRemoved) {
   const Sweep s = vn::host::plan_sweep(
       write("config: experiment.yaml\nablate: rewards\ngrid: {run.max_steps: [5, 6]}\nset: {run.episodes: 3}\n"));
   ASSERT_EQ(s.variants, (std::vector<std::string>{"run.max_steps=5,full_reward", "run.max_steps=5,no_env_reward",
-                                                   "run.max_steps=5,no_shaped", "run.max_steps=6,full_reward",
-                                                   "run.max_steps=6,no_env_reward", "run.max_steps=6,no_shaped"}));
+                                                  "run.max_steps=5,no_shaped", "run.max_steps=6,full_reward",
+                                                  "run.max_steps=6,no_env_reward", "run.max_steps=6,no_shaped"}));
   const auto& full = s.runs[0].sets;
   EXPECT_EQ(full, (std::vector<std::string>{"run.episodes=3", "run.max_steps=5", "run.seed=1"}));
   const auto& no_shaped = s.runs[2].sets;
@@ -70,16 +70,19 @@ TEST_F(SweepFiles, AblationAddsOneVariantPerTermWithExactlyThatTermRemoved) {
 }
 
 TEST_F(SweepFiles, MistakesAreNamed) {
-  EXPECT_NE(vn::test::error_of([&] { vn::host::plan_sweep(write("config: experiment.yaml\nseed: [1]\n")); })
-                .find("unknown key 'seed'"),
+  EXPECT_NE(vn::test::error_of([&] {
+              vn::host::plan_sweep(write("config: experiment.yaml\nseed: [1]\n"));
+            }).find("unknown key 'seed'"),
             std::string::npos);
-  EXPECT_NE(vn::test::error_of([&] { vn::host::plan_sweep(write("config: experiment.yaml\ngrid: {x: 3}\n")); })
-                .find("grid.x must be a list of values"),
+  EXPECT_NE(vn::test::error_of([&] {
+              vn::host::plan_sweep(write("config: experiment.yaml\ngrid: {x: 3}\n"));
+            }).find("grid.x must be a list of values"),
             std::string::npos);
   EXPECT_NE(vn::test::error_of([&] { vn::host::plan_sweep(write("seeds: [1]\n")); }).find("names the experiment"),
             std::string::npos);
-  EXPECT_NE(vn::test::error_of([&] { vn::host::plan_sweep(write("config: experiment.yaml\ngrid: {runn.seed: [1]}\n")); })
-                .find("unknown key 'runn'"),
+  EXPECT_NE(vn::test::error_of([&] {
+              vn::host::plan_sweep(write("config: experiment.yaml\ngrid: {runn.seed: [1]}\n"));
+            }).find("unknown key 'runn'"),
             std::string::npos);
   // The values of set: and grid: are checked for every run as its config is, plugin
   // params included, before the first run starts.
@@ -125,10 +128,10 @@ TEST_F(SweepFiles, ReportNumbersEqualAHandComputation) {
   EXPECT_DOUBLE_EQ(summary[0].final_return.std, std::sqrt(200.0));  // sample std of -15, -35
   // t₀.₉₇₅ with 1 degree of freedom is 12.7062047: the interval of two seeds is wide.
   EXPECT_NEAR(summary[0].final_return.ci95, 12.7062047 * std::sqrt(200.0) / std::sqrt(2.0), 1e-6);
-  EXPECT_DOUBLE_EQ(summary[0].success.mean, 0.5);     // (1/2 + 1/2) / 2
-  EXPECT_DOUBLE_EQ(summary[0].collision.mean, 0.25);  // (0/2 + 1/2) / 2
+  EXPECT_DOUBLE_EQ(summary[0].success.mean, 0.5);      // (1/2 + 1/2) / 2
+  EXPECT_DOUBLE_EQ(summary[0].collision.mean, 0.25);   // (0/2 + 1/2) / 2
   EXPECT_DOUBLE_EQ(summary[0].wall_time_s.mean, 3.5);  // (3 + 4) / 2
-  EXPECT_EQ(summary[0].eval_success.n, 0);            // no eval_success_rate in summary.json
+  EXPECT_EQ(summary[0].eval_success.n, 0);             // no eval_success_rate in summary.json
 
   vn::host::write_report(s);
   std::ifstream csv(s.folder / "summary.csv");
@@ -136,12 +139,12 @@ TEST_F(SweepFiles, ReportNumbersEqualAHandComputation) {
   std::getline(csv, header);
   std::getline(csv, row);
   // The smoothing window is 10 episodes, longer than the runs: no run reaches 50% in one.
-  EXPECT_EQ(row, "\"buffer=er\",2,0,-25,14.1421356,127.062047,0.5,0,0.25,,,,,0,3.500");
+  // Its runs' summaries predate env_signals: success is shown; no eval return in them.
+  EXPECT_EQ(row, "\"buffer=er\",2,0,-25,14.1421356,127.062047,0.5,0,0.25,,,,,0,,,3.500");
   EXPECT_FALSE(fs::exists(s.folder / "comparisons.csv"));  // nothing to compare
   EXPECT_TRUE(fs::exists(s.folder / "learning_curves.png"));
   EXPECT_GT(fs::file_size(s.folder / "learning_curves.png"), 1000u);
 }
-
 
 // Two buffers over three seeds, compared: eval success from each run's summary.json,
 // episodes to 50% success over a 2-episode window, and Welch's test of per against er,
@@ -214,10 +217,10 @@ TEST_F(SweepFiles, ComparedPairsGetTheirDifferenceWithAConfidenceIntervalAndWelc
 // variants do not vary in the compared keys (here run.max_steps), a curve per setting of the
 // other compared keys.
 TEST_F(SweepFiles, SettingsFiguresHaveAPanelPerValueOfTheKeyAndACurvePerOtherSetting) {
-  Sweep s = vn::host::plan_sweep(write(
-      "config: experiment.yaml\noutput: " + dir_.string() +
-      "\ngrid: {buffer.plugin: [per, er], exploration.noise_sigma: [0.1, 0.3], run.max_steps: [5, 6]}\n"
-      "compare: {buffer: [per, er], exploration.noise_sigma: [0.1, 0.3]}\n"));
+  Sweep s = vn::host::plan_sweep(
+      write("config: experiment.yaml\noutput: " + dir_.string() +
+            "\ngrid: {buffer.plugin: [per, er], exploration.noise_sigma: [0.1, 0.3], run.max_steps: [5, 6]}\n"
+            "compare: {buffer: [per, er], exploration.noise_sigma: [0.1, 0.3]}\n"));
   ASSERT_EQ(s.compare.size(), 2u);
   const auto panels = vn::host::settings_panels(s, s.compare[0]);
   ASSERT_EQ(panels.size(), 4u);
@@ -241,8 +244,8 @@ TEST_F(SweepFiles, SettingsFiguresHaveAPanelPerValueOfTheKeyAndACurvePerOtherSet
 // Episodes to 50% count from where ε reaches its final value: before it, the successes are
 // the exploration's (a guide's flights), not the policy's.
 TEST_F(SweepFiles, EpisodesToHalfCountOnceEpsilonHasEnded) {
-  Sweep s = vn::host::plan_sweep(write("config: experiment.yaml\noutput: " + dir_.string() +
-                                       "\nreport: {last_episodes: 2, smooth: 2}\n"));
+  Sweep s = vn::host::plan_sweep(
+      write("config: experiment.yaml\noutput: " + dir_.string() + "\nreport: {last_episodes: 2, smooth: 2}\n"));
   fs::create_directories(s.runs[0].folder);
   std::ofstream csv(s.runs[0].folder / "episodes.csv");
   csv << "episode,steps,return,discounted_return,success,collided,epsilon,wall_time_s\n";
@@ -296,8 +299,8 @@ namespace {
 
 TEST(ShippedSweeps, TheRewardAblationDropsEachPaperTermInTurn) {
   const Sweep s = vn::host::plan_sweep(VN_SOURCE_DIR "/configs/sweeps/reward_ablation.yaml");
-  EXPECT_EQ(s.variants, (std::vector<std::string>{"full_reward", "no_collision", "no_distance", "no_orientation",
-                                                   "no_time_step"}));
+  EXPECT_EQ(s.variants,
+            (std::vector<std::string>{"full_reward", "no_collision", "no_distance", "no_orientation", "no_time_step"}));
   EXPECT_EQ(s.runs.size(), 15u);
 }
 
