@@ -25,7 +25,7 @@ struct RunFigures {
   // 50%, counting from the episode where ε reached its final value; NaN if it never does.
   double episodes_to_half = 0;
   double wall_time_s = 0;
-  // What made it (summary.json's provenance): "vnhost 0.1.0 (source 1234abcd5678); env
+  // What made it (summary.json's provenance): "vnhost 0.2.0 (source 1234abcd5678); env
   // neighborhood 1.0.0 b65af3d5, ..." with the first 8 digits of each plugin's file hash.
   std::string made_by;
 };
