@@ -53,7 +53,8 @@ cv::Point fixed(cv::Point2d p) { return {cvRound(p.x * kSubpixel), cvRound(p.y *
 
 void draw_line(cv::Mat& img, const std::vector<cv::Point2d>& points, const cv::Scalar& colour, Dash dash) {
   if (points.size() == 1) {
-    cv::circle(img, fixed(points[0]), cvRound(1.5 * line_thickness * kSubpixel), colour, cv::FILLED, cv::LINE_AA, kShift);
+    cv::circle(img, fixed(points[0]), cvRound(1.5 * line_thickness * kSubpixel), colour, cv::FILLED, cv::LINE_AA,
+               kShift);
     return;
   }
   if (dash == Dash::solid) {
@@ -98,9 +99,11 @@ struct Range {
   double low, high;
 };
 
-// The data range, opened up when constant so that the data sits in the middle, then padded
-// so that lines and bands keep clear of the frame.
+// The data range, opened up when constant so that the data sits in the middle (all zeros,
+// a success rate that never rose, on the floor of [0, 1] instead), then padded so that
+// lines and bands keep clear of the frame.
 Range padded(double low, double high) {
+  if (low == 0 && high == 0) high = 1;
   if (high - low <= 1e-9 * std::max(std::abs(low), std::abs(high))) {
     const double middle = (low + high) / 2;
     const double half = middle != 0 ? std::abs(middle) * 0.05 : 0.5;

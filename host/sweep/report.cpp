@@ -324,7 +324,8 @@ void write_compared_figures(const Sweep& sweep, const std::vector<PairComparison
       std::vector<Panel> panels;
       for (const PairComparison& p : pairs) {
         if (p.key != c.key || p.a != c.a || p.b != c.b) continue;
-        Panel panel{p.with, {}};
+        // Titled by what the rest of the variant is, or by the pair itself when nothing else varies.
+        Panel panel{p.with == "-" ? c.key + ": " + c.a + " against " + c.b : p.with, {}};
         for (const auto& [variant, value] : {std::pair{p.variant_a, p.a}, std::pair{p.variant_b, p.b}}) {
           Curve curve = metric_curve(sweep, variant, label_of(c.key + "=" + value), success);
           if (!curve.runs.empty()) panel.curves.push_back(std::move(curve));

@@ -237,6 +237,15 @@ TEST_F(Plot, EachCurveIsALineInItsColourAtItsHeightAndLength) {
   EXPECT_NEAR(double(low.last - low.first) / (high.last - high.first), 24.0 / 49.0, 0.03);
 }
 
+// A series of zeros (a success rate that never rose) lies on the floor of a [0, 1] axis,
+// not in the middle of a -0.5...0.5 one, where it read as half-way.
+TEST_F(Plot, AllZerosLieAtTheBottom) {
+  const cv::Mat img = draw({{"never", {constant(0, 50)}}}, options());
+  const Row zeros = densest_row(img, vn::host::curve_colour(0));
+  EXPECT_GT(zeros.count, img.cols / 4);
+  EXPECT_GT(zeros.y, img.rows * 3 / 4) << "row " << zeros.y << " of " << img.rows;
+}
+
 // Against steps, each run is read at equal steps: run A's episodes end at 10, 20, 30 and
 // 40 steps, run B's at 5, 25 and 50; the shortest run (40) sets the grid, 10 steps apart,
 // and each point takes the last episode ended by then.
