@@ -50,6 +50,7 @@ struct PlotCommandOptions {
   std::string metric = "discounted_return";
   int smooth = 10;
   std::string x = "episodes";  // or steps: the curves at equal environment steps
+  std::vector<std::string> labels;  // the legend, one per run; default: the shortest distinct ends of their paths
 };
 
 // vnhost plot RUN_DIR...: one learning curve per run.

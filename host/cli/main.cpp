@@ -103,6 +103,9 @@ struct PlotCommand {
                     "any column of episodes.csv (return, discounted_return, success, r_<term>, ...) or learn.csv "
                     "(critic_loss, ...), or eval_<column> of eval_during_training.csv (eval_success, eval_return, "
                     "eval_collision_rate, ...; run.eval_every)");
+    cmd->add_option("--label", options.labels,
+                    "the legend of each run, in order (repeatable; default: the shortest distinct ends of the "
+                    "run folders' paths)");
     cmd->add_option("--smooth", options.smooth, "moving-average window in episodes (default 10)")
         ->check(CLI::Range(1, 1000000));
     cmd->add_option("--x", options.x, "the axis: episodes (default) or steps, the runs at equal environment steps")

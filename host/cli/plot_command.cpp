@@ -97,12 +97,17 @@ std::pair<std::map<std::int64_t, double>, bool> metric_of(const fs::path& run, c
 }  // namespace
 
 void plot_command(const PlotCommandOptions& options) {
+  if (!options.labels.empty() && options.labels.size() != options.runs.size()) {
+    throw Error("--label: " + std::to_string(options.labels.size()) + " labels for " +
+                std::to_string(options.runs.size()) + " runs; give one per run, in order");
+  }
+  const std::vector<std::string> labels = options.labels.empty() ? distinct_labels(options.runs) : options.labels;
   std::vector<Curve> curves;
   bool evaluation = false;
-  for (const auto& run : options.runs) {
+  for (std::size_t r = 0; r < options.runs.size(); ++r) {
+    const fs::path& run = options.runs[r];
     const auto rows = read_episodes(run / "episodes.csv");
-    Curve curve{
-        run.filename().string() == "" ? run.parent_path().filename().string() : run.filename().string(), {}, {}};
+    Curve curve{labels[r], {}, {}};
     const auto [values, held] = metric_of(run, options.metric);
     evaluation = held;
     std::vector<double> y, steps;

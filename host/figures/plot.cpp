@@ -6,6 +6,7 @@
 #include <limits>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
+#include <set>
 #include <vn/error.hpp>
 
 #include "figures/figure.hpp"
@@ -514,6 +515,31 @@ void write_learning_curve_panels(const std::vector<Panel>& panels, const PlotOpt
     drawn.copyTo(img(cv::Rect(column * options.width, row * options.height, options.width, options.height)));
   }
   write_png(img, png, where);
+}
+
+std::vector<std::string> distinct_labels(const std::vector<std::filesystem::path>& runs) {
+  std::vector<std::vector<std::string>> parts;
+  for (const auto& run : runs) {
+    std::vector<std::string> p;
+    for (const auto& part : run.lexically_normal()) {
+      if (!part.empty() && part != ".") p.push_back(part.string());
+    }
+    parts.push_back(std::move(p));
+  }
+  std::vector<std::string> labels(runs.size());
+  for (std::size_t depth = 1;; ++depth) {
+    bool whole = true;
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      const auto& p = parts[i];
+      std::string label;
+      for (std::size_t k = p.size() > depth ? p.size() - depth : 0; k < p.size(); ++k) {
+        label += (label.empty() ? "" : "/") + p[k];
+      }
+      labels[i] = label;
+      whole = whole && depth >= p.size();
+    }
+    if (std::set<std::string>(labels.begin(), labels.end()).size() == labels.size() || whole) return labels;
+  }
 }
 
 }  // namespace vn::host

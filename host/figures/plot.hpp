@@ -28,7 +28,7 @@ struct PlotOptions {
   std::string title;
   std::string x_label = "episode";
   std::string y_label = "discounted return";
-  int smooth = 10;  // trailing moving-average window in episodes; 1 = no smoothing
+  int smooth = 10;    // trailing moving-average window in episodes; 1 = no smoothing
   double x_step = 1;  // entry i of a curve is at x = (i + 1)·x_step: episodes, or steps (resample_to_steps)
   Band band = Band::min_max;
   int width = 1000, height = 600;  // of the PNG, in pixels; at least 400x300
@@ -81,5 +81,9 @@ struct Panel {
 // title and axes (the paper's Figure 8 layout: one panel per setting).
 void write_learning_curve_panels(const std::vector<Panel>& panels, const PlotOptions& options, int columns,
                                  const std::filesystem::path& png);
+
+// The legend of each run: the fewest trailing parts of its path that tell it from the
+// others (runs/a/seed_1 and runs/b/seed_1 are a/seed_1 and b/seed_1, not seed_1 twice).
+std::vector<std::string> distinct_labels(const std::vector<std::filesystem::path>& runs);
 
 }  // namespace vn::host

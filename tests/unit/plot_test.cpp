@@ -400,3 +400,17 @@ TEST_F(Plot, ErrorsSayWhatIsWrongAndWhere) {
 }
 
 }  // namespace
+
+namespace {
+
+// The legend: two runs called seed_1 are told apart by their folders (they shared a label).
+TEST(DistinctLabels, TheFewestTrailingPartsThatTellTheRunsApart) {
+  using vn::host::distinct_labels;
+  EXPECT_EQ(distinct_labels({"runs/a/seed_1", "runs/b/seed_1"}), (std::vector<std::string>{"a/seed_1", "b/seed_1"}));
+  EXPECT_EQ(distinct_labels({"runs/a/seed_1", "runs/a/seed_2/"}), (std::vector<std::string>{"seed_1", "seed_2"}));
+  EXPECT_EQ(distinct_labels({"x/s/run", "y/s/run", "quick"}),
+            (std::vector<std::string>{"x/s/run", "y/s/run", "quick"}));
+  EXPECT_EQ(distinct_labels({"same", "same"}), (std::vector<std::string>{"same", "same"}));
+}
+
+}  // namespace
