@@ -126,6 +126,12 @@ TEST(Cli, HelpAndVersion) {
   const auto version = run_vnhost("--version");
   EXPECT_EQ(version.exit_code, 0);
   EXPECT_NE(version.out.find("plugin API 4"), std::string::npos) << version.out;
+  // The version a user cites is the one vnhost prints.
+  const std::string citation = vn::test::read_file(VN_SOURCE_DIR "/CITATION.cff");
+  const auto at = citation.find("\nversion: ");
+  ASSERT_NE(at, std::string::npos);
+  const std::string cited = citation.substr(at + 10, citation.find('\n', at + 1) - at - 10);
+  EXPECT_EQ(version.out.rfind("vnhost " + cited + " (", 0), 0u) << version.out << " against CITATION.cff's " << cited;
 }
 
 }  // namespace
