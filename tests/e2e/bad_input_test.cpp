@@ -73,12 +73,18 @@ const std::string kBillionLaughs = [] {
   return yaml;
 }();
 
-// The random agent's .so cut to half its size, as an interrupted copy leaves it.
-std::string truncated_plugin() {
-  const fs::path file = fs::temp_directory_path() / ("vn_truncated_" + std::to_string(::getpid())) / "agent_cut.so";
+// A copy of the random agent's .so, named `name`, to damage.
+fs::path copy_of_the_random_agent(const std::string& name) {
+  const fs::path file = fs::temp_directory_path() / ("vn_bad_plugins_" + std::to_string(::getpid())) / name;
   fs::create_directories(file.parent_path());
   fs::copy_file(vn::PluginFinder::standard().find(vn::Kind::agent, "random").file, file,
                 fs::copy_options::overwrite_existing);
+  return file;
+}
+
+// The random agent's .so cut to half its size, as an interrupted copy leaves it.
+std::string truncated_plugin() {
+  const fs::path file = copy_of_the_random_agent("agent_cut.so");
   fs::resize_file(file, fs::file_size(file) / 2);
   return file.string();
 }
@@ -86,10 +92,7 @@ std::string truncated_plugin() {
 // The random agent's .so with its ELF header saying aarch64, as a plugin built on an ARM
 // machine and copied here reads.
 std::string foreign_machine_plugin() {
-  const fs::path file = fs::temp_directory_path() / ("vn_foreign_" + std::to_string(::getpid())) / "agent_arm.so";
-  fs::create_directories(file.parent_path());
-  fs::copy_file(vn::PluginFinder::standard().find(vn::Kind::agent, "random").file, file,
-                fs::copy_options::overwrite_existing);
+  const fs::path file = copy_of_the_random_agent("agent_arm.so");
   std::fstream elf(file, std::ios::in | std::ios::out | std::ios::binary);
   elf.seekp(18);  // e_machine, little-endian
   const unsigned char aarch64[2] = {183, 0};
