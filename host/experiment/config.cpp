@@ -31,7 +31,13 @@ int nesting_depth(std::string_view text) {
     if (flow == 0) {
       while (!indents.empty() && indents.back() >= at) indents.pop_back();
       indents.push_back(at);
-      for (; line.compare(at, 2, "- ") == 0; at = line.find_first_not_of(' ', at + 1)) indents.push_back(at + 1);
+      for (; at != std::string::npos && line.compare(at, 2, "- ") == 0; at = line.find_first_not_of(' ', at + 1)) {
+        indents.push_back(at + 1);
+      }
+      if (at == std::string::npos) {  // a line of dashes alone ("- -")
+        deepest = std::max(deepest, static_cast<int>(indents.size()));
+        continue;
+      }
     }
     char quote = 0;
     for (; at < line.size(); ++at) {
