@@ -12,7 +12,13 @@ namespace vn::host {
 namespace fs = std::filesystem;
 namespace {
 
-YAML::Node to_yaml(const ParamValue& value) { return YAML::Load(to_string(value)); }
+// A string is put in as it is: read back from quoted text, `"` would end it and `\_` would
+// turn into a byte that is not UTF-8. Numbers and lists go through their text, which keeps a
+// number's decimal point (1.0 stays a number, not an integer).
+YAML::Node to_yaml(const ParamValue& value) {
+  if (const auto* text = std::get_if<std::string>(&value)) return YAML::Node(*text);
+  return YAML::Load(to_string(value));
+}
 
 YAML::Node to_yaml(const Params& params) {
   YAML::Node node(YAML::NodeType::Map);

@@ -123,6 +123,23 @@ TEST(PendulumRun, TheResolvedConfigRepeatsTheRunExactly) {
   EXPECT_EQ(without_time(dir / "a/episodes.csv"), without_time(dir / "b/episodes.csv"));
 }
 
+// config.yaml once wrote a string param by reading '"' + text + '"' back as YAML: a name
+// with a quote was cut at it, and one with `\_` came back as the byte 0xA0, which the
+// re-read then refused as not UTF-8.
+TEST(PendulumRun, TheResolvedConfigKeepsAStringWithQuotesAndBackslashesAsWritten) {
+  const fs::path dir = vn::test::test_dir();
+  const auto outcome = run_vnhost("run " VN_SOURCE_DIR
+                                  "/configs/pendulum.yaml --set run.episodes=1 --set run.eval_episodes=0 "
+                                  "--set 'run.name=a\"b\\_c' --out " +
+                                  (dir / "a").string());
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.err;
+  const YAML::Node resolved = YAML::LoadFile((dir / "a/config.yaml").string());
+  EXPECT_EQ(resolved["run"]["name"].as<std::string>(), "a\"b\\_c");
+  const auto again = run_vnhost("run " + (dir / "a/config.yaml").string() + " --out " + (dir / "b").string());
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(YAML::LoadFile((dir / "b/config.yaml").string())["run"]["name"].as<std::string>(), "a\"b\\_c");
+}
+
 }  // namespace
 
 namespace {
