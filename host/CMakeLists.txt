@@ -4,7 +4,8 @@
 #   experiment/  the config file, the run's settings, the plugins an experiment builds
 #   train/       the training loop (Algorithm 1) and its observers: evaluation during
 #                training, checkpoints; exploration noise
-#   outputs/     what a run writes: its CSV files, summary, console lines, trajectories, videos
+#   outputs/     what a run writes: its CSV files, summary, console lines, trajectories, videos,
+#                TensorBoard events
 #   sweep/       sweep files, running their runs (locally or over MPI), the report
 #   figures/     the pictures: learning curves, camera frames, maps
 # Headers are included by their room: #include "train/trainer.hpp".
@@ -16,7 +17,7 @@ add_library(vnhost_core STATIC
   train/trainer.cpp train/exploration.cpp train/checkpoint.cpp train/periodic_checkpoint.cpp train/stop_request.cpp
   train/evaluation_during_training.cpp train/finite_checks.cpp
   outputs/run_files.cpp outputs/run_summary.cpp outputs/provenance.cpp outputs/file_writes.cpp outputs/console.cpp
-  outputs/trajectories.cpp outputs/episode_video.cpp
+  outputs/trajectories.cpp outputs/episode_video.cpp outputs/tensorboard.cpp
   sweep/sweep.cpp sweep/sweep_runner.cpp sweep/report.cpp sweep/statistics.cpp
   figures/figure.cpp figures/plot.cpp figures/pictures.cpp)
 target_include_directories(vnhost_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

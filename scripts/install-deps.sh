@@ -20,6 +20,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # the viznav Python module (pybind11) and its tests
   python3-dev pybind11-dev python3-numpy python3-pytest
+  # the TensorBoard event files read back in the tests by Google's protobuf runtime, not ours
+  python3-protobuf
   # sweeps over several machines
   libopenmpi-dev openmpi-bin
 )

@@ -16,6 +16,7 @@
 #include "outputs/provenance.hpp"
 #include "outputs/run_files.hpp"
 #include "outputs/run_summary.hpp"
+#include "outputs/tensorboard.hpp"
 #include "outputs/trajectories.hpp"
 #include "train/checkpoint.hpp"
 #include "train/evaluation_during_training.hpp"
@@ -102,6 +103,7 @@ EarlierRun resume(const fs::path& folder, Experiment& ex, Trainer& trainer) {
     keep_first_rows(folder / "eval_during_training.csv", earlier.evals.size());
     add_world_seed_column(folder / "eval_during_training.csv");
   }
+  if (fs::exists(folder / kEventFileName)) keep_events_through_step(folder / kEventFileName, state.totals.steps);
   if (ex.run.trajectories > 0 && fs::exists(folder / "trajectories.csv")) {
     earlier.trajectories = read_trajectories(folder / "trajectories.csv");
     std::erase_if(earlier.trajectories, [&](const Trajectory& t) { return after_checkpoint(t.episode); });
@@ -126,6 +128,12 @@ struct Training {
       observers.push_back(
           &evaluation.emplace(trainer, ex.run, folder / "eval_during_training.csv", std::move(earlier.evals), log));
     }
+    if (ex.run.tensorboard) {
+      const fs::path events = folder / kEventFileName;
+      observers.push_back(&tensorboard.emplace(events, reward_names(ex), ex.agent->stat_names(),
+                                               ex.env->signal_names(), evaluation ? &evaluation->points() : nullptr,
+                                               resumed && fs::exists(events)));
+    }
     checkpoint.emplace(folder, trainer, ex, observers);
     observers.push_back(&*checkpoint);
     all = std::move(observers);
@@ -138,6 +146,7 @@ struct Training {
   EpisodeVideo video;
   std::optional<LearnCsv> learn;
   std::optional<EvaluationDuringTraining> evaluation;
+  std::optional<TensorBoardEvents> tensorboard;
   std::optional<PeriodicCheckpoint> checkpoint;
   RunObservers all;
 };
@@ -191,7 +200,7 @@ void run_command(const RunOptions& options) {
                        resumed ? fmt::format(", resumed after episode {}", earlier.episodes.size()) : ""));
 
   RunSummary summary{.run = ex.run.name, .env_signals = ex.env->signal_names(), .provenance = provenance};
-  std::string pictures;
+  std::string also_written;  // the closing line's files beyond the CSVs: pictures, videos, events
   watch_for_stop_signals();
   {
     Training training(folder, ex, trainer, earlier, resumed, log);
@@ -210,9 +219,11 @@ void run_command(const RunOptions& options) {
       EpisodeCsv eval_csv(folder / "eval.csv", reward_names(ex));
       summary.eval = trainer.evaluate(ex.run.eval_episodes, {&eval_csv});
       eval_csv.sync();
+      if (training.tensorboard) training.tensorboard->final_evaluation(summary.totals.steps, episode_stats(summary.eval));
     }
-    pictures = draw_flight_paths(folder, ex, training.paths, log);
-    if (training.video.filmed() > 0) pictures += " video_episode_*.avi";
+    also_written = draw_flight_paths(folder, ex, training.paths, log);
+    if (training.video.filmed() > 0) also_written += " video_episode_*.avi";
+    if (training.tensorboard) also_written += " " + std::string(kEventFileName);
   }
   write_run_summary(folder / "summary.json", summary);
 
@@ -232,7 +243,7 @@ void run_command(const RunOptions& options) {
   log.info(fmt::format("outputs in {}/: config.yaml episodes.csv{}{}{} summary.json log.txt checkpoint.bin{}",
                        folder.string(), ex.agent->stat_names().empty() ? "" : " learn.csv",
                        summary.eval.empty() ? "" : " eval.csv",
-                       summary.evals.empty() ? "" : " eval_during_training.csv", pictures));
+                       summary.evals.empty() ? "" : " eval_during_training.csv", also_written));
 }
 
 }  // namespace vn::host

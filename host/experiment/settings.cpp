@@ -106,6 +106,9 @@ const Schema& run_schema() {
                    "film every N-th training episode's camera (RGB and depth side by side) into "
                    "video_episode_<n>.avi; 0: none",
                    {.min = 0})
+          .boolean("tensorboard", false,
+                   "also write the run's scalars (episodes.csv's, learn.csv's, the evaluations') by step into a "
+                   "TensorBoard event file, events.out.tfevents.vnhost (tensorboard --logdir runs/)")
           .string("on_non_finite", "error",
                   "a NaN or infinite feature, depth, signal, action, reward term or learn statistic: error stops "
                   "the run with a line naming it (finished episodes and the last checkpoint are kept); warn says "
@@ -199,6 +202,7 @@ RunSettings read_run(const Config& config) {
       .checkpoint_every = p.integer("checkpoint_every"),
       .trajectories = p.integer("trajectories"),
       .video_every = p.integer("video_every"),
+      .tensorboard = p.boolean("tensorboard"),
       .stop_on_non_finite = p.string("on_non_finite") == "error",
       .train_worlds = read_worlds(config, p, "train_worlds"),
       .eval_worlds = read_worlds(config, p, "eval_worlds"),

@@ -50,6 +50,7 @@ struct RunSettings {
   std::int64_t checkpoint_every;  // episodes; 0: only at the end
   std::int64_t trajectories;      // the last N training episodes' flight paths kept; 0: none
   std::int64_t video_every;       // film every N-th training episode; 0: none
+  bool tensorboard;               // the scalars in events.out.tfevents.vnhost too
   bool stop_on_non_finite;        // run.on_non_finite: error (true) or warn
   WorldRange train_worlds;        // a world per training episode, drawn from these
   WorldRange eval_worlds;         // evaluation episode i flies first + i mod count

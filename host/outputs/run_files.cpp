@@ -23,7 +23,8 @@ constexpr const char* kMarker = ".vnrun";
 // What a run writes into its folder; a video adds its own name (add_run_file).
 const std::vector<std::string> kRunFiles = {
     "config.yaml", "episodes.csv",   "learn.csv",        "eval.csv",         "summary.json",
-    "log.txt",     "checkpoint.bin", "trajectories.csv", "trajectories.png", "eval_during_training.csv"};
+    "log.txt",     "checkpoint.bin", "trajectories.csv", "trajectories.png", "eval_during_training.csv",
+    "events.out.tfevents.vnhost"};
 
 std::vector<std::string> named_files(const fs::path& folder) {
   std::ifstream in(folder / kMarker);

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstring>
 #include <fstream>
 #include <set>
 #include <thread>
@@ -28,7 +29,7 @@ const std::string kConfig =
     "plugin_path: [" VN_FIXTURE_DIR
     "]\n"
     "run: {name: resume, seed: 3, episodes: 60, max_steps: 20, learn_start: 1, checkpoint_every: 10,"
-    " eval_episodes: 2, eval_every: 5}\n"
+    " eval_episodes: 2, eval_every: 5, tensorboard: true}\n"
     "env: {plugin: pendulum}\n"
     "agent: {plugin: slow, params: {learn_ms: 0.5}}\n"
     "buffer: {plugin: er, params: {capacity: 5000}}\n"
@@ -46,6 +47,20 @@ std::vector<std::string> rows_without_time(const fs::path& csv) {
     rows.push_back(row);
   }
   return rows;
+}
+
+// The events of a TensorBoard event file, each without its wall_time (the first field
+// vnhost writes: a key and 8 bytes), the one field that differs between two runs.
+std::vector<std::string> events_without_time(const fs::path& file) {
+  const std::string bytes = read_file(file);
+  std::vector<std::string> events;
+  for (std::size_t at = 0; at + 16 <= bytes.size();) {
+    std::uint64_t length;
+    std::memcpy(&length, bytes.data() + at, 8);
+    events.push_back(bytes.substr(at + 12 + 9, length - 9));
+    at += 16 + length;
+  }
+  return events;
 }
 
 // Runs `config` into `killed` and kills it with SIGKILL once it has checkpointed (every
@@ -184,6 +199,10 @@ TEST(Resume, AKilledRunResumesToTheRowsOfAnUninterruptedOne) {
   const YAML::Node b = YAML::LoadFile((dir / "reference/summary.json").string());
   EXPECT_EQ(a["learn_calls"].as<int>(), b["learn_calls"].as<int>());
   EXPECT_EQ(a["learn_calls"].as<int>(), 60 * 20);
+  // The event file too: the killed run's events past the checkpoint went, and were written again.
+  const auto events = events_without_time(killed / "events.out.tfevents.vnhost");
+  EXPECT_EQ(events.size(), 1u + 60 + 12 + 1);  // the version, the episodes, the evaluations, the last one
+  EXPECT_EQ(events, events_without_time(dir / "reference/events.out.tfevents.vnhost"));
 
   // A finished run is left alone.
   const std::string before = read_file(killed / "episodes.csv");
