@@ -26,6 +26,7 @@ struct EvalOptions {
   std::optional<std::int64_t> episodes;
   std::optional<std::filesystem::path> out;  // default: CHECKPOINT/evaluation
   bool overwrite = false;                     // replace an evaluation already there
+  std::int64_t video_every = 0;               // film every N-th episode; 0: none
 };
 
 // vnhost eval: the checkpoint's deterministic policy, no learning: eval.csv and eval.json.

@@ -5,6 +5,7 @@
 #include "experiment/config.hpp"
 #include "experiment/experiment.hpp"
 #include "outputs/console.hpp"
+#include "outputs/episode_video.hpp"
 #include "outputs/run_files.hpp"
 #include "outputs/run_summary.hpp"
 #include "train/checkpoint.hpp"
@@ -32,11 +33,17 @@ void eval_command(const EvalOptions& options) {
                 "DIR for another folder");
   }
   fs::create_directories(folder);
+  // The videos of the evaluation replaced: by their names, in a folder that holds an evaluation.
+  for (std::error_code ec; const auto& entry : fs::directory_iterator(folder, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.starts_with("video_episode_") && name.ends_with(".avi")) fs::remove(entry.path(), ec);
+  }
   log.add_file(folder / "log.txt", false);
 
   Trainer trainer(ex);
   EpisodeCsv csv(folder / "eval.csv", reward_names(ex));
-  const std::vector<EpisodeResult> eval = trainer.evaluate(ex.run.eval_episodes, {&csv});
+  EpisodeVideo video(folder, ex.env->observation_spec(), options.video_every, log, EpisodeVideo::Files::unlisted);
+  const std::vector<EpisodeResult> eval = trainer.evaluate(ex.run.eval_episodes, {&csv, &video});
   csv.sync();
   write_eval_summary(folder / "eval.json", {options.checkpoint, state.totals.episodes, eval, provenance_of(ex)});
   const EpisodeStats s = episode_stats(eval);
@@ -45,7 +52,8 @@ void eval_command(const EvalOptions& options) {
                   "collisions {:.0f}%, out of bounds {:.0f}%",
                   eval.size(), state.totals.episodes, s.return_mean, s.return_std, 100 * s.success_rate,
                   100 * s.collision_rate, 100 * s.out_of_bounds_rate));
-  log.info("outputs in " + folder.string() + "/: eval.csv eval.json log.txt");
+  log.info("outputs in " + folder.string() + "/: eval.csv eval.json log.txt" +
+           (video.filmed() > 0 ? " video_episode_*.avi" : ""));
 }
 
 }  // namespace vn::host

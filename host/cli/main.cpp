@@ -58,6 +58,10 @@ struct EvalCommand {
     cmd->add_option("--set", options.sets, "override a config value (repeatable)");
     cmd->add_option("--out", out, "output folder (default: CHECKPOINT/evaluation)");
     cmd->add_flag("--overwrite", options.overwrite, "replace the evaluation already in the output folder");
+    cmd->add_option("--video", options.video_every,
+                    "film every N-th episode's camera (RGB and depth side by side) into video_episode_<n>.avi, as "
+                    "run.video_every does; 1: every episode")
+        ->check(CLI::Range(std::int64_t{1}, kMaxEpisodes));
   }
   void execute() {
     if (!out.empty()) options.out = out;

@@ -19,10 +19,15 @@ constexpr int kCaption = 22;  // px: the strip above the images saying which ste
 
 }  // namespace
 
-EpisodeVideo::EpisodeVideo(const fs::path& folder, const ObservationSpec& spec, std::int64_t every, Logger& log)
-    : folder_(folder), spec_(spec), every_(every), scale_(1) {
+EpisodeVideo::EpisodeVideo(const fs::path& folder, const ObservationSpec& spec, std::int64_t every, Logger& log,
+                           Files files)
+    : folder_(folder), spec_(spec), every_(every), files_(files), scale_(1) {
   if (every_ > 0 && !spec.rgb.present() && !spec.depth.present()) {
-    log.info("run.video_every: the env has no camera images, so no episode is filmed");
+    // The drone envs with images: false still render, for their own depth signals: say what
+    // is filmed, the observation's images, rather than that there is no camera.
+    log.info(
+        "run.video_every: no episode is filmed, for a video shows the camera images in the env's observations "
+        "and this env's hold none (a drone env's, with env.params.images: false, render for its signals alone)");
     every_ = 0;
   }
   const ImageSpec& image = spec.rgb.present() ? spec.rgb : spec.depth;
@@ -56,7 +61,7 @@ void EpisodeVideo::on_step(std::int64_t episode, std::int64_t step, const EnvSte
   if (step == 0) {
     const fs::path file = file_of(folder_, episode);
     refuse_link(file);
-    add_run_file(folder_, file.filename().string());  // --overwrite removes it with the run
+    if (files_ == Files::listed_in_run_folder) add_run_file(folder_, file.filename().string());
     writer_ =
         std::make_unique<cv::VideoWriter>(file.string(), cv::CAP_OPENCV_MJPEG,
                                           cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), kFramesPerSecond, frame.size());

@@ -20,8 +20,12 @@ namespace vn::host {
 
 class EpisodeVideo final : public RunObserver {
  public:
+  // Whether each video is added to the run folder's list of its files (add_run_file), so
+  // that --overwrite removes it with the run; an evaluation's folder has no such list.
+  enum class Files { listed_in_run_folder, unlisted };
   // Films nothing when `every` is 0; says in `log`, once, when the env has no camera.
-  EpisodeVideo(const std::filesystem::path& folder, const ObservationSpec& spec, std::int64_t every, Logger& log);
+  EpisodeVideo(const std::filesystem::path& folder, const ObservationSpec& spec, std::int64_t every, Logger& log,
+               Files files = Files::listed_in_run_folder);
   ~EpisodeVideo();
   EpisodeVideo(const EpisodeVideo&) = delete;
   EpisodeVideo& operator=(const EpisodeVideo&) = delete;
@@ -37,6 +41,7 @@ class EpisodeVideo final : public RunObserver {
   std::filesystem::path folder_;
   ObservationSpec spec_;
   std::int64_t every_;
+  Files files_;
   int scale_;
   std::int64_t filmed_ = 0;
   std::unique_ptr<cv::VideoWriter> writer_;

@@ -254,6 +254,33 @@ TEST(RunPictures, TheLastEpisodesFlightPathsAndEveryOtherEpisodesVideo) {
   }
 }
 
+// vnhost eval --video N films every N-th evaluation episode as a run films its training
+// episodes; an evaluation made again with --overwrite leaves none of the earlier videos.
+TEST(RunPictures, EvalFilmsEveryNthEpisodeAndAnOverwriteReplacesItsVideos) {
+  const fs::path dir = vn::test::test_dir();
+  const fs::path run = dir / "run";
+  const std::string config = city_config(dir).string();
+  ASSERT_EQ(run_vnhost("run " + config + " --out " + run.string()).exit_code, 0);
+  const std::string eval = "eval " + config + " --checkpoint " + run.string() + " --episodes 3 ";
+  const auto filmed = run_vnhost(eval + "--video 2");
+  ASSERT_EQ(filmed.exit_code, 0) << filmed.err;
+  EXPECT_NE(filmed.out.find("eval.csv eval.json log.txt video_episode_*.avi"), std::string::npos) << filmed.out;
+  const fs::path folder = run / "evaluation";
+  EXPECT_FALSE(fs::exists(folder / "video_episode_000001.avi"));
+  EXPECT_FALSE(fs::exists(folder / "video_episode_000003.avi"));
+  const auto rows = lines_of(read_file(folder / "eval.csv"));
+  ASSERT_EQ(rows.size(), 4u);
+  cv::VideoCapture video((folder / "video_episode_000002.avi").string());
+  ASSERT_TRUE(video.isOpened());
+  EXPECT_EQ(video.get(cv::CAP_PROP_FRAME_COUNT), std::stoi(split(rows[2], ',')[1]) + 1);  // the reset and each step
+
+  const auto again = run_vnhost(eval + "--video 3 --overwrite");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_FALSE(fs::exists(folder / "video_episode_000002.avi"));
+  EXPECT_TRUE(fs::exists(folder / "video_episode_000003.avi"));
+  EXPECT_FALSE(fs::exists(run / "video_episode_000003.avi"));  // not in the run's folder
+}
+
 TEST(RunPictures, AResumedRunKeepsTheFlightPathsOfItsEarlierEpisodes) {
   const fs::path dir = vn::test::test_dir();
   const std::string config = city_config(dir, ", trajectories: 3").string();
@@ -288,7 +315,8 @@ TEST(RunPictures, AnEnvWithoutPositionsGetsOneLineAndNoPictures) {
     return n;
   };
   EXPECT_EQ(count("no flight paths"), 1u) << outcome.out;
-  EXPECT_EQ(count("no camera images, so no episode is filmed"), 1u) << outcome.out;
+  EXPECT_EQ(count("no episode is filmed, for a video shows the camera images in the env's observations"), 1u)
+      << outcome.out;
   EXPECT_FALSE(fs::exists(dir / "run/trajectories.csv"));
   EXPECT_FALSE(fs::exists(dir / "run/trajectories.png"));
   EXPECT_FALSE(fs::exists(dir / "run/video_episode_000001.avi"));
