@@ -58,22 +58,28 @@ struct Table {
   }
 };
 
-// The metric of one run by episode, and whether it is an evaluation's (held from its episode
-// until the next one, never smoothed): a column of episodes.csv, of learn.csv, or of
-// eval_during_training.csv as eval_<column> (eval_success and eval_return name its
-// success_rate and return_mean).
-std::pair<std::map<std::int64_t, double>, bool> metric_of(const fs::path& run, const std::string& metric) {
+// The metric of one run by episode.
+struct Metric {
+  std::map<std::int64_t, double> values;
+  bool held = false;                      // an evaluation's: held from its episode to the next, never smoothed
+  std::map<std::int64_t, double> spread;  // eval_return's: the std over each evaluation's episodes
+};
+
+// A column of episodes.csv, of learn.csv, or of eval_during_training.csv as eval_<column>
+// (eval_success and eval_return name its success_rate and return_mean).
+Metric metric_of(const fs::path& run, const std::string& metric) {
   const Table episodes = Table::read(run / "episodes.csv");
-  if (metric != "episode" && episodes.column(metric) >= 0) return {episodes.by_episode(metric), false};
+  if (metric != "episode" && episodes.column(metric) >= 0) return {episodes.by_episode(metric)};
   const Table learn = Table::read(run / "learn.csv");
-  if (metric != "episode" && metric != "step" && learn.column(metric) >= 0) return {learn.by_episode(metric), false};
+  if (metric != "episode" && metric != "step" && learn.column(metric) >= 0) return {learn.by_episode(metric)};
   const Table evals = Table::read(run / "eval_during_training.csv");
   std::string column = metric.starts_with("eval_") ? metric.substr(5) : "";
   if (column == "success") column = "success_rate";
   if (column == "return") column = "return_mean";
   if (!column.empty() && evals.column(column) >= 0 && column != "episode" && column != "step" &&
       column != "world_seed") {
-    return {evals.by_episode(column), true};
+    return {evals.by_episode(column), true,
+            column == "return_mean" ? evals.by_episode("return_std") : std::map<std::int64_t, double>{}};
   }
   if (!column.empty() && evals.header.empty()) {
     throw Error(run.string() + " has no eval_during_training.csv: run it with run.eval_every set");
@@ -108,18 +114,24 @@ void plot_command(const PlotCommandOptions& options) {
     const fs::path& run = options.runs[r];
     const auto rows = read_episodes(run / "episodes.csv");
     Curve curve{labels[r], {}, {}};
-    const auto [values, held] = metric_of(run, options.metric);
-    evaluation = held;
+    const Metric metric = metric_of(run, options.metric);
+    evaluation = metric.held;
     std::vector<double> y, steps;
-    double taken = 0, last = NAN;
+    double taken = 0, last = NAN, last_spread = NAN;
     for (const auto& e : rows) {
       steps.push_back(taken += static_cast<double>(e.steps));
-      const auto it = values.find(e.episode);
-      if (held) {
-        if (it != values.end()) last = it->second;
+      const auto it = metric.values.find(e.episode);
+      if (metric.held) {
+        // A dot where it was measured, held to the next; eval_return with its std as the band.
+        if (it != metric.values.end()) {
+          last = it->second;
+          curve.marks.push_back(y.size());
+        }
+        if (const auto s = metric.spread.find(e.episode); s != metric.spread.end()) last_spread = s->second;
+        if (!metric.spread.empty()) curve.spread.push_back(last_spread);
         y.push_back(last);
       } else {
-        y.push_back(it == values.end() ? NAN : it->second);
+        y.push_back(it == metric.values.end() ? NAN : it->second);
       }
     }
     curve.runs.push_back(std::move(y));

@@ -201,6 +201,23 @@ double resample_to_steps(std::vector<Curve>& curves, int smooth_window, int poin
         if (episode > 0 && episode <= y.size()) at[i] = y[episode - 1];
       }
       c.runs[r] = std::move(at);
+      if (r == 0 && !c.spread.empty()) {
+        std::vector<double> spread(count, NAN);
+        for (std::size_t i = 0, e = 0; i < count; ++i) {
+          while (e < ends.size() && ends[e] <= (i + 1.0) * x_step) ++e;
+          if (e > 0 && e <= c.spread.size()) spread[i] = c.spread[e - 1];
+        }
+        c.spread = std::move(spread);
+      }
+      if (r == 0) {
+        std::vector<std::size_t> marks;
+        for (const std::size_t m : c.marks) {
+          if (m >= ends.size()) continue;
+          const auto i = static_cast<std::size_t>(std::ceil(ends[m] / x_step)) - 1;
+          if (i < count) marks.push_back(i);
+        }
+        c.marks = std::move(marks);
+      }
     }
     c.steps.clear();
   }
@@ -227,7 +244,12 @@ CurveSummary summarize(const Curve& curve, int smooth_window, PlotOptions::Band 
     for (const double v : values) sum += v;
     const double mean = sum / values.size();
     s.mean[e] = s.low[e] = s.high[e] = mean;
-    if (band == PlotOptions::Band::min_max) {
+    if (!curve.spread.empty()) {
+      if (e < curve.spread.size() && finite(curve.spread[e])) {
+        s.low[e] = mean - curve.spread[e];
+        s.high[e] = mean + curve.spread[e];
+      }
+    } else if (band == PlotOptions::Band::min_max) {
       const auto [low, high] = std::minmax_element(values.begin(), values.end());
       s.low[e] = *low;
       s.high[e] = *high;
@@ -263,13 +285,18 @@ struct Summaries {
   std::vector<CurveSummary> curves;
   std::vector<bool> has_data;  // a finite mean in some episode
   std::vector<bool> has_band;  // a band asked for, with several runs to spread across
+  std::vector<std::size_t> style;  // each curve's colour and dash
+  std::vector<std::vector<std::size_t>> marks;  // each curve's measured entries, drawn as dots
   double y_low, y_high;        // the lowest band edge and the highest
   std::size_t episodes;        // up to the last with a finite mean in any curve
 };
 
 Summaries summarize_curves(const std::vector<Curve>& curves, const PlotOptions& options, const std::string& where) {
-  Summaries out{{}, {}, {}, std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), 0};
+  Summaries out{{}, {}, {}, {}, {}, std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+                0};
   for (const auto& curve : curves) {
+    out.style.push_back(curve.style.value_or(out.curves.size()));
+    out.marks.push_back(curve.marks);
     out.curves.push_back(summarize(curve, options.smooth, options.band));
     const CurveSummary& s = out.curves.back();
     bool any = false;
@@ -281,7 +308,8 @@ Summaries summarize_curves(const std::vector<Curve>& curves, const PlotOptions& 
       out.episodes = std::max(out.episodes, e + 1);
     }
     out.has_data.push_back(any);
-    out.has_band.push_back(options.band != PlotOptions::Band::none && curve.runs.size() > 1 && any);
+    out.has_band.push_back(
+        any && (!curve.spread.empty() || (options.band != PlotOptions::Band::none && curve.runs.size() > 1)));
   }
   if (out.episodes == 0) {
     throw Error(where + ": nothing to plot: " +
@@ -408,7 +436,7 @@ void draw_bands(cv::Mat& img, const Summaries& summaries, const Layout& l) {
       for (std::size_t e = end; e-- > begin;) polygon.push_back(fixed({l.episode_px(e), l.py(s.low[e])}));
       polygons.push_back(std::move(polygon));
     }
-    translucent(img, bgr(i), [&](cv::Mat& overlay, const cv::Scalar& colour) {
+    translucent(img, bgr(summaries.style[i]), [&](cv::Mat& overlay, const cv::Scalar& colour) {
       cv::fillPoly(overlay, polygons, colour, cv::LINE_AA, kShift);
     });
   }
@@ -420,7 +448,12 @@ void draw_means(cv::Mat& img, const Summaries& summaries, const Layout& l) {
     for (const auto [begin, end] : stretches(s)) {
       std::vector<cv::Point2d> line;
       for (std::size_t e = begin; e < end; ++e) line.push_back({l.episode_px(e), l.py(s.mean[e])});
-      draw_line(img, line, bgr(i), dash_of(i));
+      draw_line(img, line, bgr(summaries.style[i]), dash_of(summaries.style[i]));
+    }
+    for (const std::size_t m : summaries.marks[i]) {
+      if (m >= s.mean.size() || !finite(s.mean[m])) continue;
+      cv::circle(img, fixed({l.episode_px(m), l.py(s.mean[m])}), cvRound(2.5 * line_thickness * kSubpixel),
+                 bgr(summaries.style[i]), cv::FILLED, cv::LINE_AA, kShift);
     }
   }
 }
@@ -469,12 +502,12 @@ void draw_legend(cv::Mat& img, const Layout& l, const Summaries& summaries) {
     const int x = frame.x + legend_padding + int(i) / legend.rows * (legend.column_width + legend_column_gap);
     const int y = frame.y + legend_padding + int(i) % legend.rows * legend.row_height + legend.row_height / 2;
     if (summaries.has_band[i]) {
-      translucent(img, bgr(i), [&](cv::Mat& overlay, const cv::Scalar& colour) {
+      translucent(img, bgr(summaries.style[i]), [&](cv::Mat& overlay, const cv::Scalar& colour) {
         cv::rectangle(overlay, {x, y - legend.row_height / 3}, {x + legend_sample, y + legend.row_height / 3}, colour,
                       cv::FILLED);
       });
     }
-    draw_line(img, {{double(x), double(y)}, {double(x + legend_sample), double(y)}}, bgr(i), dash_of(i));
+    draw_line(img, {{double(x), double(y)}, {double(x + legend_sample), double(y)}}, bgr(summaries.style[i]), dash_of(summaries.style[i]));
     put_text(img, legend.entries[i], {x + legend_sample + kGap, y + l.text_height / 2}, kTickScale);
   }
 }

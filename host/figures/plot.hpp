@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,15 @@ struct Curve {
   // Optional, for plots against environment steps: per run, the steps taken by the end of
   // each of its episodes.
   std::vector<std::vector<double>> steps;
+  // Its colour and dash (curve_colour's index); none: its position in the plot. A report
+  // gives each variant one, so that a variant looks the same in every figure of it.
+  std::optional<std::size_t> style;
+  // Optional, for a curve of one run of sparse measurements (evaluations during training,
+  // held from one to the next): the entries where it was measured, drawn as dots, and its
+  // spread at each entry (the std over an evaluation's episodes), drawn as mean ± spread
+  // whatever PlotOptions::band says.
+  std::vector<std::size_t> marks;
+  std::vector<double> spread;
 };
 
 struct PlotOptions {
@@ -52,10 +62,12 @@ std::vector<double> nice_ticks(double low, double high, int max_ticks);
 // runs: each run smoothed over `smooth` episodes, then read at `points` steps spread evenly
 // up to the shortest run's total, each point taking the last episode that ended by then
 // (NaN before the first). Every run needs its `steps`. Returns the steps between points,
-// the plot's x_step (plot with smooth 1: the runs are smoothed already).
+// the plot's x_step (plot with smooth 1: the runs are smoothed already). A curve's spread
+// is read as its run is; each mark goes to the first point at or after its episode's end.
 double resample_to_steps(std::vector<Curve>& curves, int smooth, int points);
 
-// Each run smoothed, then per episode the mean across runs and the band edges.
+// Each run smoothed, then per episode the mean across runs and the band edges (a curve's
+// spread, where it has one, gives them instead).
 CurveSummary summarize(const Curve& curve, int smooth_window, PlotOptions::Band band);
 
 // The colour of the curve at this position in the list; colours repeat after

@@ -265,7 +265,9 @@ PlotOptions plot_options(const ReportSettings& report) {
 // One curve per variant: a y per episode of each of its runs (seeds).
 template <class Y>
 Curve curve_of(const Sweep& sweep, const std::string& variant, const std::string& label, Y EpisodeResult::*y) {
-  Curve curve{label, {}, {}};
+  // The variant's place in the sweep: its colour in every figure of the report.
+  const auto place = std::ranges::find(sweep.variants, variant) - sweep.variants.begin();
+  Curve curve{label, {}, {}, static_cast<std::size_t>(place)};
   for (const auto& run : sweep.runs) {
     if (run.variant != variant) continue;
     std::vector<double> values, steps;

@@ -266,6 +266,15 @@ TEST(ResampleToSteps, ReadsEachRunAtEqualStepsFromItsLastEndedEpisode) {
   EXPECT_EQ(late[0].runs[0][2], 1);
 }
 
+TEST(ResampleToSteps, ASpreadIsReadAsItsRunAndAMarkGoesToThePointAfterItsEpisode) {
+  std::vector<Curve> curves{{"a", {{1, 2, 3, 4}}, {{10, 20, 30, 40}}}};
+  curves[0].spread = {0.1, 0.2, 0.3, 0.4};
+  curves[0].marks = {1, 3};  // episodes 2 and 4, ending at steps 20 and 40
+  EXPECT_DOUBLE_EQ(vn::host::resample_to_steps(curves, 1, 2), 20);  // points at steps 20 and 40
+  EXPECT_EQ(curves[0].spread, (std::vector<double>{0.2, 0.4}));
+  EXPECT_EQ(curves[0].marks, (std::vector<std::size_t>{0, 1}));
+}
+
 TEST_F(Plot, AgainstStepsTheAxisSpansTheSteps) {
   // Same data twice: once with x_step 1 and once with 1000 — only the axis labels differ,
   // and the line spans the same pixels.
@@ -312,6 +321,40 @@ TEST_F(Plot, BandReachesTheExtremeRunsOrOneStandardDeviation) {
   const Rgb reference = vn::host::curve_colour(0), band = vn::host::curve_colour(1);
   EXPECT_NEAR(band_reach(draw(curves, options(Band::min_max)), band, reference), 2.0 / 3.0, 0.03);
   EXPECT_NEAR(band_reach(draw(curves, options(Band::std)), band, reference), std::sqrt(2.0) / 3.0, 0.03);
+}
+
+// A report gives each variant its colour (Curve::style), whatever its place in a figure.
+TEST_F(Plot, ACurveWithAStyleIsDrawnInThatColourWhereverItStands) {
+  Curve styled{"variant 4", {constant(2, 40)}};
+  styled.style = 3;
+  const cv::Mat img = draw({styled}, options());
+  EXPECT_GT(densest_row(img, vn::host::curve_colour(3)).count, img.cols / 4);
+  EXPECT_EQ(densest_row(img, vn::host::curve_colour(0)).count, 0) << "not the first place's colour";
+}
+
+// Evaluations during training: a dot where each was measured, and the std over its
+// episodes as the band of a single run.
+TEST_F(Plot, ASpreadIsTheBandOfOneRunAndMarksAreDots) {
+  Curve plain{"reference", {constant(4, 40)}};
+  Curve eval{"eval", {constant(1, 40)}};
+  eval.spread.assign(40, 1.5);  // mean 1 ± 1.5: up to 2.5, half way to the reference line at 4 from 1
+  const Rgb band = vn::host::curve_colour(1), reference = vn::host::curve_colour(0);
+  EXPECT_NEAR(band_reach(draw({plain, eval}, options(Band::none)), band, reference), 0.5, 0.03);
+
+  Curve marked{"marked", {constant(1, 40)}};
+  marked.marks = {9, 29};
+  const cv::Mat dots = draw({marked}, options());
+  const Curve unmarked{"marked", {constant(1, 40)}};
+  const cv::Mat line = draw({unmarked}, options());
+  const Rgb c = vn::host::curve_colour(0);
+  const int y = densest_row(line, c).y;
+  // A dot stands above and below the line, by the two marks only.
+  int above = 0, above_line = 0;
+  for (int x = 0; x < dots.cols; ++x) above += is_colour(dots.at<cv::Vec3b>(y - 3, x), c);
+  for (int x = 0; x < line.cols; ++x) above_line += is_colour(line.at<cv::Vec3b>(y - 3, x), c);
+  EXPECT_EQ(above_line, 0);
+  EXPECT_GE(above, 2);
+  EXPECT_LE(above, 2 * 12) << "two dots, not a line";
 }
 
 TEST_F(Plot, RunsAreSmoothedBeforeTheyAreDrawn) {
