@@ -23,8 +23,8 @@ void MemoryBuffer::sample(int n, Rng& rng, Batch& out) {
     out.features.col(j) = s.obs.features;
     out.next_features.col(j) = s.next_obs.features;
     for (Eigen::Index k = 0; k < out.rgb.rows(); ++k) {
-      out.rgb(k, j) = s.obs.rgb.data[static_cast<std::size_t>(k)] / 255.0f;
-      out.next_rgb(k, j) = s.next_obs.rgb.data[static_cast<std::size_t>(k)] / 255.0f;
+      out.rgb(k, j) = rgb_unit(s.obs.rgb.data[static_cast<std::size_t>(k)]);
+      out.next_rgb(k, j) = rgb_unit(s.next_obs.rgb.data[static_cast<std::size_t>(k)]);
     }
     for (Eigen::Index k = 0; k < out.depth.rows(); ++k) {
       out.depth(k, j) = s.obs.depth.data[static_cast<std::size_t>(k)];

@@ -251,7 +251,7 @@ void TransitionStore::gather(std::span<const std::int64_t> serials, Batch& out) 
       if (rgb_bytes_ > 0) {
         const auto* __restrict rgb = reinterpret_cast<const std::uint8_t*>(f + 4 * features_ + 2 * depth_pixels_);
         float* __restrict to = to_rgb[next] + k * rgb_bytes_;
-        for (std::size_t i = 0; i < rgb_bytes_; ++i) to[i] = static_cast<float>(rgb[i]) * (1.0f / 255.0f);
+        for (std::size_t i = 0; i < rgb_bytes_; ++i) to[i] = rgb_unit(rgb[i]);
       }
     }
   }

@@ -303,7 +303,7 @@ void ActorCritic::policy(const Observation& obs, Eigen::VectorXf& action) {
   State s;
   if (!obs.rgb.data.empty()) {
     nn::MutableView rgb = obs_rgb_.resize(static_cast<Eigen::Index>(obs.rgb.data.size()), 1);
-    for (Eigen::Index i = 0; i < rgb.size(); ++i) rgb(i) = obs.rgb.data[static_cast<std::size_t>(i)] * (1.0f / 255);
+    for (Eigen::Index i = 0; i < rgb.size(); ++i) rgb(i) = rgb_unit(obs.rgb.data[static_cast<std::size_t>(i)]);
     nn::rebind(s.rgb, obs_rgb_.view());
   }
   if (!obs.depth.data.empty()) {

@@ -2,6 +2,8 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
+
 #if defined(__AVX512F__)
 #include <immintrin.h>
 #endif
@@ -139,11 +141,21 @@ bool tiled_product_runs(int rows) {
 
 void product(const GatheredProduct& p, Epilogue e) {
 #if defined(__AVX512F__)
-  tiled_product(p.rows, p.cols, p.depth, p.a, p.lda, GatheredB{p.b, p.column, p.row}, p.c, p.ldc, e);
-#else
-  (void)p;
-  (void)e;
+  if (p.rows % kTileRows == 0) {
+    return tiled_product(p.rows, p.cols, p.depth, p.a, p.lda, GatheredB{p.b, p.column, p.row}, p.c, p.ldc, e);
+  }
 #endif
+  // Conv2d reads its patches in place only where the tile runs (tiled_product_runs), so
+  // this is not reached there; it computes all the same, so that no caller gets C unwritten.
+  for (int j = 0; j < p.cols; ++j) {
+    for (int i = 0; i < p.rows; ++i) {
+      float sum = 0;
+      for (int r = 0; r < p.depth; ++r) sum += p.a[i + r * p.lda] * p.b[p.column[j] + p.row[r]];
+      float& c = p.c[i + j * p.ldc];
+      c = e.bias ? e.bias[i] + sum : e.accumulate ? c + sum : sum;
+      if (e.relu) c = std::max(c, 0.0f);
+    }
+  }
 }
 
 }  // namespace vn::nn::detail

@@ -41,7 +41,8 @@ void product(const StridedProduct& p, Epilogue e);
 // The same with B gathered rather than strided: B(r, j) = b[column[j] + row[r]]. A conv
 // layer's patch matrix read straight from its input image (column: where patch j starts,
 // row: entry r's place in a patch), so that no patch matrix is built; or its transpose, with
-// the two tables swapped. Rows a multiple of 32 and AVX-512 only (tiled_product_runs).
+// the two tables swapped. The tile runs on rows a multiple of 32 with AVX-512
+// (tiled_product_runs); otherwise a plain loop computes it, slowly.
 struct GatheredProduct {
   int rows, cols, depth;
   const float* a;

@@ -38,6 +38,10 @@ struct Image {
 };
 
 using RgbImage = Image<std::uint8_t>;  // 0..255 per channel
+
+// An RGB byte as the networks see it, in [0, 1] (a Batch's rgb, a policy's input): one
+// expression, so that a sampled batch and a policy's own observation agree to the bit.
+inline float rgb_unit(std::uint8_t byte) { return static_cast<float>(byte) * (1.0f / 255.0f); }
 using DepthImage = Image<float>;       // metres from the camera per pixel (the paper's DMI)
 
 // Eq. (5)-(6): the state is the camera's images plus a vector of named features.
