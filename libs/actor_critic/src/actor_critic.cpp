@@ -324,7 +324,7 @@ void ActorCritic::policy(const Observation& obs, Eigen::VectorXf& action) {
 }
 
 void ActorCritic::save(std::ostream& out) const {
-  nn::CheckpointWriter w(out, name_, kCheckpointVersion);
+  nn::StateWriter w(out, name_, kCheckpointVersion);
   w.put(total_it_);
   w.put(actor_loss_);
   w.put(actor_saturation_);
@@ -343,7 +343,7 @@ void ActorCritic::save(std::ostream& out) const {
 }
 
 void ActorCritic::load(std::istream& in) {
-  nn::CheckpointReader r(in, name_, kCheckpointVersion);
+  nn::StateReader r(in, name_, kCheckpointVersion);
   total_it_ = r.u64();
   actor_loss_ = r.f64();
   actor_saturation_ = r.f64();

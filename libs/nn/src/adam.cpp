@@ -32,7 +32,7 @@ void Adam::step() {
   }
 }
 
-void Adam::save(CheckpointWriter& out) const {
+void Adam::save(StateWriter& out) const {
   out.put(static_cast<std::uint64_t>(t_));
   for (std::size_t i = 0; i < m_.size(); ++i) {
     out.put(m_[i]);
@@ -40,7 +40,7 @@ void Adam::save(CheckpointWriter& out) const {
   }
 }
 
-void Adam::load(CheckpointReader& in) {
+void Adam::load(StateReader& in) {
   t_ = static_cast<std::int64_t>(in.u64());
   for (std::size_t i = 0; i < m_.size(); ++i) {
     in.get(m_[i]);

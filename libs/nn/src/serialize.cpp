@@ -10,24 +10,24 @@ std::string shape(Eigen::Index rows, Eigen::Index cols) { return std::to_string(
 
 }  // namespace
 
-void CheckpointWriter::put(std::uint64_t value) { section_.value(value); }
+void StateWriter::put(std::uint64_t value) { section_.value(value); }
 
-void CheckpointWriter::put(double value) { section_.value(value); }
+void StateWriter::put(double value) { section_.value(value); }
 
-void CheckpointWriter::put(const Matrix& m) {
+void StateWriter::put(const Matrix& m) {
   put(static_cast<std::uint64_t>(m.rows()));
   put(static_cast<std::uint64_t>(m.cols()));
   section_.bytes(m.data(), static_cast<std::size_t>(m.size()) * sizeof(float));
 }
 
-void CheckpointWriter::put(const std::vector<Parameter*>& parameters) {
+void StateWriter::put(const std::vector<Parameter*>& parameters) {
   for (const Parameter* p : parameters) put(p->value);
 }
 
-CheckpointReader::CheckpointReader(std::istream& in, std::string_view name, std::uint32_t version)
+StateReader::StateReader(std::istream& in, std::string_view name, std::uint32_t version)
     : name_(name), payload_(vn::CheckpointReader(in, name, version).rest()) {}
 
-void CheckpointReader::take(void* to, std::size_t bytes) {
+void StateReader::take(void* to, std::size_t bytes) {
   if (payload_.size() - at_ < bytes) {
     throw Error(name_ + ": the checkpoint holds less than this agent needs: it was saved with other params");
   }
@@ -35,19 +35,19 @@ void CheckpointReader::take(void* to, std::size_t bytes) {
   at_ += bytes;
 }
 
-std::uint64_t CheckpointReader::u64() {
+std::uint64_t StateReader::u64() {
   std::uint64_t value;
   take(&value, sizeof(value));
   return value;
 }
 
-double CheckpointReader::f64() {
+double StateReader::f64() {
   double value;
   take(&value, sizeof(value));
   return value;
 }
 
-void CheckpointReader::get(Matrix& m) {
+void StateReader::get(Matrix& m) {
   const auto rows = static_cast<Eigen::Index>(u64()), cols = static_cast<Eigen::Index>(u64());
   if (rows != m.rows() || cols != m.cols()) {
     throw Error(name_ + ": the checkpoint holds a " + shape(rows, cols) + " matrix where this agent has " +
@@ -57,11 +57,11 @@ void CheckpointReader::get(Matrix& m) {
   take(m.data(), static_cast<std::size_t>(m.size()) * sizeof(float));
 }
 
-void CheckpointReader::get(const std::vector<Parameter*>& parameters) {
+void StateReader::get(const std::vector<Parameter*>& parameters) {
   for (Parameter* p : parameters) get(p->value);
 }
 
-void CheckpointReader::finish() const {
+void StateReader::finish() const {
   if (at_ != payload_.size()) {
     throw Error(name_ + ": the checkpoint holds more than this agent reads: it was saved with other params");
   }

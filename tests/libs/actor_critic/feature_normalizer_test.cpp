@@ -55,10 +55,10 @@ TEST(FeatureNormalizer, ACheckpointRestoresTheSameScaling) {
   FeatureNormalizer n(1), restored(1);
   n.update(vn::nn::view(a));
   std::stringstream file;
-  vn::nn::CheckpointWriter w(file, "test", 1);
+  vn::nn::StateWriter w(file, "test", 1);
   n.save(w);
   w.finish();
-  vn::nn::CheckpointReader r(file, "test", 1);
+  vn::nn::StateReader r(file, "test", 1);
   restored.load(r);
   r.finish();
   vn::nn::Matrix x(1, 1);

@@ -104,7 +104,7 @@ TEST(Gemm, SplitOverThreadsGivesTheWholeProduct) {
 
 std::string checkpoint(const Matrix& m, std::uint64_t counter) {
   std::stringstream out;
-  vn::nn::CheckpointWriter w(out, "td3", 1);
+  vn::nn::StateWriter w(out, "td3", 1);
   w.put(counter);
   w.put(m);
   w.finish();
@@ -117,7 +117,7 @@ TEST(Checkpoint, RoundTripsAndRejectsTruncatedCorruptedAndForeignFiles) {
   const std::string bytes = checkpoint(m, 77);
   {
     std::stringstream in(bytes);
-    vn::nn::CheckpointReader r(in, "td3", 1);
+    vn::nn::StateReader r(in, "td3", 1);
     Matrix back(4, 3);
     EXPECT_EQ(r.u64(), 77u);
     r.get(back);
@@ -127,7 +127,7 @@ TEST(Checkpoint, RoundTripsAndRejectsTruncatedCorruptedAndForeignFiles) {
   const auto error = [](const std::string& data, const char* name, std::uint32_t version) {
     return vn::test::error_of([&] {
       std::stringstream in(data);
-      vn::nn::CheckpointReader r(in, name, version);
+      vn::nn::StateReader r(in, name, version);
       Matrix back(4, 3);
       r.u64();
       r.get(back);
@@ -151,7 +151,7 @@ TEST(Checkpoint, RoundTripsAndRejectsTruncatedCorruptedAndForeignFiles) {
             std::string::npos);
   const std::string other_shape = vn::test::error_of([&] {
     std::stringstream in(bytes);
-    vn::nn::CheckpointReader r(in, "td3", 1);
+    vn::nn::StateReader r(in, "td3", 1);
     Matrix back(3, 4);
     r.u64();
     r.get(back);

@@ -49,12 +49,12 @@ class FeatureNormalizer {
     return into.view();
   }
 
-  void save(nn::CheckpointWriter& w) const {
+  void save(nn::StateWriter& w) const {
     w.put(count_);
     w.put(nn::Matrix(mean_.cast<float>()));
     w.put(nn::Matrix(m2_.cast<float>()));
   }
-  void load(nn::CheckpointReader& r) {
+  void load(nn::StateReader& r) {
     count_ = r.f64();
     nn::Matrix mean(mean_.size(), 1), m2(m2_.size(), 1);
     r.get(mean);

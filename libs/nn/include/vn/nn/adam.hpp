@@ -9,8 +9,8 @@
 
 namespace vn::nn {
 
-class CheckpointWriter;
-class CheckpointReader;
+class StateWriter;
+class StateReader;
 
 class Adam {
  public:
@@ -29,8 +29,8 @@ class Adam {
   std::int64_t steps() const { return t_; }
 
   // The moments and the step count.
-  void save(CheckpointWriter& out) const;
-  void load(CheckpointReader& in);
+  void save(StateWriter& out) const;
+  void load(StateReader& in);
 
  private:
   std::vector<Parameter*> parameters_;

@@ -1,8 +1,11 @@
-// Checkpoints of networks, optimiser state and counters: a section of the SDK's one
-// checkpoint container (vn/checkpoint_io.hpp), named by the agent ("td3") and versioned by
+// An agent's learning state (networks, optimiser state, counters) as typed values in a
+// section of the SDK's one checkpoint container (vn/checkpoint_io.hpp: vn::CheckpointWriter
+// and vn::CheckpointReader, which these wrap), named by the agent ("td3") and versioned by
 // it. A writer streams what it is given; a reader reads and checks the whole section
 // before any of it is used, so a truncated, corrupted or foreign one is an error that says
-// which, and leaves the agent as it was.
+// which, and leaves the agent as it was. That is why it holds the section in memory (the
+// networks, their targets and Adam's two moments: four copies of the weights): an agent
+// that loaded half of a damaged one would go on from a state no run had.
 #pragma once
 
 #include <cstdint>
@@ -16,10 +19,10 @@
 
 namespace vn::nn {
 
-class CheckpointWriter {
+class StateWriter {
  public:
   // Starts the section of `name` in content version `version` on `out`.
-  CheckpointWriter(std::ostream& out, std::string_view name, std::uint32_t version) : section_(out, name, version) {}
+  StateWriter(std::ostream& out, std::string_view name, std::uint32_t version) : section_(out, name, version) {}
 
   void put(std::uint64_t value);
   void put(double value);
@@ -33,10 +36,10 @@ class CheckpointWriter {
   vn::CheckpointWriter section_;
 };
 
-class CheckpointReader {
+class StateReader {
  public:
   // Reads and verifies a checkpoint that `name` wrote in content version `version`.
-  CheckpointReader(std::istream& in, std::string_view name, std::uint32_t version);
+  StateReader(std::istream& in, std::string_view name, std::uint32_t version);
 
   std::uint64_t u64();
   double f64();
