@@ -1,5 +1,6 @@
-// The paper's 16 experiment configs (configs/paper/<env>/<agent>_<buffer>_<image>.yaml) all
-// load and train as they are, for two episodes each, learning from the first steps.
+// The paper's 16 experiment configs (configs/paper/<env>/<agent>_<buffer>_<image>.yaml), the
+// learnable recipe and the vision benchmark's configs all load and train as they are, for
+// two episodes each, learning from the first steps.
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
@@ -79,3 +80,32 @@ TEST_P(LearnableConfig, TrainsTwoEpisodesWithItsGuideAndReadings) {
 INSTANTIATE_TEST_SUITE_P(Worlds, LearnableConfig, ::testing::Values("neighborhood", "city"));
 
 }  // namespace
+
+// The vision benchmark's configs and its recipes (configs/vision/): each trains two
+// episodes as it is, under the printed 10 m ceiling, on a world per episode.
+class VisionConfig : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(VisionConfig, TrainsTwoEpisodesAsItIs) {
+  const fs::path out = vn::test::test_dir() / "run";
+  const auto outcome = run_vnhost("run " VN_SOURCE_DIR "/configs/vision/" + GetParam() +
+                                  ".yaml --set run.episodes=2 --set run.eval_episodes=1 --set run.eval_every=0 "
+                                  "--set run.learn_start=4 --set agent.params.batch_size=4 --out " + out.string());
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.err;
+  EXPECT_EQ(lines_of(read_file(out / "episodes.csv")).size(), 3u);
+  const YAML::Node c = YAML::LoadFile((out / "config.yaml").string());
+  EXPECT_DOUBLE_EQ(c["env"]["params"]["max_altitude"].as<double>(), 10);
+  EXPECT_EQ(c["run"]["train_worlds"].size(), 2u);
+  // Ten 1 s steps, or the finer recipe's twenty of 0.5 s: the same 10 s of flight.
+  const bool fine = GetParam().ends_with("_fine");
+  EXPECT_EQ(c["run"]["max_steps"].as<int>(), fine ? 20 : 10);
+  EXPECT_DOUBLE_EQ(c["env"]["params"]["step_seconds"].as<double>(), fine ? 0.5 : 1.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Recipes, VisionConfig,
+                         ::testing::Values("neighborhood", "city", "course/neighborhood", "course/neighborhood_timed",
+                                           "course/neighborhood_fine", "course/city_timed"),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           for (char& ch : n) ch = ch == '/' ? '_' : ch;
+                           return n;
+                         });
