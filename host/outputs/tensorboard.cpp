@@ -140,7 +140,7 @@ void keep_events_through_step(const fs::path& file, std::int64_t step) {
   std::ifstream in(file, std::ios::binary);
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   std::string kept;
-  for (std::size_t at = 0; bytes.size() - at >= 12;) {
+  for (std::size_t at = 0; bytes.size() - at >= 16;) {  // a record is 16 bytes and its data
     const std::string_view length_bytes = std::string_view(bytes).substr(at, 8);
     if (read_u32(bytes.substr(at + 8, 4)) != masked_crc32c(length_bytes)) break;
     std::uint64_t length;

@@ -58,6 +58,12 @@ TEST(TensorBoard, AResumedRunKeepsTheEventsThroughItsCheckpointAndDropsAHalfWrit
   EXPECT_EQ(bytes_of(file), first + second);  // the third was cut short by a kill
   keep_events_through_step(file, 199);
   EXPECT_EQ(bytes_of(file), first);
+  // Cut inside a record's header, or in its length's checksum: the whole records stay.
+  for (const std::size_t cut : {std::size_t{5}, std::size_t{13}, second.size() - 1}) {
+    std::ofstream(file, std::ios::binary) << first << second.substr(0, cut);
+    keep_events_through_step(file, 1000);
+    EXPECT_EQ(bytes_of(file), first) << "cut at " << cut;
+  }
 }
 
 }  // namespace
