@@ -2,24 +2,29 @@
 # part of the host, so the folder says where a change goes:
 #   cli/         main and one file per subcommand (plugins: plugins and plugins show)
 #   experiment/  the config file, the run's settings, the plugins an experiment builds
-#   train/       the training loop (Algorithm 1) and its observers: evaluation during
-#                training, checkpoints; exploration noise
-#   outputs/     what a run writes: its CSV files, summary, console lines, trajectories, videos,
-#                TensorBoard events
+#   train/       the training loop (Algorithm 1), exploration noise, the finite checks, and
+#                RunObserver, what watches the loop
+#   outputs/     what a run writes and reads back, each a RunObserver where it watches the
+#                loop: CSV files, summary, console lines, checkpoints (and their cadence),
+#                evaluation during training, trajectories, videos, TensorBoard events
 #   sweep/       sweep files, running their runs (locally or over MPI), the report
-#   figures/     the pictures: learning curves, camera frames, maps
-# Headers are included by their room: #include "train/trainer.hpp".
+#   figures/     the pictures: learning curves, camera frames, maps, flight paths
+#   files/       checked writes, which every room that writes a file uses
+# Headers are included by their room: #include "train/trainer.hpp". A room includes only the
+# rooms after it in: cli -> sweep -> outputs -> train -> experiment, and outputs, sweep ->
+# figures -> files; none includes one before it (docs/architecture.md draws it).
 add_library(vnhost_core STATIC
   cli/run_command.cpp cli/eval_command.cpp cli/sweep_command.cpp cli/report_command.cpp
   cli/plot_command.cpp cli/snapshot_command.cpp cli/trajectories_command.cpp
   cli/plugins_command.cpp cli/plugin_contract.cpp
   experiment/config.cpp experiment/settings.cpp experiment/experiment.cpp
-  train/trainer.cpp train/exploration.cpp train/checkpoint.cpp train/periodic_checkpoint.cpp train/stop_request.cpp
-  train/evaluation_during_training.cpp train/finite_checks.cpp
-  outputs/run_files.cpp outputs/run_summary.cpp outputs/provenance.cpp outputs/file_writes.cpp outputs/console.cpp
+  train/trainer.cpp train/exploration.cpp train/stop_request.cpp train/finite_checks.cpp
+  outputs/run_files.cpp outputs/run_summary.cpp outputs/provenance.cpp outputs/console.cpp
+  outputs/checkpoint.cpp outputs/periodic_checkpoint.cpp outputs/evaluation_during_training.cpp
   outputs/trajectories.cpp outputs/episode_video.cpp outputs/tensorboard.cpp
+  files/file_writes.cpp
   sweep/sweep.cpp sweep/sweep_runner.cpp sweep/report.cpp sweep/statistics.cpp
-  figures/figure.cpp figures/plot.cpp figures/pictures.cpp)
+  figures/figure.cpp figures/plot.cpp figures/pictures.cpp figures/flights.cpp)
 target_include_directories(vnhost_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vnhost_core PUBLIC
   VizNav::hosting yaml-cpp spdlog::spdlog fmt::fmt opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)

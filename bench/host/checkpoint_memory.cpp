@@ -18,7 +18,7 @@
 #include "experiment/config.hpp"
 #include "experiment/experiment.hpp"
 #include "outputs/console.hpp"
-#include "train/checkpoint.hpp"
+#include "outputs/checkpoint.hpp"
 #include "train/trainer.hpp"
 
 namespace {

@@ -8,7 +8,7 @@
 #include "outputs/episode_video.hpp"
 #include "outputs/run_files.hpp"
 #include "outputs/run_summary.hpp"
-#include "train/checkpoint.hpp"
+#include "outputs/checkpoint.hpp"
 #include "train/trainer.hpp"
 
 namespace vn::host {

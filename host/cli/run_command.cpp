@@ -18,9 +18,9 @@
 #include "outputs/run_summary.hpp"
 #include "outputs/tensorboard.hpp"
 #include "outputs/trajectories.hpp"
-#include "train/checkpoint.hpp"
-#include "train/evaluation_during_training.hpp"
-#include "train/periodic_checkpoint.hpp"
+#include "outputs/checkpoint.hpp"
+#include "outputs/evaluation_during_training.hpp"
+#include "outputs/periodic_checkpoint.hpp"
 #include "train/stop_request.hpp"
 #include "train/trainer.hpp"
 

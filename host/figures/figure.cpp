@@ -10,7 +10,7 @@
 #include <vector>
 #include <vn/error.hpp>
 
-#include "outputs/file_writes.hpp"
+#include "files/file_writes.hpp"
 
 namespace vn::host::figure {
 

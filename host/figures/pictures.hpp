@@ -12,7 +12,7 @@
 #include <vn/logger.hpp>
 
 #include "figures/plot.hpp"
-#include "outputs/trajectories.hpp"
+#include "figures/flights.hpp"
 
 namespace vn::host {
 

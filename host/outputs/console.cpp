@@ -11,7 +11,7 @@
 #include <numeric>
 #include <vn/error.hpp>
 
-#include "outputs/file_writes.hpp"
+#include "files/file_writes.hpp"
 
 namespace vn::host {
 namespace {

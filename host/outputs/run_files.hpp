@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "outputs/file_writes.hpp"
+#include "files/file_writes.hpp"
 #include "train/run_observer.hpp"
 #include "train/trainer.hpp"
 

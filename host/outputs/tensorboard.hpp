@@ -16,7 +16,7 @@
 #include <utility>
 #include <vector>
 
-#include "outputs/file_writes.hpp"
+#include "files/file_writes.hpp"
 #include "outputs/run_files.hpp"
 #include "outputs/run_summary.hpp"
 #include "train/run_observer.hpp"

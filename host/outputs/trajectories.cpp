@@ -3,22 +3,16 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <array>
 #include <charconv>
 #include <cstdio>
 #include <fstream>
 #include <vn/error.hpp>
 
-#include "outputs/file_writes.hpp"
+#include "files/file_writes.hpp"
 
 namespace vn::host {
 namespace {
 
-constexpr std::array<std::pair<Outcome, std::string_view>, 5> kNames{{{Outcome::reached, "reached"},
-                                                                      {Outcome::collided, "collided"},
-                                                                      {Outcome::out_of_bounds, "out_of_bounds"},
-                                                                      {Outcome::ended, "ended"},
-                                                                      {Outcome::timed_out, "timed_out"}}};
 constexpr std::string_view kHeader = "episode,step,north,east,outcome";
 
 std::ptrdiff_t position(const std::vector<std::string>& names, const std::string& name) {
@@ -33,31 +27,6 @@ bool parse(std::string_view text, Number& out) {
 }
 
 }  // namespace
-
-std::string_view to_string(Outcome outcome) {
-  for (const auto& [o, name] : kNames)
-    if (o == outcome) return name;
-  return "ended";
-}
-
-std::optional<Outcome> outcome_named(std::string_view name) {
-  for (const auto& [o, n] : kNames)
-    if (n == name) return o;
-  return std::nullopt;
-}
-
-std::string_view outcome_label(Outcome outcome) {
-  switch (outcome) {
-    case Outcome::out_of_bounds:
-      return "out of bounds";
-    case Outcome::ended:
-      return "ended otherwise";
-    case Outcome::timed_out:
-      return "timed out";
-    default:
-      return to_string(outcome);
-  }
-}
 
 TrajectoryRecorder::TrajectoryRecorder(const Environment& env, std::size_t keep, std::filesystem::path csv)
     : keep_(keep),

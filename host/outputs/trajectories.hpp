@@ -14,24 +14,11 @@
 #include <vector>
 #include <vn/environment.hpp>
 
+#include "figures/flights.hpp"
 #include "train/run_observer.hpp"
 #include "train/trainer.hpp"
 
 namespace vn::host {
-
-// How an episode ended: the env's reached, collided or out_of_bounds signal on its last
-// step, terminated without any of them (ended), or cut off at the step limit (timed_out).
-enum class Outcome { reached, collided, out_of_bounds, ended, timed_out };
-
-std::string_view to_string(Outcome outcome);  // "reached", "timed_out", ...
-std::optional<Outcome> outcome_named(std::string_view name);
-std::string_view outcome_label(Outcome outcome);  // for a legend: "reached", "timed out", ...
-
-struct Trajectory {
-  std::int64_t episode = 0;  // 1-based training episode
-  Outcome outcome = Outcome::timed_out;
-  std::vector<std::pair<double, double>> points;  // north, east (m) after each step, the reset first
-};
 
 // Keeps the flight paths of the last `keep` training episodes, and writes them to `csv`
 // whenever the run syncs its files (checkpoints, the end).
@@ -64,14 +51,7 @@ class TrajectoryRecorder final : public RunObserver {
 
 void write_trajectories(const std::filesystem::path& csv, const std::vector<Trajectory>& trajectories);
 
-// What trajectories.png shows: `flights` over the world of the run's first training
-// episode (reset with map_seed); with a world per episode (run.train_worlds), the last
-// flight alone over its own world, since each flew another.
-struct FlightMap {
-  std::uint64_t map_seed;
-  std::optional<std::uint64_t> world;
-  std::vector<Trajectory> flights;
-};
+// What trajectories.png shows of `flights` (figures/flights.hpp says what it holds).
 FlightMap flight_map(const RunSettings& run, std::vector<Trajectory> flights);
 
 // Throws vn::Error naming the file and line when it is not a trajectories.csv.

@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "figures/plot.hpp"
-#include "outputs/file_writes.hpp"
+#include "files/file_writes.hpp"
 #include "outputs/run_files.hpp"
 
 namespace vn::host {

@@ -9,7 +9,7 @@
 #include "experiment/config.hpp"
 #include "experiment/experiment.hpp"
 #include "experiment/settings.hpp"
-#include "outputs/file_writes.hpp"
+#include "files/file_writes.hpp"
 
 namespace vn::host {
 namespace fs = std::filesystem;

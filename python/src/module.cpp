@@ -25,7 +25,7 @@
 
 #include "experiment/config.hpp"
 #include "experiment/experiment.hpp"
-#include "train/checkpoint.hpp"
+#include "outputs/checkpoint.hpp"
 #include "train/trainer.hpp"
 
 namespace py = pybind11;

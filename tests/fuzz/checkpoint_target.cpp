@@ -18,7 +18,7 @@
 
 #include "experiment/config.hpp"
 #include "experiment/experiment.hpp"
-#include "train/checkpoint.hpp"
+#include "outputs/checkpoint.hpp"
 
 namespace {
 namespace fs = std::filesystem;

@@ -2,7 +2,7 @@
 // file. What was saved comes back; a file cut at a section boundary, a flipped byte, a
 // foreign file and one of the format before are one-line errors that name the file; a
 // buffer's save goes to the stream with no copy of the buffer in memory.
-#include "train/checkpoint.hpp"
+#include "outputs/checkpoint.hpp"
 
 #include <gtest/gtest.h>
 #include <malloc.h>

@@ -1,6 +1,6 @@
 // Checked writes against a full disk, without root or a small file system: the file size
 // limit fails a write past it with EFBIG as a full disk fails one with ENOSPC.
-#include "outputs/file_writes.hpp"
+#include "files/file_writes.hpp"
 
 #include <gtest/gtest.h>
 #include <sys/resource.h>

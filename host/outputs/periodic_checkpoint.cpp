@@ -1,6 +1,6 @@
-#include "train/periodic_checkpoint.hpp"
+#include "outputs/periodic_checkpoint.hpp"
 
-#include "train/checkpoint.hpp"
+#include "outputs/checkpoint.hpp"
 
 namespace vn::host {
 

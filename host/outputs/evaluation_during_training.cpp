@@ -1,4 +1,4 @@
-#include "train/evaluation_during_training.hpp"
+#include "outputs/evaluation_during_training.hpp"
 
 #include <fmt/format.h>
 

@@ -1,4 +1,4 @@
-#include "train/checkpoint.hpp"
+#include "outputs/checkpoint.hpp"
 
 #include <cerrno>
 #include <cstring>
@@ -6,7 +6,7 @@
 #include <vn/checkpoint_io.hpp>
 #include <vn/loader.hpp>
 
-#include "outputs/file_writes.hpp"
+#include "files/file_writes.hpp"
 
 namespace vn::host {
 namespace fs = std::filesystem;

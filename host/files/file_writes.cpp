@@ -1,4 +1,4 @@
-#include "outputs/file_writes.hpp"
+#include "files/file_writes.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
