@@ -6,6 +6,7 @@
 #include <cstdlib>
 
 #include "sweep/sweep_runner.hpp"
+#include "train/stop_request.hpp"
 
 namespace vn::host {
 namespace {
@@ -47,6 +48,8 @@ std::vector<const SweepRun*> run_with_mpi(const std::vector<const SweepRun*>& to
     }
     return failed;
   }
+  // A stop signal goes on to the run (run_child), and no new run is asked for after it.
+  watch_for_stop_signals(true);
   int result[2] = {-1, 0};
   for (;;) {
     MPI_Send(result, 2, MPI_INT, 0, kTagReady, MPI_COMM_WORLD);
@@ -55,6 +58,7 @@ std::vector<const SweepRun*> run_with_mpi(const std::vector<const SweepRun*>& to
     if (deal == kStop) return failed;
     result[0] = deal;
     result[1] = run_child(*todo[static_cast<std::size_t>(deal)], threads);
+    if (stop_signal() != 0) return failed;
   }
 }
 

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
+#include <cstring>
 #include <map>
 #include <vn/error.hpp>
 
@@ -21,7 +22,12 @@ namespace vn::host {
 namespace fs = std::filesystem;
 namespace {
 
-pid_t spawn(const SweepRun& run, int threads) {
+// How a run's process stands to the sweep's: in its process group (a local sweep, where
+// Ctrl-C at the terminal reaches every run), or in one of its own (an MPI rank's, whose
+// runs mpirun's teardown must not kill before they have written their checkpoints).
+enum class Group { the_sweeps, its_own };
+
+pid_t spawn(const SweepRun& run, int threads, Group group = Group::the_sweeps) {
   std::vector<std::string> args{vnhost_program(boost::dll::program_location().string()), "run", run.config.string()};
   for (const auto& s : run.sets) {
     args.push_back("--set");
@@ -50,8 +56,15 @@ pid_t spawn(const SweepRun& run, int threads) {
   posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
   posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  if (group == Group::its_own) {
+    posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
+    posix_spawnattr_setpgroup(&attributes, 0);
+  }
   pid_t pid = 0;
-  const int error = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), envp.data());
+  const int error = posix_spawn(&pid, argv[0], &actions, &attributes, argv.data(), envp.data());
+  posix_spawnattr_destroy(&attributes);
   posix_spawn_file_actions_destroy(&actions);
   if (error != 0) throw Error("cannot start " + args[0] + " for run " + run.folder.string());
   return pid;
@@ -70,9 +83,20 @@ std::string vnhost_program(std::string running) {
 }
 
 int run_child(const SweepRun& run, int threads) {
-  const pid_t pid = spawn(run, threads);
+  // mpirun, stopped, sends its ranks SIGTERM and soon SIGKILL, which would kill a run in the
+  // rank's process group before its checkpoint is written. The run is in a group of its
+  // own, and gets the signal from here: it stops after its step with its checkpoint, as a
+  // local sweep's runs do, even when this rank is killed meanwhile.
+  const pid_t pid = spawn(run, threads, Group::its_own);
   int status = 0;
-  ::waitpid(pid, &status, 0);
+  bool passed_on = false;
+  while (::waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) throw Error("lost run " + run.folder.string() + ": " + std::strerror(errno));
+    if (const int signal = stop_signal(); signal != 0 && !passed_on) {
+      ::kill(pid, signal);
+      passed_on = true;
+    }
+  }
   return exit_code(status);
 }
 

@@ -13,7 +13,8 @@ namespace vn::host {
 // program_location): that path, also after the file was replaced while the sweep ran.
 std::string vnhost_program(std::string running);
 
-// Runs one run to its end as a child process, its console output in <run folder>.log.
+// Runs one run to its end as a child process in a process group of its own, its console
+// output in <run folder>.log; a stop signal (watch_for_stop_signals) is passed on to it.
 // Returns the child's exit code.
 int run_child(const SweepRun& run, int threads);
 

@@ -170,8 +170,8 @@ TEST(Sweep, OverMpiRanksReportsWhatALocalSweepReports) {
 
 // SIGTERM to a sweep alone is passed on to its runs: each stops at its checkpoint, no new
 // one starts, and the sweep exits 143 saying how to go on; the same command then finishes it.
-TEST(Sweep, ASigtermStopsTheRunsAtTheirCheckpointsAndTheSweepGoesOnLater) {
-  const fs::path dir = vn::test::test_dir();
+// A sweep of slow runs (six seconds each, an episode every half second) in `dir`.
+void write_slow_sweep(const fs::path& dir) {
   write_sweep(dir, (dir / "out").string());
   std::ofstream(dir / "experiment.yaml") << "plugin_path: [" VN_FIXTURE_DIR
                                             "]\n"
@@ -181,17 +181,20 @@ TEST(Sweep, ASigtermStopsTheRunsAtTheirCheckpointsAndTheSweepGoesOnLater) {
                                             "buffer: {plugin: er, params: {capacity: 1000}}\n"
                                             "rewards:\n"
                                             "  - {plugin: env_reward}\n";
-  std::vector<std::string> args{VNHOST, "sweep", (dir / "sweep.yaml").string(), "--jobs", "1"};
+}
+
+// Starts `args` (its stdout into `printed`), waits until a run under dir/out has written two
+// episodes, and sends the process `signal`; returns that run's folder and the exit status.
+std::pair<fs::path, int> stop_a_sweep(const fs::path& dir, std::vector<std::string> args, const fs::path& printed,
+                                      int signal) {
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
-  const std::string printed = (dir / "sweep.stdout").string();
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 1, printed.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   pid_t pid;
-  ASSERT_EQ(posix_spawn(&pid, VNHOST, &actions, nullptr, argv.data(), environ), 0);
-  // Once the first run has written two episodes (a second of its six).
+  if (posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ) != 0) return {};
   auto first_run = [&]() -> fs::path {
     std::error_code ec;
     for (auto it = fs::recursive_directory_iterator(dir / "out", ec); !ec && it != fs::recursive_directory_iterator();
@@ -201,16 +204,27 @@ TEST(Sweep, ASigtermStopsTheRunsAtTheirCheckpointsAndTheSweepGoesOnLater) {
     return {};
   };
   fs::path run;
-  for (int i = 0; i < 5000; ++i) {
+  for (int i = 0; i < 10000; ++i) {
     run = first_run();
     if (!run.empty() && lines_of(read_file(run / "episodes.csv")).size() >= 3) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
-  ASSERT_FALSE(run.empty());
-  ::kill(pid, SIGTERM);
+  ::kill(pid, signal);
   int status = 0;
   ::waitpid(pid, &status, 0);
   posix_spawn_file_actions_destroy(&actions);
+  return {run, status};
+}
+
+// SIGTERM to a sweep alone is passed on to its runs: each stops at its checkpoint, no new
+// one starts, and the sweep exits 143 saying how to go on; the same command then finishes it.
+TEST(Sweep, ASigtermStopsTheRunsAtTheirCheckpointsAndTheSweepGoesOnLater) {
+  const fs::path dir = vn::test::test_dir();
+  write_slow_sweep(dir);
+  const fs::path printed = dir / "sweep.stdout";
+  const auto [run, status] = stop_a_sweep(dir, {VNHOST, "sweep", (dir / "sweep.yaml").string(), "--jobs", "1"},
+                                          printed, SIGTERM);
+  ASSERT_FALSE(run.empty());
   ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
   EXPECT_EQ(WEXITSTATUS(status), 143);
   EXPECT_NE(read_file(printed).find("sweep stopped by SIGTERM: each run stopped at its checkpoint; go on with: vnhost "
@@ -228,6 +242,33 @@ TEST(Sweep, ASigtermStopsTheRunsAtTheirCheckpointsAndTheSweepGoesOnLater) {
   EXPECT_NE(again.out.find("4 runs, 0 finished already"), std::string::npos) << again.out;
   EXPECT_EQ(lines_of(read_file(run / "episodes.csv")).size(), 13u);
   EXPECT_TRUE(fs::exists(run / "summary.json"));
+}
+
+// Over MPI the same: mpirun, stopped, tears its ranks down, and each rank's run, in a
+// process group of its own, gets the signal from its rank and writes its checkpoint first.
+TEST(Sweep, OverMpiASigtermStopsEachRankAtItsRunsCheckpoint) {
+  const fs::path dir = vn::test::test_dir();
+  write_slow_sweep(dir);
+  const auto [run, status] = stop_a_sweep(
+      dir, {"mpirun", "--allow-run-as-root", "--oversubscribe", "-n", "3", VNHOST, "sweep", (dir / "sweep.yaml").string()},
+      dir / "mpi.out", SIGTERM);
+  ASSERT_FALSE(run.empty()) << read_file(dir / "mpi.out");
+  // Each started run says so in its log once its checkpoint is on disk (it may outlive its rank).
+  const fs::path other = run.parent_path() / (run.filename() == "seed_1" ? "seed_2" : "seed_1");
+  const auto stopped = [](const fs::path& r) {
+    return read_file(r.string() + ".log").find("stopped by SIGTERM after episode") != std::string::npos;
+  };
+  for (int i = 0; i < 1000 && !(stopped(run) && stopped(other)); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  for (const fs::path& r : {run, other}) {
+    EXPECT_TRUE(stopped(r)) << r << ": " << read_file(r.string() + ".log");
+    EXPECT_TRUE(fs::exists(r / "checkpoint.bin")) << r;
+    EXPECT_FALSE(fs::exists(r / "summary.json")) << r;
+  }
+  const auto again = run_vnhost("sweep " + (dir / "sweep.yaml").string() + " --jobs 2");
+  ASSERT_EQ(again.exit_code, 0) << again.err << again.out;
+  EXPECT_EQ(lines_of(read_file(run / "episodes.csv")).size(), 13u);
 }
 
 }  // namespace
