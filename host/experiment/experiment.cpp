@@ -297,6 +297,17 @@ Experiment build_experiment(const Config& config, Logger& log) {
                 "empty");
   }
   ex.agent = make<Agent>(p.agent, log, derive_seed(seed, seed_stream::agent), obs, action, "agent");
+  // An agent that samples batch_size transitions (td3's and ddpg's Algorithm 2, line 2)
+  // learns nothing from its calls before the buffer holds a batch, and learn.csv would show
+  // them as zeros: say so rather than count them as learning.
+  if (const auto it = p.agent.params.values().find("batch_size"); it != p.agent.params.values().end()) {
+    if (const auto* batch = std::get_if<std::int64_t>(&it->second); batch && ex.run.learn_start < *batch) {
+      log.warn(fmt::format("run.learn_start {} is below agent.params.batch_size {}: the agent's first learn() calls, "
+                           "until the buffer holds a batch, change nothing (learn.csv shows 0 for them); set "
+                           "run.learn_start to {} or more",
+                           ex.run.learn_start, *batch, *batch));
+    }
+  }
   ex.buffer = make<ReplayBuffer>(p.buffer, log, derive_seed(seed, seed_stream::buffer), obs, action, "buffer");
   if (p.guided) ex.guide = make<Agent>(p.guide, log, derive_seed(seed, seed_stream::guide), obs, action, "exploration.guide");
 

@@ -123,6 +123,21 @@ TEST(PendulumRun, TheResolvedConfigRepeatsTheRunExactly) {
   EXPECT_EQ(without_time(dir / "a/episodes.csv"), without_time(dir / "b/episodes.csv"));
 }
 
+// learn() calls before the buffer holds a batch change nothing: a learn_start below the
+// agent's batch_size says so, once; the shipped pendulum_td3 (10,000 ≥ 256) says nothing.
+TEST(PendulumRun, ALearnStartBelowTheBatchSizeSaysItsFirstCallsLearnNothing) {
+  const fs::path dir = vn::test::test_dir();
+  const std::string run = "run " VN_SOURCE_DIR "/configs/pendulum_td3.yaml --set run.episodes=1 --set run.eval_episodes=0 ";
+  const auto early = run_vnhost(run + "--set run.learn_start=60 --out " + (dir / "early").string());
+  ASSERT_EQ(early.exit_code, 0) << early.err;
+  const std::string said = "run.learn_start 60 is below agent.params.batch_size 256";
+  EXPECT_NE(early.out.find(said), std::string::npos) << early.out;
+  EXPECT_EQ(early.out.find(said), early.out.rfind(said)) << "once";
+  const auto shipped = run_vnhost(run + "--out " + (dir / "shipped").string());
+  ASSERT_EQ(shipped.exit_code, 0) << shipped.err;
+  EXPECT_EQ(shipped.out.find("is below agent.params.batch_size"), std::string::npos) << shipped.out;
+}
+
 // config.yaml once wrote a string param by reading '"' + text + '"' back as YAML: a name
 // with a quote was cut at it, and one with `\_` came back as the byte 0xA0, which the
 // re-read then refused as not UTF-8.
