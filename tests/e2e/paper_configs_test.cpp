@@ -22,6 +22,13 @@ std::vector<std::string> paper_configs() {
   return names;
 }
 
+// A config's path under configs/ as a test's name: neighborhood/td3_er_rgb -> neighborhood_td3_er_rgb.
+std::string test_name(const ::testing::TestParamInfo<std::string>& info) {
+  std::string n = info.param;
+  for (char& ch : n) ch = ch == '/' ? '_' : ch;
+  return n;
+}
+
 class PaperConfig : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(PaperConfig, TrainsTwoEpisodesAsItIs) {
@@ -47,11 +54,7 @@ TEST_P(PaperConfig, TrainsTwoEpisodesAsItIs) {
   EXPECT_GT(summary["learn_calls"].as<int>(), 0);
 }
 
-INSTANTIATE_TEST_SUITE_P(Grid, PaperConfig, ::testing::ValuesIn(paper_configs()), [](const auto& info) {
-  std::string n = info.param;
-  for (char& ch : n) ch = ch == '/' ? '_' : ch;
-  return n;
-});
+INSTANTIATE_TEST_SUITE_P(Grid, PaperConfig, ::testing::ValuesIn(paper_configs()), test_name);
 
 // The learnable recipe in both worlds, on the camera as shipped: the guide flies the first
 // episode (ε = 1), the paper's constants stay, and the recipe's readings are what it says.
@@ -104,8 +107,4 @@ TEST_P(VisionConfig, TrainsTwoEpisodesAsItIs) {
 INSTANTIATE_TEST_SUITE_P(Recipes, VisionConfig,
                          ::testing::Values("neighborhood", "city", "course/neighborhood", "course/neighborhood_timed",
                                            "course/neighborhood_fine", "course/city_timed"),
-                         [](const auto& info) {
-                           std::string n = info.param;
-                           for (char& ch : n) ch = ch == '/' ? '_' : ch;
-                           return n;
-                         });
+                         test_name);
