@@ -1,7 +1,8 @@
 """What Python costs a step, and what two threads give: the 64x64 RGB + depth neighbourhood
 under random actions (resets included), stepped from C++ (bench_envs'
 BM_NeighborhoodRandomSteps, the same env with its defaults) and from Python through viznav,
-then viznav.VectorEnv(n=2) against one env, beside two C++ threads (the ceiling). Medians of --repetitions runs, in one shell:
+then viznav.VectorEnv(n=2), synchronous and asynchronous (batch_size=1, send/recv), against
+one env, beside two C++ threads (the ceiling). Medians of --repetitions runs, in one shell:
 
     PYTHONPATH=build/python /usr/bin/python3 bench/python/step_overhead.py [--repetitions 5] [--steps 300]
 
@@ -69,6 +70,23 @@ def vector_steps_per_s(n, steps, repetitions):
     return statistics.median(rates)
 
 
+def async_vector_steps_per_s(n, steps, repetitions):
+    """EnvPool's way: recv() the env that is done first, send() it its next action."""
+    vector = viznav.VectorEnv(neighborhood, n, batch_size=1)
+    rng = np.random.default_rng(3)
+    low, high = vector.single_action_space.low, vector.single_action_space.high
+    vector.async_reset(seed=0)
+    rates = []
+    for _ in range(repetitions):
+        start = time.perf_counter()
+        for _ in range(n * steps):
+            env_id = vector.recv()[4]["env_id"]
+            vector.send(rng.uniform(low, high, size=(1, low.size)).astype(np.float32), env_id)
+        rates.append(n * steps / (time.perf_counter() - start))
+    vector.close()
+    return statistics.median(rates)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repetitions", type=int, default=5)
@@ -82,7 +100,9 @@ def main():
     print(f"Python's overhead:            {100 * (py / cpp - 1):+.1f}%  (target <= 5%)")
     one = vector_steps_per_s(1, args.steps, args.repetitions)
     two = vector_steps_per_s(2, args.steps, args.repetitions)
-    print(f"VectorEnv n=1: {one:.1f} steps/s, n=2: {two:.1f} steps/s: {two / one:.2f}x  (target >= 1.7x)")
+    two_async = async_vector_steps_per_s(2, args.steps, args.repetitions)
+    print(f"VectorEnv n=1: {one:.1f} steps/s, n=2: {two:.1f} steps/s: {two / one:.2f}x")
+    print(f"VectorEnv n=2, batch_size=1 (send/recv): {two_async:.1f} steps/s: {two_async / one:.2f}x  (target >= 1.7x)")
     print(f"C++, two envs in two threads: {cpp_two:.1f} steps/s: {cpp_two * cpp / 1e3:.2f}x one C++ env")
 
 

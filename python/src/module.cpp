@@ -8,6 +8,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -16,6 +17,7 @@
 #include <exception>
 #include <functional>
 #include <mutex>
+#include <numeric>
 #include <optional>
 #include <string>
 #include <thread>
@@ -292,19 +294,36 @@ class Session {
   bool started_ = false, ended_ = false, terminated_ = false, truncated_ = false;
 };
 
-// n envs in n threads: env i is made, reset and stepped in thread i alone (its OpenGL
-// context is current there), thread 0 being the caller's. A step of all of them runs with
-// the GIL released throughout, and its outputs go straight into batch arrays: Python
-// between the threads cost a third of the second core (1.56x for two envs, where two
-// threads of C++ give 1.94x).
+// n envs in n threads: env i is made, reset and stepped in its own thread alone (its OpenGL
+// context is current there). Two ways to step them:
+// - synchronous, Gymnasium's vector API: step() steps every env and returns when the last is
+//   done; env 0's thread is the caller's. The GIL is released throughout, and the outputs go
+//   straight into batch arrays: Python between the threads cost a third of the second core
+//   (1.56x for two envs, where two threads of C++ give 1.94x).
+// - asynchronous, EnvPool's send/recv (batch_size < n): every env has a thread of its own;
+//   send() hands some envs their actions and returns at once, recv() returns the first
+//   batch_size envs that are done. A synchronous step waits for the slower env of each step
+//   (the one that crashed and resets, most often), which held two envs at 1.65x one env's
+//   steps; here an env waits only for its own next action.
 class Vector {
  public:
-  Vector(const py::function& factory, int n) : workers_(static_cast<std::size_t>(std::max(n, 1) - 1)) {
+  Vector(const py::function& factory, int n, int batch_size)
+      : n_(static_cast<std::size_t>(std::max(n, 1))),
+        batch_(static_cast<std::size_t>(std::clamp(batch_size, 1, std::max(n, 1)))),
+        async_(batch_ < n_),
+        workers_(async_ ? n_ : n_ - 1) {
     if (n < 1) throw Error("a VectorEnv holds n >= 1 envs, not " + std::to_string(n));
-    for (Worker& w : workers_) w.thread = std::thread([&w] { w.loop(); });
-    envs_.resize(static_cast<std::size_t>(n));
+    if (batch_size < 1 || batch_size > n) {
+      throw Error("a VectorEnv's batch_size is from 1 to n (" + std::to_string(n) + "), not " +
+                  std::to_string(batch_size));
+    }
+    for (std::size_t w = 0; w < workers_.size(); ++w) {
+      workers_[w].announce = [this, i = env_of(w)] { ready(i); };
+      workers_[w].thread = std::thread([&w = workers_[w]] { w.loop(); });
+    }
+    envs_.resize(n_);
     try {
-      call([&](int i) { envs_[static_cast<std::size_t>(i)] = factory(i); });
+      call([&](std::size_t i) { envs_[i] = factory(i); });
       for (const py::object& env : envs_) sessions_.push_back(env.attr("_session").cast<Session*>());
       check_alike();
     } catch (...) {
@@ -312,8 +331,10 @@ class Vector {
       throw;
     }
     const Environment& first = sessions_[0]->env();
-    actions_.assign(static_cast<std::size_t>(n), Eigen::VectorXf(first.action_spec().size()));
-    finals_.resize(static_cast<std::size_t>(n));
+    actions_.assign(n_, Eigen::VectorXf(first.action_spec().size()));
+    finals_.resize(n_);
+    next_seeds_.resize(n_);
+    in_flight_.assign(n_, false);
   }
 
   // The envs are closed each in its own thread (its OpenGL context is current there), so
@@ -322,7 +343,8 @@ class Vector {
     {
       py::gil_scoped_release free;
       try {
-        run_all([&](int i) { sessions_[static_cast<std::size_t>(i)]->close(); });
+        drain();
+        run_all([&](std::size_t i) { sessions_[i]->close(); });
       } catch (...) {  // a destructor does not throw; the envs die with the process
       }
     }
@@ -331,10 +353,15 @@ class Vector {
 
   const std::vector<py::object>& envs() const { return envs_; }
 
-  // fn(i) in env i's thread, for every i, the GIL taken there: resets, closing.
+  // fn(i) in env i's thread, for every i, the GIL taken there: resets, closing. What envs
+  // were sent and not received is dropped first.
   py::list call_python(const py::function& fn) {
-    std::vector<py::object> out(envs_.size());
-    call([&](int i) { out[static_cast<std::size_t>(i)] = fn(i); });
+    {
+      py::gil_scoped_release free;
+      drain();
+    }
+    std::vector<py::object> out(n_);
+    call([&](std::size_t i) { out[i] = fn(i); });
     py::list l;
     for (auto& o : out) l.append(o);
     return l;
@@ -343,30 +370,88 @@ class Vector {
   // Every env steps with its row of `actions`; one that ends starts its next episode at
   // once with its seed from `next_seeds`.
   py::tuple step(const py::handle& actions, const std::vector<std::uint64_t>& next_seeds) {
-    const std::size_t n = sessions_.size();
-    const ActionSpec& spec = sessions_[0]->env().action_spec();
-    auto a = checked_array<float>(actions, "the actions", {static_cast<py::ssize_t>(n), spec.size()}, false);
-    if (next_seeds.size() != n) throw Error("one next seed per env");
-    for (std::size_t i = 0; i < n; ++i) {
-      sessions_[i]->can_step();
-      checked_action(a.data() + i * static_cast<std::size_t>(spec.size()), spec, actions_[i]);
+    if (std::find(in_flight_.begin(), in_flight_.end(), true) != in_flight_.end()) {
+      throw Error("step() while envs sent with send() are not yet received: recv() them first, or reset()");
     }
+    std::vector<std::size_t> all(n_);
+    std::iota(all.begin(), all.end(), 0);
+    take_actions(actions, all, next_seeds);
     {
       py::gil_scoped_release free;
-      run_all([&](int k) {
-        const auto i = static_cast<std::size_t>(k);
-        Session& s = *sessions_[i];
-        s.advance(actions_[i]);
-        Final& f = finals_[i];
-        f = {s.reward(), s.terminated(), s.truncated(), s.steps(), {}, {}};
-        if (s.ended()) {
-          f.obs = s.current().obs;
-          f.signals = s.current().signals;
-          s.start(next_seeds[i], std::nullopt);
-        }
-      });
+      run_all([&](std::size_t i) { step_env(i); });
     }
-    return outputs(next_seeds);
+    return outputs(all);
+  }
+
+  // Asynchronous: every env starts an episode with its seed (and world), each in its own
+  // thread; recv() returns their first observations, with reward 0.
+  void start(const std::vector<std::uint64_t>& seeds, const std::vector<std::optional<std::uint64_t>>& worlds) {
+    asynchronous("async_reset()");
+    if (seeds.size() != n_ || worlds.size() != n_) throw Error("one seed and one world (or None) per env");
+    {
+      py::gil_scoped_release free;
+      drain();
+    }
+    for (std::size_t i = 0; i < n_; ++i) {
+      sessions_[i]->env();  // not closed
+      in_flight_[i] = true;
+      workers_[i].post(
+          [this, i, seed = seeds[i], world = worlds[i]] {
+            sessions_[i]->start(seed, world);
+            finals_[i] = {0, false, false, 0, {}, {}};
+          },
+          true);
+    }
+  }
+
+  // Asynchronous: the envs `ids` (received, not in flight) step with the rows of `actions`.
+  void send(const py::handle& actions, const std::vector<std::size_t>& ids,
+            const std::vector<std::uint64_t>& next_seeds) {
+    asynchronous("send()");
+    for (std::size_t k = 0; k < ids.size(); ++k) {
+      if (ids[k] >= n_) throw Error("env_id " + std::to_string(ids[k]) + " is not an env of this VectorEnv");
+      if (in_flight_[ids[k]] || std::find(ids.begin(), ids.begin() + static_cast<std::ptrdiff_t>(k), ids[k]) !=
+                                    ids.begin() + static_cast<std::ptrdiff_t>(k)) {
+        throw Error("env " + std::to_string(ids[k]) +
+                    " was sent an action that recv() has not returned yet: one action an env, then recv()");
+      }
+    }
+    take_actions(actions, ids, next_seeds);
+    for (std::size_t i : ids) {
+      in_flight_[i] = true;
+      workers_[i].post([this, i] { step_env(i); }, true);
+    }
+  }
+
+  // Asynchronous: the first batch_size envs done, their outputs as step()'s, with
+  // infos["env_id"] naming them.
+  py::tuple recv() {
+    asynchronous("recv()");
+    const auto sent = static_cast<std::size_t>(std::count(in_flight_.begin(), in_flight_.end(), true));
+    if (sent < batch_) {
+      throw Error("recv() returns batch_size = " + std::to_string(batch_) + " envs and " + std::to_string(sent) +
+                  " are sent: send() more envs their actions first (or async_reset())");
+    }
+    std::vector<std::size_t> ids;
+    {
+      py::gil_scoped_release free;
+      std::unique_lock lock(ready_m_);
+      ready_cv_.wait(lock, [&] { return ready_.size() >= batch_; });
+      ids.assign(ready_.begin(), ready_.begin() + static_cast<std::ptrdiff_t>(batch_));
+      ready_.erase(ready_.begin(), ready_.begin() + static_cast<std::ptrdiff_t>(batch_));
+    }
+    std::exception_ptr first;
+    for (std::size_t i : ids) {
+      in_flight_[i] = false;
+      std::exception_ptr e = workers_[i].wait();  // done already: its error, if it threw
+      if (!first) first = e;
+    }
+    if (first) std::rethrow_exception(first);
+    py::tuple out = outputs(ids);
+    py::array_t<std::int64_t> env_id(static_cast<py::ssize_t>(ids.size()));
+    for (std::size_t k = 0; k < ids.size(); ++k) env_id.mutable_at(static_cast<py::ssize_t>(k)) = static_cast<std::int64_t>(ids[k]);
+    out[4].attr("__setitem__")("env_id", env_id);
+    return out;
   }
 
  private:
@@ -386,8 +471,9 @@ class Vector {
     std::mutex m;
     std::condition_variable cv;
     std::function<void()> job;
+    std::function<void()> announce;  // called after a job posted with `tell`: "this env is ready"
     std::atomic<bool> posted = false, done = false;
-    bool stop = false;
+    bool stop = false, tell = false;
     std::exception_ptr error;
 
     // Until `flag` is set: spinning for up to 200 µs, then asleep on the condition variable.
@@ -406,11 +492,12 @@ class Vector {
       }
       cv.notify_all();
     }
-    void post(std::function<void()> j) {
+    void post(std::function<void()> j, bool tell_when_done = false) {
       if (j)
         job = std::move(j);
       else
         stop = true;
+      tell = tell_when_done;
       done.store(false, std::memory_order_relaxed);
       set(posted);
     }
@@ -419,12 +506,14 @@ class Vector {
         await(posted);
         posted.store(false, std::memory_order_relaxed);
         if (stop) return;
+        const bool told = tell;  // read before `done`: the next post may follow at once
         try {
           job();
         } catch (...) {
           error = std::current_exception();
         }
         set(done);
+        if (told) announce();
       }
     }
     std::exception_ptr wait() {
@@ -432,6 +521,67 @@ class Vector {
       return std::exchange(error, nullptr);
     }
   };
+
+  // The env worker w runs, and the worker of env i (none for env 0 when synchronous: the
+  // caller's thread runs it).
+  std::size_t env_of(std::size_t w) const { return async_ ? w : w + 1; }
+  Worker* worker_of(std::size_t i) { return async_ ? &workers_[i] : i == 0 ? nullptr : &workers_[i - 1]; }
+
+  void asynchronous(const char* what) const {
+    if (!async_) {
+      throw Error(std::string(what) + " is for a VectorEnv with batch_size < n (EnvPool's send/recv): this one, " +
+                  "batch_size = n, steps every env at once with step()");
+    }
+  }
+
+  void ready(std::size_t i) {
+    {
+      std::lock_guard lock(ready_m_);
+      ready_.push_back(i);
+    }
+    ready_cv_.notify_one();
+  }
+
+  // Waits for the envs in flight and drops what they gave (the GIL released).
+  void drain() {
+    const auto sent = static_cast<std::size_t>(std::count(in_flight_.begin(), in_flight_.end(), true));
+    {
+      std::unique_lock lock(ready_m_);
+      ready_cv_.wait(lock, [&] { return ready_.size() == sent; });  // an env in flight announces once
+      ready_.clear();
+    }
+    for (std::size_t i = 0; i < n_; ++i) {
+      if (!in_flight_[i]) continue;
+      workers_[i].wait();  // its error, if any, goes with what it gave
+      in_flight_[i] = false;
+    }
+  }
+
+  // Checks the rows of `actions`, one an env of `ids`, into those envs' actions.
+  void take_actions(const py::handle& actions, const std::vector<std::size_t>& ids,
+                    const std::vector<std::uint64_t>& next_seeds) {
+    const ActionSpec& spec = sessions_[0]->env().action_spec();
+    auto a = checked_array<float>(actions, "the actions", {static_cast<py::ssize_t>(ids.size()), spec.size()}, false);
+    if (next_seeds.size() != ids.size()) throw Error("one next seed per env");
+    for (std::size_t k = 0; k < ids.size(); ++k) {
+      sessions_[ids[k]]->can_step();
+      checked_action(a.data() + k * static_cast<std::size_t>(spec.size()), spec, actions_[ids[k]]);
+    }
+    for (std::size_t k = 0; k < ids.size(); ++k) next_seeds_[ids[k]] = next_seeds[k];
+  }
+
+  // Env i steps with its action; if the episode ends, its next one starts at once.
+  void step_env(std::size_t i) {
+    Session& s = *sessions_[i];
+    s.advance(actions_[i]);
+    Final& f = finals_[i];
+    f = {s.reward(), s.terminated(), s.truncated(), s.steps(), {}, {}};
+    if (s.ended()) {
+      f.obs = s.current().obs;
+      f.signals = s.current().signals;
+      s.start(next_seeds_[i], std::nullopt);
+    }
+  }
 
   void check_alike() const {
     const Environment& first = sessions_[0]->env();
@@ -452,14 +602,19 @@ class Vector {
     for (Worker& w : workers_) w.thread.join();
   }
 
-  // job(i) in every env's thread, env 0's in this one; the first error is rethrown.
-  void run_all(const std::function<void(int)>& job) {
-    for (std::size_t w = 0; w < workers_.size(); ++w) workers_[w].post([&job, w] { job(static_cast<int>(w + 1)); });
+  // job(i) in every env's thread (env 0's in this one when synchronous); the first error
+  // is rethrown.
+  void run_all(const std::function<void(std::size_t)>& job) {
+    for (std::size_t i = 0; i < n_; ++i) {
+      if (Worker* w = worker_of(i)) w->post([&job, i] { job(i); });
+    }
     std::exception_ptr first;
-    try {
-      job(0);
-    } catch (...) {
-      first = std::current_exception();
+    if (!async_) {
+      try {
+        job(0);
+      } catch (...) {
+        first = std::current_exception();
+      }
     }
     for (Worker& w : workers_) {
       std::exception_ptr e = w.wait();
@@ -469,16 +624,17 @@ class Vector {
   }
 
   // job(i) that calls Python: the GIL released here, taken in each thread.
-  void call(const std::function<void(int)>& job) {
+  void call(const std::function<void(std::size_t)>& job) {
     py::gil_scoped_release free;
-    run_all([&](int i) {
+    run_all([&](std::size_t i) {
       py::gil_scoped_acquire gil;
       job(i);
     });
   }
 
-  py::tuple outputs(const std::vector<std::uint64_t>& next_seeds) const {
-    const std::size_t n = sessions_.size();
+  // step()'s outputs for the envs `ids`, row k being env ids[k]'s.
+  py::tuple outputs(const std::vector<std::size_t>& ids) const {
+    const std::size_t n = ids.size();
     const Session& s0 = *sessions_[0];
     const ObservationSpec& o = s0.env().observation_spec();
     const auto N = static_cast<py::ssize_t>(n);
@@ -497,8 +653,8 @@ class Vector {
     py::array_t<std::int64_t> step(N);
     bool any_ended = false;
     for (std::size_t i = 0; i < n; ++i) {
-      const Session& s = *sessions_[i];
-      const Final& f = finals_[i];
+      const Session& s = *sessions_[ids[i]];
+      const Final& f = finals_[ids[i]];
       const Observation& obs = s.current().obs;
       std::memcpy(features.mutable_data(i), obs.features.data(), sizeof(float) * obs.features.size());
       if (o.rgb.present()) std::memcpy(rgb.mutable_data(i), obs.rgb.data.data(), obs.rgb.data.size());
@@ -533,11 +689,12 @@ class Vector {
                 final_infos = np.attr("empty")(N, "dtype"_a = "object");
       py::array_t<std::uint64_t> seeds(N);
       for (std::size_t i = 0; i < n; ++i) {
-        const Final& f = finals_[i];
-        seeds.mutable_at(i) = ended.at(i) ? next_seeds[i] : 0;
+        const Final& f = finals_[ids[i]];
+        seeds.mutable_at(i) = ended.at(i) ? next_seeds_[ids[i]] : 0;
         if (!ended.at(i)) continue;
         finals.attr("__setitem__")(i, to_python(f.obs, o));
-        final_infos.attr("__setitem__")(i, sessions_[i]->info_of(f.signals, f.steps, sessions_[i]->terms()));
+        const Session& s = *sessions_[ids[i]];
+        final_infos.attr("__setitem__")(i, s.info_of(f.signals, f.steps, s.terms()));
       }
       put("final_observation", finals, ended);
       put("final_info", final_infos, ended);
@@ -554,12 +711,20 @@ class Vector {
     return py::make_tuple(observations, reward, terminated, truncated, infos);
   }
 
+  const std::size_t n_, batch_;
+  const bool async_;
   std::vector<Worker> workers_;
   std::vector<py::object> envs_;
   std::vector<Session*> sessions_;
   std::vector<Eigen::VectorXf> actions_;
   std::vector<Final> finals_;
+  std::vector<std::uint64_t> next_seeds_;  // each env's next episode's seed, should this step end one
+  std::vector<bool> in_flight_;           // sent (or started) and not yet received
+  std::mutex ready_m_;
+  std::condition_variable ready_cv_;
+  std::vector<std::size_t> ready_;  // envs done and not yet received, in the order they were done
 };
+
 
 // An agent plugin's deterministic policy, as a config builds it: `role` "agent" (with
 // `trained`, its weights from the run folder's checkpoint.bin) or "exploration.guide" (a
@@ -725,10 +890,13 @@ PYBIND11_MODULE(_viznav, m) {
       });
 
   py::class_<Vector>(m, "Vector")
-      .def(py::init<const py::function&, int>())
+      .def(py::init<const py::function&, int, int>())
       .def_property_readonly("envs", &Vector::envs)
       .def("call", &Vector::call_python)
-      .def("step", &Vector::step);
+      .def("step", &Vector::step)
+      .def("start", &Vector::start)
+      .def("send", &Vector::send)
+      .def("recv", &Vector::recv);
 
   py::class_<Policy>(m, "Policy")
       .def(py::init<const std::string&, const std::vector<std::string>&, const std::string&, bool>())
