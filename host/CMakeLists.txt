@@ -1,7 +1,8 @@
 # vnhost: the library the tests and benchmarks use, and the executable. One folder per
 # part of the host, so the folder says where a change goes:
 #   cli/         main and one file per subcommand (plugins: plugins and plugins show)
-#   experiment/  the config file, the run's settings, the plugins an experiment builds
+#   experiment/  the config file, read once into a typed spec (settings, plugins, params), and
+#                the plugins an experiment builds from it
 #   train/       the training loop (Algorithm 1), exploration noise, the finite checks, and
 #                RunObserver, what watches the loop
 #   outputs/     what a run writes and reads back, each a RunObserver where it watches the
@@ -17,7 +18,7 @@ add_library(vnhost_core STATIC
   cli/run_command.cpp cli/eval_command.cpp cli/sweep_command.cpp cli/report_command.cpp
   cli/plot_command.cpp cli/snapshot_command.cpp cli/trajectories_command.cpp
   cli/plugins_command.cpp cli/plugin_contract.cpp
-  experiment/config.cpp experiment/settings.cpp experiment/experiment.cpp
+  experiment/config.cpp experiment/settings.cpp experiment/spec.cpp experiment/experiment.cpp
   train/trainer.cpp train/exploration.cpp train/stop_request.cpp train/finite_checks.cpp
   outputs/run_files.cpp outputs/run_summary.cpp outputs/provenance.cpp outputs/console.cpp
   outputs/checkpoint.cpp outputs/periodic_checkpoint.cpp outputs/evaluation_during_training.cpp

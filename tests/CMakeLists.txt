@@ -28,7 +28,7 @@ vn_add_test(unit_tests
   unit/rng_test.cpp unit/params_test.cpp unit/config_test.cpp unit/exploration_test.cpp
   unit/trainer_test.cpp unit/plugin_loader_test.cpp unit/sweep_test.cpp unit/file_writes_test.cpp
   unit/checkpoint_io_test.cpp unit/checkpoint_test.cpp unit/transition_store_test.cpp unit/error_text_test.cpp
-  unit/tensorboard_test.cpp)
+  unit/tensorboard_test.cpp unit/settings_test.cpp)
 vn_add_test(plot_tests unit/plot_test.cpp)
 
 # End to end: the vnhost executable as a user runs it, good input and bad. The sanitize

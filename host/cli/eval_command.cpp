@@ -18,8 +18,8 @@ void eval_command(const EvalOptions& options) {
   const Config config = load_config(options.config, options.sets);
   RunLog log;
   Experiment ex = build_experiment(config, log);
-  if (options.episodes) ex.run.eval_episodes = *options.episodes;
-  if (ex.run.eval_episodes < 1) throw Error("say how many episodes to evaluate: --episodes N");
+  if (options.episodes) ex.spec.run.eval_episodes = *options.episodes;
+  if (ex.spec.run.eval_episodes < 1) throw Error("say how many episodes to evaluate: --episodes N");
   TrainerState state;
   if (!read_checkpoint(options.checkpoint, state, *ex.agent, nullptr)) {
     throw Error(options.checkpoint.string() + " holds no checkpoint.bin: name the folder of a run");
@@ -43,7 +43,7 @@ void eval_command(const EvalOptions& options) {
   Trainer trainer(ex);
   EpisodeCsv csv(folder / "eval.csv", reward_names(ex));
   EpisodeVideo video(folder, ex.env->observation_spec(), options.video_every, log, EpisodeVideo::Files::unlisted);
-  const std::vector<EpisodeResult> eval = trainer.evaluate(ex.run.eval_episodes, {&csv, &video});
+  const std::vector<EpisodeResult> eval = trainer.evaluate(ex.spec.run.eval_episodes, {&csv, &video});
   csv.sync();
   write_eval_summary(folder / "eval.json", {options.checkpoint, state.totals.episodes, eval, provenance_of(ex)});
   const EpisodeStats s = episode_stats(eval);

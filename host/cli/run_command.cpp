@@ -70,12 +70,12 @@ EarlierRun resume(const fs::path& folder, Experiment& ex, Trainer& trainer) {
   const fs::path saved = folder / "config.yaml";
   std::string started_with;
   try {
-    started_with = emitted(resolve_config(Config::load(saved)));
+    started_with = emitted(resolved_config(read_spec(Config::load(saved))));
   } catch (const Error& e) {
     throw Error("run " + folder.string() +
                 " cannot be resumed: the config it started with no longer reads: " + e.what());
   }
-  if (started_with != emitted(ex.resolved)) {
+  if (started_with != emitted(resolved_config(ex.spec))) {
     throw Error("the config differs from the one run " + folder.string() +
                 " started with (its config.yaml): resume with `vnhost run " + folder.string() +
                 " --resume`, or start a new run");
@@ -104,7 +104,7 @@ EarlierRun resume(const fs::path& folder, Experiment& ex, Trainer& trainer) {
     add_world_seed_column(folder / "eval_during_training.csv");
   }
   if (fs::exists(folder / kEventFileName)) keep_events_through_step(folder / kEventFileName, state.totals.steps);
-  if (ex.run.trajectories > 0 && fs::exists(folder / "trajectories.csv")) {
+  if (ex.spec.run.trajectories > 0 && fs::exists(folder / "trajectories.csv")) {
     earlier.trajectories = read_trajectories(folder / "trajectories.csv");
     std::erase_if(earlier.trajectories, [&](const Trajectory& t) { return after_checkpoint(t.episode); });
   }
@@ -117,18 +117,18 @@ struct Training {
   Training(const fs::path& folder, Experiment& ex, Trainer& trainer, EarlierRun& earlier, bool resumed, RunLog& log)
       : episodes(folder / "episodes.csv", reward_names(ex), resumed),
         last(kLastTraining, earlier.episodes),
-        progress(log, ex.run.episodes, ex.run.total_steps),
-        paths(*ex.env, static_cast<std::size_t>(ex.run.trajectories), folder / "trajectories.csv"),
-        video(folder, ex.env->observation_spec(), ex.run.video_every, log) {
+        progress(log, ex.spec.run.episodes, ex.spec.run.total_steps),
+        paths(*ex.env, static_cast<std::size_t>(ex.spec.run.trajectories), folder / "trajectories.csv"),
+        video(folder, ex.env->observation_spec(), ex.spec.run.video_every, log) {
     RunObservers observers{&episodes, &last, &progress, &paths, &video};
     paths.restore(earlier.trajectories);
     if (!ex.agent->stat_names().empty())
       observers.push_back(&learn.emplace(folder / "learn.csv", ex.agent->stat_names(), resumed));
-    if (ex.run.eval_every > 0) {
+    if (ex.spec.run.eval_every > 0) {
       observers.push_back(
-          &evaluation.emplace(trainer, ex.run, folder / "eval_during_training.csv", std::move(earlier.evals), log));
+          &evaluation.emplace(trainer, ex.spec.run, folder / "eval_during_training.csv", std::move(earlier.evals), log));
     }
-    if (ex.run.tensorboard) {
+    if (ex.spec.run.tensorboard) {
       const fs::path events = folder / kEventFileName;
       observers.push_back(&tensorboard.emplace(events, reward_names(ex), ex.agent->stat_names(),
                                                ex.env->signal_names(), evaluation ? &evaluation->points() : nullptr,
@@ -154,14 +154,14 @@ struct Training {
 // trajectories.csv and .png; the files written, for the closing line.
 std::string draw_flight_paths(const fs::path& folder, Experiment& ex, const TrajectoryRecorder& paths, RunLog& log) {
   if (!paths.records()) {
-    if (ex.run.trajectories > 0) {
+    if (ex.spec.run.trajectories > 0) {
       log.info("the env publishes no position_n and position_e features: no flight paths (trajectories.csv, .png)");
     }
     return "";
   }
-  const FlightMap m = flight_map(ex.run, paths.trajectories());
+  const FlightMap m = flight_map(ex.spec.run, paths.trajectories());
   const bool drawn =
-      draw_trajectories(*ex.env, m, trajectories_title(ex.run.name, m), 900, 700, folder / "trajectories.png", log);
+      draw_trajectories(*ex.env, m, trajectories_title(ex.spec.run.name, m), 900, 700, folder / "trajectories.png", log);
   return drawn ? " trajectories.csv trajectories.png" : " trajectories.csv";
 }
 
@@ -175,7 +175,7 @@ void run_command(const RunOptions& options) {
   Experiment ex = build_experiment(config, log);
   const fs::path folder = options.out                        ? *options.out
                           : fs::is_directory(options.config) ? options.config
-                                                             : fs::path(ex.run.output) / ex.run.name;
+                                                             : fs::path(ex.spec.run.output) / ex.spec.run.name;
   const Provenance provenance = provenance_of(ex);
   refuse_foreign_folder(folder);
   const RunFolderLock lock(folder);
@@ -191,15 +191,15 @@ void run_command(const RunOptions& options) {
     earlier = resume(folder, ex, trainer);
   } else {
     make_run_folder(folder, options.overwrite || options.resume);
-    write_config(folder / "config.yaml", ex.resolved, provenance_comment(provenance));
+    write_config(folder / "config.yaml", resolved_config(ex.spec), provenance_comment(provenance));
   }
   log.add_file(folder / "log.txt", resumed);
-  log.info(fmt::format("run {}: env {}, agent {}, buffer {}, {} reward term(s); seed {}{}", ex.run.name,
-                       ex.resolved["env"]["plugin"].Scalar(), ex.resolved["agent"]["plugin"].Scalar(),
-                       ex.resolved["buffer"]["plugin"].Scalar(), ex.rewards.size(), ex.run.seed,
+  log.info(fmt::format("run {}: env {}, agent {}, buffer {}, {} reward term(s); seed {}{}", ex.spec.run.name,
+                       ex.spec.env.resolved_plugin(), ex.spec.agent.resolved_plugin(),
+                       ex.spec.buffer.resolved_plugin(), ex.rewards.size(), ex.spec.run.seed,
                        resumed ? fmt::format(", resumed after episode {}", earlier.episodes.size()) : ""));
 
-  RunSummary summary{.run = ex.run.name, .env_signals = ex.env->signal_names(), .provenance = provenance};
+  RunSummary summary{.run = ex.spec.run.name, .env_signals = ex.env->signal_names(), .provenance = provenance};
   std::string also_written;  // the closing line's files beyond the CSVs: pictures, videos, events
   watch_for_stop_signals();
   {
@@ -215,9 +215,9 @@ void run_command(const RunOptions& options) {
     }
     summary.last_training = training.last.episodes();
     if (training.evaluation) summary.evals = training.evaluation->points();
-    if (ex.run.eval_episodes > 0) {
+    if (ex.spec.run.eval_episodes > 0) {
       EpisodeCsv eval_csv(folder / "eval.csv", reward_names(ex));
-      summary.eval = trainer.evaluate(ex.run.eval_episodes, {&eval_csv});
+      summary.eval = trainer.evaluate(ex.spec.run.eval_episodes, {&eval_csv});
       eval_csv.sync();
       if (training.tensorboard) training.tensorboard->final_evaluation(summary.totals.steps, episode_stats(summary.eval));
     }

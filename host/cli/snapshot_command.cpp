@@ -16,19 +16,13 @@
 
 namespace vn::host {
 namespace fs = std::filesystem;
-namespace {
-
-std::string env_name(const Config& config) { return fs::path(config.root()["env"]["plugin"].Scalar()).stem().string(); }
-
-}  // namespace
-
 void snapshot_command(const SnapshotOptions& options) {
   const FigureSize size = figure_size(options.map_size, "--map-size");
-  const Config config = load_config(options.config, options.sets);
+  const ExperimentSpec experiment = read_spec(load_config(options.config, options.sets), Sections::env);
   RunLog log;
-  const std::shared_ptr<Environment> env = build_env(config, log);
-  const std::string name = env_name(config);
-  const RunSettings run = read_run(config);
+  const std::shared_ptr<Environment> env = build_env(experiment, log);
+  const std::string name = fs::path(experiment.env.written).stem().string();
+  const RunSettings& run = experiment.run;
   const std::uint64_t seed = run.seed;
   const std::optional<std::uint64_t> world = options.world_seed ? options.world_seed : train_world(run, 0);
   if (world && !env->select_world(*world)) {

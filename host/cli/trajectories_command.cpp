@@ -27,14 +27,13 @@ void trajectories_command(const TrajectoriesOptions& options) {
                 " holds no trajectories.csv: its env publishes no position_n and position_e features, or it ran "
                 "with run.trajectories=0");
   }
-  const Config config = Config::load(options.run / "config.yaml");
-  const RunSettings run = read_run(config);
-  const std::int64_t last =
-      options.last ? *options.last : read_params(config, "run", run_schema(), "the run", "").integer("trajectories");
+  const ExperimentSpec spec = read_spec(Config::load(options.run / "config.yaml"), Sections::env);
+  const RunSettings& run = spec.run;
+  const std::int64_t last = options.last ? *options.last : run.trajectories;
   std::vector<Trajectory> paths = read_trajectories(csv);
   if (static_cast<std::int64_t>(paths.size()) > last) paths.erase(paths.begin(), paths.end() - last);
   RunLog log;
-  const std::shared_ptr<Environment> env = build_env(config, log);
+  const std::shared_ptr<Environment> env = build_env(spec, log);
   const fs::path png = options.out ? *options.out : options.run / "trajectories.png";
   const FlightMap m = flight_map(run, std::move(paths));
   if (draw_trajectories(*env, m, trajectories_title(run.name, m), size.width, size.height, png, log)) {

@@ -1,4 +1,4 @@
-// An experiment: a config turned into settings and live plugin objects, everything
+// An experiment: a config's spec (spec.hpp) turned into live plugin objects, everything
 // checked before a single file of the run is written.
 #pragma once
 
@@ -9,9 +9,7 @@
 #include <vector>
 #include <vn/plugin.hpp>
 
-#include "experiment/config.hpp"
-#include <vn/loader.hpp>
-#include "experiment/settings.hpp"
+#include "experiment/spec.hpp"
 
 namespace vn::host {
 
@@ -22,61 +20,53 @@ struct WeightedTerm {
 };
 
 struct Experiment {
-  RunSettings run;
-  ExplorationSettings exploration;
+  ExperimentSpec spec;  // the config as read: settings, plugins, params, reward terms
   std::shared_ptr<Environment> env;
   std::shared_ptr<Agent> agent;
   std::shared_ptr<Agent> guide;  // exploration.guide: acts on ε-steps instead of uniform actions; may be null
   std::shared_ptr<ReplayBuffer> buffer;
   std::vector<WeightedTerm> rewards;
-  YAML::Node resolved;  // the merged config with every default filled in: config.yaml
   Logger* log = nullptr;  // where the plugins write, and the training loop's warnings
-  // Each plugin loaded, by its role: env, agent, buffer, exploration.guide, rewards.<i>.
-  std::vector<std::pair<std::string, const LoadedPlugin*>> plugins;
 };
 
-// What build_experiment's Experiment::resolved would be, without building a plugin: the
-// config with every default of this vnhost and its plugins filled in.
-YAML::Node resolve_config(const Config& config);
+// Each plugin of a spec by its role: env, agent, buffer, exploration.guide, rewards.<i>.
+std::vector<std::pair<std::string, const LoadedPlugin*>> plugins_by_role(const ExperimentSpec& spec);
 
 // The reward terms' names in the config's order: episodes.csv's r_<name> columns.
 std::vector<std::string> reward_names(const Experiment& ex);
 
-// Validates `config`, loads its plugins and builds them in the order the data flows:
-// env (whose specs the rest needs), agent, buffer, reward terms (bound to the env's
-// signals). `log` receives the plugins' messages.
-Experiment build_experiment(const Config& config, Logger& log);
+// Builds the spec's plugins in the order the data flows: env (whose specs the rest needs),
+// agent, buffer, guide, reward terms (bound to the env's signals). `log` receives the
+// plugins' messages.
+Experiment build_experiment(ExperimentSpec spec, Logger& log);
+inline Experiment build_experiment(const Config& config, Logger& log) { return build_experiment(read_spec(config), log); }
 
-// What build_experiment checks before it builds anything: every section, every plugin
-// found with its params validated, the reward terms' names. A sweep checks each of its
-// runs so before the first one starts.
-void check_experiment(const Config& config);
-
-// The env of `config` and its reward terms bound to its signals, built as build_experiment
-// builds them (the same seeds), with the run's settings: what the Python module's env steps.
-// The config needs env: and rewards:; agent:, buffer: and exploration: are not looked at.
+// The env of a spec (Sections::env_and_rewards is enough) and its reward terms bound to its
+// signals, built as build_experiment builds them (the same seeds), with the run's settings:
+// what the Python module's env steps.
 struct EnvWithRewards {
-  RunSettings run;
-  std::string env_name;
+  ExperimentSpec spec;
   std::shared_ptr<Environment> env;
   std::vector<WeightedTerm> rewards;
 };
-EnvWithRewards build_env_with_rewards(const Config& config, Logger& log);
+EnvWithRewards build_env_with_rewards(ExperimentSpec spec, Logger& log);
 
-// Only the reward terms of `config` (its rewards: list, the same seeds), bound to `signals`,
+// Only the reward terms of a spec (Sections::rewards; the same seeds), bound to `signals`,
 // the names some other source publishes (`publisher` names it in messages): reward terms
 // for a world that is not a plugin.
-std::vector<WeightedTerm> build_rewards(const Config& config, const std::vector<std::string>& signals,
+std::vector<WeightedTerm> build_rewards(const ExperimentSpec& spec, const std::vector<std::string>& signals,
                                         const std::string& publisher, Logger& log);
 
-// Only the env of `config`, as build_experiment builds it (the same seed), for pictures of
-// its world: the rest of the config is not looked at beyond its run section.
-std::shared_ptr<Environment> build_env(const Config& config, Logger& log);
+// Only the env of a spec (Sections::env), as build_experiment builds it (the same seed),
+// for pictures of its world.
+std::shared_ptr<Environment> build_env(const ExperimentSpec& spec, Logger& log);
 
-// The config's plugin_path as absolute folders (entries are relative to the config file).
-std::vector<std::filesystem::path> config_plugin_path(const Config& config);
-
-// The PluginFinder for a config: its plugin_path first.
-PluginFinder plugin_finder(const Config& config);
+// The one place a plugin is made from its section: its logger prefixed with the plugin's
+// kind and name, a constructor that throws or runs out of memory reported with the
+// section's key path (a section of no config, key path "", rethrows the plugin's own
+// message). `obs` and `action` are the env's specs (empty for the env itself).
+template <class Interface>
+std::shared_ptr<Interface> build_plugin(const ComponentSpec& c, Logger& log, std::uint64_t seed,
+                                        const ObservationSpec& obs, const ActionSpec& action);
 
 }  // namespace vn::host

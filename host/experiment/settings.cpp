@@ -65,98 +65,123 @@ Params read_params(const Config& config, const std::string& key_path, const Sche
       help, sections);
 }
 
-const Schema& run_schema() {
-  static const Schema schema =
-      Schema{}
-          .string("name", "", "run folder name under output; empty: the config file's name")
-          .string("output", "runs", "folder that holds the run folders")
-          .integer("seed", 1, "seed of everything random in the run", {.min = 0})
-          .integer("episodes", 100, "training episodes; 0: no limit (then total_steps must be set)", {.min = 0})
-          .integer("total_steps", 0, "training steps; 0: no limit; the run stops on whichever limit comes first",
-                   {.min = 0})
-          .integer("max_steps", 1000, "steps per episode before it is truncated (the paper's tau)", {.min = 1})
-          // Pardo et al. 2018: a time limit that belongs to the task (the paper's ten steps) ends
-          // it, and bootstrapping through it values a flight that ran out as one that goes on.
-          .string("time_limit", "bootstrap",
-                  "what reaching max_steps stores in the buffer: bootstrap, a cut-off the agent's target bootstraps "
-                  "through (sfujim/TD3, SB3); terminal, the end of the task, worth nothing after (pair it with the "
-                  "env's observe_step, so that the policy knows the time left)",
-                  {"bootstrap", "terminal"})
-          .integer("learn_start", 256, "transitions in the buffer before agent.learn() is called", {.min = 1})
-          // Stable-Baselines3's names and meaning; 1 and 1 are Algorithm 1's one update per step.
-          .integer("train_freq", 1, "learn every train_freq training steps (once the buffer holds learn_start)",
-                   {.min = 1})
-          .integer("gradient_steps", 1, "agent.learn() calls each time it learns", {.min = 1})
-          .integer("eval_episodes", 0, "deterministic episodes after training, reported in summary.json", {.min = 0})
-          // sfujim/TD3's eval_freq and SB3's EvalCallback, counted in episodes as the rest
-          // of the run's settings are.
-          .integer("eval_every", 0,
-                   "every N training episodes, run.eval_episodes deterministic episodes into "
-                   "eval_during_training.csv (best and last in summary.json); 0: none",
-                   {.min = 0})
-          .number("discount", 0.99, "gamma of the discounted_return column (Eq. 1)", {.min = 0, .max = 1})
-          .integer("checkpoint_every", 100,
-                   "episodes between checkpoints (agent, buffer, counters) in the run folder; 0: only at the end",
-                   {.min = 0})
-          .integer(
-              "trajectories", 20,
-              "the last N training episodes whose flight paths trajectories.png and trajectories.csv show; 0: none",
-              {.min = 0})
-          .integer("video_every", 0,
-                   "film every N-th training episode's camera (RGB and depth side by side) into "
-                   "video_episode_<n>.avi; 0: none",
-                   {.min = 0})
-          .boolean("tensorboard", false,
-                   "also write the run's scalars (episodes.csv's, learn.csv's, the evaluations') by step into a "
-                   "TensorBoard event file, events.out.tfevents.vnhost (tensorboard --logdir runs/)")
-          .string("on_non_finite", "error",
-                  "a NaN or infinite feature, depth, signal, action, reward term or learn statistic: error stops "
-                  "the run with a line naming it (finished episodes and the last checkpoint are kept); warn says "
-                  "so and goes on",
-                  {"error", "warn"})
-          // A world per episode, as Aerial Gym, NavRL and VisFly train, and held-out worlds
-          // for evaluation: what a policy learns must then be navigation, not one route.
-          .integer_list("train_worlds", {},
-                       "[first, last]: each training episode flies a world the env generates from a seed drawn in "
-                       "this range (by the run's seed and the episode's index), set with eval_worlds; empty: every "
-                       "episode flies the env's own world (env.params.world_seed or world_file), the paper's setting",
-                       {.min = 0})
-          .integer_list("eval_worlds", {},
-                       "[first, last]: evaluation episode i (run.eval_episodes, and those of run.eval_every) flies "
-                       "world first + i mod (last - first + 1), so N episodes fly N distinct worlds while N fits; "
-                       "disjoint from train_worlds, and set with it",
-                       {.min = 0});
-  return schema;
+namespace {
+
+// run.train_worlds or run.eval_worlds: [] or [first, last].
+Declared<RunSettings>& worlds(Declared<RunSettings>& d, const char* key, WorldRange RunSettings::*field,
+                              const char* help) {
+  return d.custom([=](Schema& s) { s.integer_list(key, {}, help, {.min = 0}); },
+                  [=](const Params& p, const Config& config, RunSettings& run) {
+                    run.*field = read_worlds(config, p, key);
+                  });
 }
 
-const Schema& exploration_schema() {
-  static const Schema schema =
-      Schema{}
-          .number("noise_sigma", 0.1,
+const Declared<RunSettings>& run_settings() {
+  static const Declared<RunSettings> declared = [] {
+    using R = RunSettings;
+    Declared<R> d;
+    d.string("name", &R::name, "", "run folder name under output; empty: the config file's name")
+        .string("output", &R::output, "runs", "folder that holds the run folders")
+        .integer("seed", &R::seed, 1, "seed of everything random in the run")
+        .integer("episodes", &R::episodes, 100, "training episodes; 0: no limit (then total_steps must be set)",
+                 {.min = 0})
+        .integer("total_steps", &R::total_steps, 0,
+                 "training steps; 0: no limit; the run stops on whichever limit comes first", {.min = 0})
+        .integer("max_steps", &R::max_steps, 1000, "steps per episode before it is truncated (the paper's tau)",
+                 {.min = 1})
+        // Pardo et al. 2018: a time limit that belongs to the task (the paper's ten steps) ends
+        // it, and bootstrapping through it values a flight that ran out as one that goes on.
+        .choice("time_limit", &R::time_limit_ends_task, "bootstrap",
+                "what reaching max_steps stores in the buffer: bootstrap, a cut-off the agent's target bootstraps "
+                "through (sfujim/TD3, SB3); terminal, the end of the task, worth nothing after (pair it with the "
+                "env's observe_step, so that the policy knows the time left)",
+                {"bootstrap", "terminal"}, "terminal")
+        .integer("learn_start", &R::learn_start, 256, "transitions in the buffer before agent.learn() is called",
+                 {.min = 1})
+        // Stable-Baselines3's names and meaning; 1 and 1 are Algorithm 1's one update per step.
+        .integer("train_freq", &R::train_freq, 1,
+                 "learn every train_freq training steps (once the buffer holds learn_start)", {.min = 1})
+        .integer("gradient_steps", &R::gradient_steps, 1, "agent.learn() calls each time it learns", {.min = 1})
+        .integer("eval_episodes", &R::eval_episodes, 0,
+                 "deterministic episodes after training, reported in summary.json", {.min = 0})
+        // sfujim/TD3's eval_freq and SB3's EvalCallback, counted in episodes as the rest
+        // of the run's settings are.
+        .integer("eval_every", &R::eval_every, 0,
+                 "every N training episodes, run.eval_episodes deterministic episodes into "
+                 "eval_during_training.csv (best and last in summary.json); 0: none",
+                 {.min = 0})
+        .number("discount", &R::discount, 0.99, "gamma of the discounted_return column (Eq. 1)", {.min = 0, .max = 1})
+        .integer("checkpoint_every", &R::checkpoint_every, 100,
+                 "episodes between checkpoints (agent, buffer, counters) in the run folder; 0: only at the end",
+                 {.min = 0})
+        .integer("trajectories", &R::trajectories, 20,
+                 "the last N training episodes whose flight paths trajectories.png and trajectories.csv show; 0: none",
+                 {.min = 0})
+        .integer("video_every", &R::video_every, 0,
+                 "film every N-th training episode's camera (RGB and depth side by side) into "
+                 "video_episode_<n>.avi; 0: none",
+                 {.min = 0})
+        .boolean("tensorboard", &R::tensorboard, false,
+                 "also write the run's scalars (episodes.csv's, learn.csv's, the evaluations') by step into a "
+                 "TensorBoard event file, events.out.tfevents.vnhost (tensorboard --logdir runs/)")
+        .choice("on_non_finite", &R::stop_on_non_finite, "error",
+                "a NaN or infinite feature, depth, signal, action, reward term or learn statistic: error stops "
+                "the run with a line naming it (finished episodes and the last checkpoint are kept); warn says "
+                "so and goes on",
+                {"error", "warn"}, "error");
+    // A world per episode, as Aerial Gym, NavRL and VisFly train, and held-out worlds for
+    // evaluation: what a policy learns must then be navigation, not one route.
+    worlds(d, "train_worlds", &R::train_worlds,
+           "[first, last]: each training episode flies a world the env generates from a seed drawn in this range "
+           "(by the run's seed and the episode's index), set with eval_worlds; empty: every episode flies the "
+           "env's own world (env.params.world_seed or world_file), the paper's setting");
+    worlds(d, "eval_worlds", &R::eval_worlds,
+           "[first, last]: evaluation episode i (run.eval_episodes, and those of run.eval_every) flies world "
+           "first + i mod (last - first + 1), so N episodes fly N distinct worlds while N fits; disjoint from "
+           "train_worlds, and set with it");
+    return d;
+  }();
+  return declared;
+}
+
+const Declared<ExplorationSettings>& exploration_settings() {
+  using E = ExplorationSettings;
+  static const Declared<E> declared =
+      Declared<E>{}
+          .number("noise_sigma", &E::noise_sigma, 0.1,
                   "std of the Gaussian noise added to every action, as a fraction of half the action range", {.min = 0})
-          .number("random_scale", 1.0,
+          .number("random_scale", &E::random_scale, 1.0,
                   "an epsilon-random action is uniform within the middle of the bounds ± random_scale × half the "
                   "range; 1: anywhere within the bounds (Algorithm 1)",
                   {.min = 0, .max = 1})
-          .string("epsilon_per", "step",
+          .choice("epsilon_per", &E::per_episode, "step",
                   "step: each step is an epsilon-step with probability epsilon (Algorithm 1, line 14); episode: each "
                   "training episode is, all of it, so that a guide flies whole flights",
-                  {"step", "episode"});
-  return schema;
+                  {"step", "episode"}, "episode");
+  return declared;
 }
 
-const Schema& epsilon_schema() {
-  static const Schema schema =
-      Schema{}
-          .number("start", 1.0, "probability of a random action in the first episode", {.min = 0, .max = 1})
-          .number("end", 0.05, "probability of a random action once decayed", {.min = 0, .max = 1})
-          .integer("decay_episodes", 1500, "episodes over which epsilon goes from start to end", {.min = 0})
-          .string("schedule", "linear",
+const Declared<ExplorationSettings>& epsilon_settings() {
+  using E = ExplorationSettings;
+  static const Declared<E> declared =
+      Declared<E>{}
+          .number("start", &E::epsilon_start, 1.0, "probability of a random action in the first episode",
+                  {.min = 0, .max = 1})
+          .number("end", &E::epsilon_end, 0.05, "probability of a random action once decayed", {.min = 0, .max = 1})
+          .integer("decay_episodes", &E::epsilon_decay_episodes, 1500,
+                   "episodes over which epsilon goes from start to end", {.min = 0})
+          .string("schedule", &E::epsilon_schedule, "linear",
                   "linear, exponential (geometric, reaching end at decay_episodes), step (start until "
                   "decay_episodes, then end) or constant (always start)",
                   {"linear", "exponential", "step", "constant"});
-  return schema;
+  return declared;
 }
+
+}  // namespace
+
+const Schema& run_schema() { return run_settings().schema(); }
+const Schema& exploration_schema() { return exploration_settings().schema(); }
+const Schema& epsilon_schema() { return epsilon_settings().schema(); }
 
 void check_folder_name(const Config& config, const std::string& key_path, const std::string& name) {
   const bool control = std::any_of(name.begin(), name.end(), [](unsigned char c) { return c < 0x20; });
@@ -183,30 +208,14 @@ void check_top_level(const Config& config) {
   }
 }
 
-RunSettings read_run(const Config& config) {
-  const Params p = read_params(config, "run", run_schema(), "the run", "see docs/config.md");
-  RunSettings run{
-      .name = p.string("name"),
-      .output = p.string("output"),
-      .seed = static_cast<std::uint64_t>(p.integer("seed")),
-      .episodes = p.integer("episodes"),
-      .total_steps = p.integer("total_steps"),
-      .max_steps = p.integer("max_steps"),
-      .time_limit_ends_task = p.string("time_limit") == "terminal",
-      .learn_start = p.integer("learn_start"),
-      .train_freq = p.integer("train_freq"),
-      .gradient_steps = p.integer("gradient_steps"),
-      .eval_episodes = p.integer("eval_episodes"),
-      .eval_every = p.integer("eval_every"),
-      .discount = p.number("discount"),
-      .checkpoint_every = p.integer("checkpoint_every"),
-      .trajectories = p.integer("trajectories"),
-      .video_every = p.integer("video_every"),
-      .tensorboard = p.boolean("tensorboard"),
-      .stop_on_non_finite = p.string("on_non_finite") == "error",
-      .train_worlds = read_worlds(config, p, "train_worlds"),
-      .eval_worlds = read_worlds(config, p, "eval_worlds"),
-  };
+bool given(const Config& config, const std::string& key_path) {
+  const YAML::Node node = lookup(config, key_path);
+  return node && !node.IsNull();
+}
+
+RunSettings read_run(const Config& config, const Params& p) {
+  RunSettings run;
+  run_settings().read(p, config, run);
   const WorldRange &train = run.train_worlds, &eval = run.eval_worlds;
   // One without the other would fly whichever world the other left the env in.
   if (train.empty() != eval.empty()) {
@@ -233,20 +242,10 @@ RunSettings read_run(const Config& config) {
   return run;
 }
 
-ExplorationSettings read_exploration(const Config& config) {
-  const Params eps =
-      read_params(config, "exploration.epsilon", epsilon_schema(), "the epsilon-greedy schedule", "see docs/config.md");
-  const Params other = read_params(config, "exploration", exploration_schema(), "exploration", "see docs/config.md",
-                                   {"epsilon", "guide"});
-  ExplorationSettings settings{
-      .epsilon_start = eps.number("start"),
-      .epsilon_end = eps.number("end"),
-      .epsilon_decay_episodes = eps.integer("decay_episodes"),
-      .epsilon_schedule = eps.string("schedule"),
-      .noise_sigma = other.number("noise_sigma"),
-      .random_scale = other.number("random_scale"),
-      .per_episode = other.string("epsilon_per") == "episode",
-  };
+ExplorationSettings read_exploration(const Config& config, const Params& other, const Params& eps) {
+  ExplorationSettings settings;
+  epsilon_settings().read(eps, config, settings);
+  exploration_settings().read(other, config, settings);
   if (settings.epsilon_schedule == "exponential" && (settings.epsilon_end <= 0 || settings.epsilon_start <= 0)) {
     throw Error(config.where("exploration.epsilon") +
                 ": an exponential epsilon schedule needs start and end above 0 (use linear to reach 0)");

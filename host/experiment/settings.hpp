@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 #include <vn/params.hpp>
@@ -20,6 +21,9 @@ namespace vn::host {
 Params read_params(const Config& config, const std::string& key_path, const Schema& schema,
                    const std::string& owner, const std::string& help,
                    const std::vector<std::string>& sections = {});
+
+// Whether the config gives a value at `key_path` (null is none).
+bool given(const Config& config, const std::string& key_path);
 
 // Throws unless every key of the map at `key_path` is one of `allowed`.
 void check_keys(const Config& config, const std::string& key_path, const std::vector<std::string>& allowed);
@@ -77,12 +81,70 @@ struct RewardConfig {
   double weight;
 };
 
+// A host section's settings, each declared once: its key, the field of S it fills, its
+// default, range and help, side by side. The declarations make the section's Schema (what
+// checks a config, fills config.yaml's defaults, and docs/config.md's table is tested
+// against) and read checked Params into S, so a new setting is its field and one line.
+template <class S>
+class Declared {
+ public:
+  Declared& integer(const char* key, std::int64_t S::*field, std::int64_t value, const char* help, Range range = {}) {
+    schema_.integer(key, value, help, range);
+    return fill([=](const Params& p, const Config&, S& s) { s.*field = p.integer(key); });
+  }
+  Declared& integer(const char* key, std::uint64_t S::*field, std::int64_t value, const char* help) {
+    schema_.integer(key, value, help, {.min = 0});
+    return fill([=](const Params& p, const Config&, S& s) { s.*field = static_cast<std::uint64_t>(p.integer(key)); });
+  }
+  Declared& number(const char* key, double S::*field, double value, const char* help, Range range = {}) {
+    schema_.number(key, value, help, range);
+    return fill([=](const Params& p, const Config&, S& s) { s.*field = p.number(key); });
+  }
+  Declared& boolean(const char* key, bool S::*field, bool value, const char* help) {
+    schema_.boolean(key, value, help);
+    return fill([=](const Params& p, const Config&, S& s) { s.*field = p.boolean(key); });
+  }
+  Declared& string(const char* key, std::string S::*field, const char* value, const char* help,
+                   std::vector<std::string> choices = {}) {
+    schema_.string(key, value, help, std::move(choices));
+    return fill([=](const Params& p, const Config&, S& s) { s.*field = p.string(key); });
+  }
+  // A word of `choices` that the code reads as a yes or no: the field is true for `yes`.
+  Declared& choice(const char* key, bool S::*field, const char* value, const char* help,
+                   std::vector<std::string> choices, std::string yes) {
+    schema_.string(key, value, help, std::move(choices));
+    return fill([=](const Params& p, const Config&, S& s) { s.*field = p.string(key) == yes; });
+  }
+  // Anything else: a value of the schema's own, read by `read`.
+  Declared& custom(const std::function<void(Schema&)>& declare,
+                   std::function<void(const Params&, const Config&, S&)> read) {
+    declare(schema_);
+    return fill(std::move(read));
+  }
+
+  const Schema& schema() const { return schema_; }
+  void read(const Params& p, const Config& config, S& into) const {
+    for (const auto& f : fills_) f(p, config, into);
+  }
+
+ private:
+  Declared& fill(std::function<void(const Params&, const Config&, S&)> f) {
+    fills_.push_back(std::move(f));
+    return *this;
+  }
+  Schema schema_;
+  std::vector<std::function<void(const Params&, const Config&, S&)>> fills_;
+};
+
 const Schema& run_schema();
 const Schema& exploration_schema();
 const Schema& epsilon_schema();
 
-RunSettings read_run(const Config& config);
-ExplorationSettings read_exploration(const Config& config);
+// The run's settings from its checked params (read_params of run: against run_schema()),
+// with the checks across settings (the worlds, the run's name, a limit on training).
+RunSettings read_run(const Config& config, const Params& run);
+// The exploration settings from exploration: and exploration.epsilon:, read likewise.
+ExplorationSettings read_exploration(const Config& config, const Params& exploration, const Params& epsilon);
 ComponentConfig read_component(const Config& config, const std::string& section);
 std::vector<RewardConfig> read_rewards(const Config& config);
 

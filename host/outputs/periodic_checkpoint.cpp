@@ -9,7 +9,7 @@ PeriodicCheckpoint::PeriodicCheckpoint(std::filesystem::path folder, const Train
     : folder_(std::move(folder)), trainer_(trainer), ex_(ex), written_first_(std::move(written_first)) {}
 
 void PeriodicCheckpoint::on_episode(const EpisodeResult& episode) {
-  if (ex_.run.checkpoint_every > 0 && episode.episode % ex_.run.checkpoint_every == 0) save();
+  if (ex_.spec.run.checkpoint_every > 0 && episode.episode % ex_.spec.run.checkpoint_every == 0) save();
 }
 
 void PeriodicCheckpoint::save() {

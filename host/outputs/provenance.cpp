@@ -24,7 +24,7 @@ std::string file_hash(const std::filesystem::path& file) {
 
 Provenance provenance_of(const Experiment& ex) {
   Provenance p{VN_VERSION, source_commit(), {}};
-  for (const auto& [role, plugin] : ex.plugins) {
+  for (const auto& [role, plugin] : plugins_by_role(ex.spec)) {
     const Descriptor& d = *plugin->descriptor;
     p.plugins.push_back({role, d.name, d.version, plugin->file.string(), file_hash(plugin->file)});
   }

@@ -209,7 +209,7 @@ void check_runs(const Sweep& sweep, const fs::path& file) {
     try {
       Config c = Config::load(run.config);
       for (const auto& s : run.sets) c.set(s);
-      check_experiment(c);
+      read_spec(c);
     } catch (const Error& e) {
       throw Error(file.string() + ": run " + run.variant + " seed " + std::to_string(run.seed) + ": " + e.what());
     }

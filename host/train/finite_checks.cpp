@@ -12,11 +12,6 @@ namespace {
 // rest are not.
 constexpr int kWarnings = 10;
 
-// The plugin the resolved config names for a section (a map with a plugin key).
-std::string plugin_of(const YAML::Node& section) {
-  return section && section.IsMap() && section["plugin"] ? section["plugin"].Scalar() : "";
-}
-
 }  // namespace
 
 FiniteChecks::FiniteChecks(const Experiment& ex)
@@ -24,12 +19,12 @@ FiniteChecks::FiniteChecks(const Experiment& ex)
       features_(ex.env->observation_spec().feature_names),
       signals_(ex.env->signal_names()),
       stat_names_(ex.agent->stat_names()),
-      env_("env '" + plugin_of(ex.resolved["env"]) + "'"),
-      agent_("agent '" + plugin_of(ex.resolved["agent"]) + "'"),
-      guide_("exploration guide '" + (ex.guide ? plugin_of(ex.resolved["exploration"]["guide"]) : "") + "'"),
-      buffer_("buffer '" + plugin_of(ex.resolved["buffer"]) + "'") {
+      env_("env '" + ex.spec.env.resolved_plugin() + "'"),
+      agent_("agent '" + ex.spec.agent.resolved_plugin() + "'"),
+      guide_("exploration guide '" + (ex.spec.guide ? ex.spec.guide->resolved_plugin() : "") + "'"),
+      buffer_("buffer '" + ex.spec.buffer.resolved_plugin() + "'") {
   for (std::size_t i = 0; i < ex.rewards.size(); ++i) {
-    reward_plugins_.push_back(plugin_of(ex.resolved["rewards"][i]));
+    reward_plugins_.push_back(ex.spec.rewards[i].term.resolved_plugin());
     reward_labels_.push_back("reward term '" + ex.rewards[i].name + "' (plugin '" + reward_plugins_[i] + "')");
   }
 }
@@ -37,7 +32,7 @@ FiniteChecks::FiniteChecks(const Experiment& ex)
 void FiniteChecks::found(const std::string& what, double value) {
   const std::string where =
       fmt::format("{} episode {}, step {}", evaluating_ ? "evaluation" : "training", episode_, step_);
-  if (ex_.run.stop_on_non_finite) {
+  if (ex_.spec.run.stop_on_non_finite) {
     throw Error(
         fmt::format("{}: {} = {}: the run stops here (run.on_non_finite: error); the episodes before it and "
                     "the last checkpoint are kept",

@@ -54,10 +54,10 @@ std::optional<std::uint64_t> eval_world(const RunSettings& run, std::int64_t ind
 
 Trainer::Trainer(Experiment& experiment)
     : ex_(experiment),
-      exploration_(experiment.exploration, experiment.env->action_spec()),
+      exploration_(experiment.spec.exploration, experiment.env->action_spec()),
       checks_(experiment),
-      explore_rng_(derive_seed(experiment.run.seed, seed_stream::explore)),
-      learn_rng_(derive_seed(experiment.run.seed, seed_stream::learn)),
+      explore_rng_(derive_seed(experiment.spec.run.seed, seed_stream::explore)),
+      learn_rng_(derive_seed(experiment.spec.run.seed, seed_stream::learn)),
       action_(experiment.env->action_spec().size()),
       stats_(experiment.agent->stat_names().size()),
       reached_signal_(position(experiment.env->signal_names(), "reached")),
@@ -112,10 +112,57 @@ void Trainer::act(const Observation& obs, bool explores, bool training) {
   if (training) exploration_.add_noise_and_clip(action_, explore_rng_);
 }
 
+// Lines 10-12: the episode's world and first observation, and the policies' and reward
+// terms' episode state.
+void Trainer::begin_episode(std::uint64_t seed, std::optional<std::uint64_t> world, bool training, EnvStep& first) {
+  Environment& env = *ex_.env;
+  // build_experiment made sure the env draws worlds when the run asks for them.
+  if (world) plugin_call(checks_.env(), "select_world()", [&] { env.select_world(*world); });
+  poison(first);
+  plugin_call(checks_.env(), "reset()", [&] { env.reset(seed, first); });
+  checks_.env_wrote(first, "reset");
+  const std::uint64_t policy_seed = derive_seed(seed, seed_stream::episode_policy);
+  plugin_call(checks_.agent(), "begin_episode()", [&] { ex_.agent->begin_episode(policy_seed); });
+  if (training && ex_.guide) {
+    plugin_call(checks_.guide(), "begin_episode()", [&] { ex_.guide->begin_episode(policy_seed); });
+  }
+  for (std::size_t i = 0; i < ex_.rewards.size(); ++i) {
+    plugin_call(checks_.reward_term_plugin(i), "reset()", [&] { ex_.rewards[i].term->reset(); });
+  }
+}
+
+// Line 22, every train_freq-th training step (once the buffer holds learn_start), gradient_steps times.
+void Trainer::learn(EpisodeResult& result) {
+  const RunSettings& run = ex_.spec.run;
+  if (ex_.buffer->size() < static_cast<std::size_t>(run.learn_start) || totals_.steps % run.train_freq != 0) return;
+  for (std::int64_t g = 0; g < run.gradient_steps; ++g) {
+    plugin_call(checks_.agent(), "learn()", [&] { ex_.agent->learn(*ex_.buffer, learn_rng_, stats_); });
+    checks_.learn_stats(stats_);
+    for (std::size_t i = 0; i < stats_.size(); ++i) result.learn_stats[i] += stats_[i];
+    ++result.learn_calls;
+    ++totals_.learn_calls;
+  }
+}
+
+// The outcome the env's last signals say, and the learn statistics averaged over the
+// episode's calls.
+void Trainer::end_episode(const EnvStep& last, bool training, EpisodeResult& result) const {
+  const Signals& signals = last.signals;
+  if (reached_signal_ >= 0) result.success = signals[static_cast<std::size_t>(reached_signal_)] != 0;
+  if (collided_signal_ >= 0) result.collided = signals[static_cast<std::size_t>(collided_signal_)] != 0;
+  if (out_of_bounds_signal_ >= 0) {
+    result.out_of_bounds = signals[static_cast<std::size_t>(out_of_bounds_signal_)] != 0;
+  }
+  for (double& stat : result.learn_stats) {
+    stat = result.learn_calls > 0 ? stat / static_cast<double>(result.learn_calls) : NAN;
+  }
+  result.total_steps = training ? totals_.steps : 0;
+  result.wall_time_s = elapsed();
+}
+
 EpisodeResult Trainer::run_episode(std::int64_t episode, std::uint64_t seed, std::optional<std::uint64_t> world,
                                    double epsilon, Mode mode, std::int64_t step_budget, const RunObservers& observers) {
-  Environment& env = *ex_.env;
-  Agent& agent = *ex_.agent;
+  const RunSettings& run = ex_.spec.run;
   const bool training = mode == Mode::train;
   EpisodeResult result;
   result.episode = episode;
@@ -127,22 +174,10 @@ EpisodeResult Trainer::run_episode(std::int64_t episode, std::uint64_t seed, std
   EnvStep* now = &steps_[0];
   EnvStep* next = &steps_[1];
   checks_.at(episode, 0, !training);
-  // build_experiment made sure the env draws worlds when the run asks for them.
-  if (world) plugin_call(checks_.env(), "select_world()", [&] { env.select_world(*world); });
-  poison(*now);
-  plugin_call(checks_.env(), "reset()", [&] { env.reset(seed, *now); });  // lines 10-12
-  checks_.env_wrote(*now, "reset");
-  const std::uint64_t policy_seed = derive_seed(seed, seed_stream::episode_policy);
-  plugin_call(checks_.agent(), "begin_episode()", [&] { agent.begin_episode(policy_seed); });
-  if (training && ex_.guide) {
-    plugin_call(checks_.guide(), "begin_episode()", [&] { ex_.guide->begin_episode(policy_seed); });
-  }
-  for (std::size_t i = 0; i < ex_.rewards.size(); ++i) {
-    plugin_call(checks_.reward_term_plugin(i), "reset()", [&] { ex_.rewards[i].term->reset(); });
-  }
+  begin_episode(seed, world, training, *now);
   for (RunObserver* o : observers) o->on_step(episode, 0, *now, false);
 
-  const std::int64_t limit = std::min(ex_.run.max_steps, step_budget);
+  const std::int64_t limit = std::min(run.max_steps, step_budget);
   // ε per step (line 14), or once for the whole episode (exploration.epsilon_per: episode).
   const bool whole_episode = training && exploration_.per_episode();
   const bool episode_explores = whole_episode && exploration_.explores(epsilon, explore_rng_);
@@ -156,33 +191,23 @@ EpisodeResult Trainer::run_episode(std::int64_t episode, std::uint64_t seed, std
     act(now->obs, explores(), training);  // lines 14-16
 
     poison(*next);
-    plugin_call(checks_.env(), "step()", [&] { env.step(action_, *next); });  // lines 17-18
+    plugin_call(checks_.env(), "step()", [&] { ex_.env->step(action_, *next); });  // lines 17-18
     checks_.env_wrote(*next, "step");
     const double r = reward(next->signals, now->signals, result.terms);  // line 19
     result.total_return += r;
     result.discounted_return += discount * r;
-    discount *= ex_.run.discount;
+    discount *= run.discount;
 
     const bool terminated = next->terminated;
     const bool truncated = !terminated && t >= limit;
     for (RunObserver* o : observers) o->on_step(episode, t, *next, terminated || truncated);
     if (training) {
-      const bool ends = terminated || (truncated && ex_.run.time_limit_ends_task);  // run.time_limit
-      plugin_call(checks_.buffer(), "add()", [&] {                                  // line 20
+      const bool ends = terminated || (truncated && run.time_limit_ends_task);  // run.time_limit
+      plugin_call(checks_.buffer(), "add()", [&] {                             // line 20
         ex_.buffer->add({now->obs, action_, static_cast<float>(r), next->obs, ends, truncated && !ends});
       });
       ++totals_.steps;
-      // Line 22, every train_freq-th step, gradient_steps times.
-      if (ex_.buffer->size() >= static_cast<std::size_t>(ex_.run.learn_start) &&
-          totals_.steps % ex_.run.train_freq == 0) {
-        for (std::int64_t g = 0; g < ex_.run.gradient_steps; ++g) {
-          plugin_call(checks_.agent(), "learn()", [&] { agent.learn(*ex_.buffer, learn_rng_, stats_); });
-          checks_.learn_stats(stats_);
-          for (std::size_t i = 0; i < stats_.size(); ++i) result.learn_stats[i] += stats_[i];
-          ++result.learn_calls;
-          ++totals_.learn_calls;
-        }
-      }
+      learn(result);
     }
     std::swap(now, next);  // line 21
     if (terminated || truncated) {
@@ -190,23 +215,14 @@ EpisodeResult Trainer::run_episode(std::int64_t episode, std::uint64_t seed, std
       break;
     }
   }
-  if (reached_signal_ >= 0) result.success = now->signals[static_cast<std::size_t>(reached_signal_)] != 0;
-  if (collided_signal_ >= 0) result.collided = now->signals[static_cast<std::size_t>(collided_signal_)] != 0;
-  if (out_of_bounds_signal_ >= 0) {
-    result.out_of_bounds = now->signals[static_cast<std::size_t>(out_of_bounds_signal_)] != 0;
-  }
-  for (double& stat : result.learn_stats) {
-    stat = result.learn_calls > 0 ? stat / static_cast<double>(result.learn_calls) : NAN;
-  }
-  result.total_steps = training ? totals_.steps : 0;
-  result.wall_time_s = elapsed();
+  end_episode(*now, training, result);
   for (RunObserver* o : observers) o->on_episode(result);
   return result;
 }
 
 TrainingTotals Trainer::train(const RunObservers& observers, const std::function<bool()>& stop) {
   start_ = std::chrono::steady_clock::now();
-  const RunSettings& run = ex_.run;
+  const RunSettings& run = ex_.spec.run;
   auto more_episodes = [&] { return run.episodes == 0 || totals_.episodes < run.episodes; };
   auto more_steps = [&] { return run.total_steps == 0 || totals_.steps < run.total_steps; };
   while (more_episodes() && more_steps() && !(stop && stop())) {  // line 9
@@ -229,8 +245,8 @@ std::vector<EpisodeResult> Trainer::evaluate(std::int64_t episodes, const RunObs
   elapsed_before_ = 0;
   std::vector<EpisodeResult> results;
   for (std::int64_t i = 0; i < episodes; ++i) {
-    results.push_back(run_episode(i + 1, eval_episode_seed(ex_.run.seed, i), eval_world(ex_.run, i), 0, Mode::evaluate,
-                                  ex_.run.max_steps, observers));
+    results.push_back(run_episode(i + 1, eval_episode_seed(ex_.spec.run.seed, i), eval_world(ex_.spec.run, i), 0, Mode::evaluate,
+                                  ex_.spec.run.max_steps, observers));
   }
   start_ = training_start;
   elapsed_before_ = training_before;

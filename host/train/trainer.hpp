@@ -90,6 +90,9 @@ class Trainer {
   enum class Mode { train, evaluate };
   EpisodeResult run_episode(std::int64_t episode, std::uint64_t seed, std::optional<std::uint64_t> world,
                             double epsilon, Mode mode, std::int64_t step_budget, const RunObservers& observers);
+  void begin_episode(std::uint64_t seed, std::optional<std::uint64_t> world, bool training, EnvStep& first);
+  void learn(EpisodeResult& result);
+  void end_episode(const EnvStep& last, bool training, EpisodeResult& result) const;
   void act(const Observation& obs, bool explores, bool training);
   double reward(const Signals& now, const Signals& before, std::vector<double>& term_sums);
   double elapsed() const;

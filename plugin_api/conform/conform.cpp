@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstring>
 #include <iostream>
 #include <vn/params_yaml.hpp>
@@ -46,14 +47,9 @@ void specs_from_env(const std::string& env) {
   const PluginFinder finder = PluginFinder::standard({g_options.plugin.parent_path()});
   const LoadedPlugin& p = finder.find(Kind::env, env);
   g_env_name = p.descriptor->name;
-  YAML::Node map(YAML::NodeType::Map);
-  for (const auto& assignment : g_options.env_sets) {
-    auto [key, value] = parse_assignment(assignment, "expected key=value, a parameter of the --env");
-    map[key] = value;
-  }
-  const Params env_params = params_from_yaml(
-      map, "params", p.schema, [](const std::string& path) { return "--env-set " + path; },
-      "env '" + std::string(p.descriptor->name) + "'", "vnhost plugins show " + std::string(p.descriptor->name));
+  const Params env_params =
+      params_from_assignments(g_options.env_sets, "--env-set", p.schema, "env '" + std::string(p.descriptor->name) + "'",
+                              "vnhost plugins show " + std::string(p.descriptor->name));
   g_env = create<Environment>(p, env_params, Context{logger(), 1, {}, {}});
   g_observation = g_env->observation_spec();
   g_action = g_env->action_spec();
@@ -72,18 +68,23 @@ Logger& logger() {
 }
 
 Params params(const std::vector<std::string>& extra) {
-  YAML::Node map(YAML::NodeType::Map);
-  auto put = [&](const std::string& assignment, bool if_absent) {
-    auto [key, value] = parse_assignment(assignment, "expected key=value, a parameter of the plugin");
-    if (if_absent && (map[key] || !plugin().schema.find(key))) return;
-    map[key] = value;
+  const std::string name = plugin().descriptor->name;
+  const std::string owner = std::string(to_string(plugin().descriptor->kind)) + " '" + name + "'";
+  const std::string help = "vnhost plugins show " + name;
+  // The --set values, then each of `extra` whose key the plugin takes and no --set gave.
+  std::vector<std::string> sets = g_options.sets;
+  auto key_of = [&](const std::string& s) {
+    return parse_assignment(s, "expected key=value, a parameter of " + owner + " (" + help + " lists them)").key;
   };
-  for (const auto& s : g_options.sets) put(s, false);
-  for (const auto& s : extra) put(s, true);
-  return params_from_yaml(
-      map, "params", plugin().schema, [](const std::string& path) { return "--set " + path; },
-      std::string(to_string(plugin().descriptor->kind)) + " '" + plugin().descriptor->name + "'",
-      "vnhost plugins show " + std::string(plugin().descriptor->name));
+  std::vector<std::string> given;
+  for (const auto& s : g_options.sets) given.push_back(key_of(s));
+  for (const auto& s : extra) {
+    const std::string key = key_of(s);
+    if (!plugin().schema.find(key) || std::find(given.begin(), given.end(), key) != given.end()) continue;
+    sets.push_back(s);
+    given.push_back(key);
+  }
+  return params_from_assignments(sets, "--set", plugin().schema, owner, help);
 }
 
 Observation random_observation(const ObservationSpec& spec, Rng& rng) {

@@ -36,6 +36,19 @@ Assignment parse_assignment(const std::string& text, const std::string& usage) {
   return a;
 }
 
+Params params_from_assignments(const std::vector<std::string>& assignments, const std::string& option,
+                               const Schema& schema, const std::string& owner, const std::string& help) {
+  YAML::Node map(YAML::NodeType::Map);
+  for (const std::string& text : assignments) {
+    auto [key, value] =
+        parse_assignment(text, "expected key=value, a parameter of " + owner + " (" + help + " lists them)");
+    map[key] = value;
+  }
+  // "params" makes the messages say "parameter"; the option itself names the bare key.
+  const Locate where = [&](const std::string& path) { return option + " " + path.substr(path.find('.') + 1); };
+  return params_from_yaml(map, "params", schema, where, owner, help);
+}
+
 std::string describe(const YAML::Node& node) {
   if (node.IsMap()) return "a map";
   if (node.IsSequence()) return "a list";

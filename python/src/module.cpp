@@ -172,15 +172,17 @@ class Session {
   static std::unique_ptr<Session> from(const std::string& yaml_or_path, bool is_text, const std::string& name,
                                        const std::vector<std::string>& sets) {
     return std::make_unique<Session>(
-        host::build_env_with_rewards(config_from(yaml_or_path, is_text, name, sets), python_log()));
+        host::build_env_with_rewards(
+            host::read_spec(config_from(yaml_or_path, is_text, name, sets), host::Sections::env_and_rewards),
+            python_log()));
   }
 
   // vnhost's episode `index` (0-based) of this config's run: its reset seed and world.
   std::pair<std::uint64_t, std::optional<std::uint64_t>> vnhost_episode(const std::string& mode,
                                                                         std::int64_t index) const {
     if (index < 0) throw Error("a vnhost episode's index counts from 0, not " + std::to_string(index));
-    if (mode == "train") return {host::train_episode_seed(ex_.run.seed, index), host::train_world(ex_.run, index)};
-    if (mode == "eval") return {host::eval_episode_seed(ex_.run.seed, index), host::eval_world(ex_.run, index)};
+    if (mode == "train") return {host::train_episode_seed(ex_.spec.run.seed, index), host::train_world(ex_.spec.run, index)};
+    if (mode == "eval") return {host::eval_episode_seed(ex_.spec.run.seed, index), host::eval_world(ex_.spec.run, index)};
     throw Error("a vnhost episode is ('train', index) or ('eval', index), not ('" + shorten(mode) + "', ...)");
   }
 
@@ -188,7 +190,7 @@ class Session {
   void start(std::uint64_t seed, std::optional<std::uint64_t> world) {
     env();  // not closed
     if (world && !ex_.env->select_world(*world)) {
-      throw Error("env '" + ex_.env_name + "' has one world and cannot fly world " + std::to_string(*world) +
+      throw Error("env '" + ex_.spec.env.name() + "' has one world and cannot fly world " + std::to_string(*world) +
                   ": leave options['world'] out");
     }
     ex_.env->reset(seed, steps_[now_]);
@@ -219,7 +221,7 @@ class Session {
     now_ = 1 - now_;
     ++t_;
     terminated_ = now.terminated;
-    truncated_ = !terminated_ && ex_.run.max_steps > 0 && t_ >= ex_.run.max_steps;
+    truncated_ = !terminated_ && ex_.spec.run.max_steps > 0 && t_ >= ex_.spec.run.max_steps;
     ended_ = terminated_ || truncated_;
   }
 
@@ -738,10 +740,10 @@ class Policy {
     if (role == "exploration.guide") {
       if (!ex_.guide) throw Error(config_or_run + " has no exploration.guide");
       agent_ = ex_.guide;
-      name_ = ex_.plugins[3].second->descriptor->name;
+      name_ = ex_.spec.guide->name();
     } else if (role == "agent") {
       agent_ = ex_.agent;
-      name_ = ex_.plugins[1].second->descriptor->name;
+      name_ = ex_.spec.agent.name();
     } else {
       throw Error("a policy's role is 'agent' or 'exploration.guide', not '" + shorten(role) + "'");
     }
@@ -781,7 +783,7 @@ class Rewards {
  public:
   Rewards(const std::string& yaml, const std::vector<std::string>& signals)
       : signals_(signals),
-        terms_(host::build_rewards(config_from(yaml, true, "viznav.Rewards", {}), signals, "the signals given",
+        terms_(host::build_rewards(host::read_spec(config_from(yaml, true, "viznav.Rewards", {}), host::Sections::rewards), signals, "the signals given",
                                    python_log())) {}
 
   std::vector<std::string> names() const {
@@ -863,7 +865,7 @@ PYBIND11_MODULE(_viznav, m) {
   py::register_exception<vn::Error>(m, "Error", PyExc_ValueError);
 
   m.def("resolved_config", [](const std::string& path, const std::vector<std::string>& sets) {
-    return to_python(vn::host::resolve_config(vn::host::load_config(path, sets)));
+    return to_python(vn::host::resolved_config(vn::host::read_spec(vn::host::load_config(path, sets))));
   });
 
   py::class_<Session>(m, "Session")
@@ -881,8 +883,8 @@ PYBIND11_MODULE(_viznav, m) {
       .def("close", &Session::close)
       .def("vnhost_episode", &Session::vnhost_episode)
       .def_property_readonly("spec", [](const Session& s) { return spec_of(s.env()); })
-      .def_property_readonly("env_name", [](const Session& s) { return s.built().env_name; })
-      .def_property_readonly("max_steps", [](const Session& s) { return s.built().run.max_steps; })
+      .def_property_readonly("env_name", [](const Session& s) { return s.built().spec.env.name(); })
+      .def_property_readonly("max_steps", [](const Session& s) { return s.built().spec.run.max_steps; })
       .def_property_readonly("reward_names", [](const Session& s) {
         std::vector<std::string> names;
         for (const auto& w : s.built().rewards) names.push_back(w.name);

@@ -32,7 +32,7 @@ constexpr std::size_t kLongestMessage = 1000;
 
 std::string resolved_text(const vn::host::Config& config) {
   YAML::Emitter out;
-  out << vn::host::resolve_config(config);
+  out << vn::host::resolved_config(vn::host::read_spec(config));
   if (!out.good()) fail("the resolved config cannot be written as YAML: " + out.GetLastError());
   return out.c_str();
 }

@@ -82,6 +82,38 @@ std::vector<cv::Point> shadow(const std::vector<cv::Point2d>& outline, double to
   return hull;
 }
 
+// The picture darkened where `shade` (0-255) says a shadow falls.
+void darken(cv::Mat& picture, const cv::Mat& shade) {
+  cv::Mat lit, dark;
+  picture.convertTo(lit, CV_32FC3);
+  cv::cvtColor(shade, dark, cv::COLOR_GRAY2RGB);
+  dark.convertTo(dark, CV_32FC3, kShadowDarkness / 255);
+  lit = lit.mul(cv::Scalar::all(1) - dark);
+  lit.convertTo(picture, CV_8UC3);
+}
+
+// The start (a disc with a tick the way the drone faces) and the destination (a disc in
+// the ring of its reach radius), sized to the picture.
+void draw_marks(const MapMarks& marks, const Frame& frame, cv::Mat& picture) {
+  const int marker = std::max(5, cvRound(std::min(picture.cols, picture.rows) / 70.0));
+  const int rim = std::max(2, marker / 4);
+  const auto radius = [](double px) { return cvRound(px * kSubpixel); };
+  const cv::Point2d start = frame.at(marks.start.x(), marks.start.y());
+  const cv::Point2d facing = start + 2.0 * marker * cv::Point2d(std::sin(marks.start_yaw), -std::cos(marks.start_yaw));
+  cv::line(picture, fixed(start), fixed(facing), kRim, rim, cv::LINE_AA, kShift);
+  cv::circle(picture, fixed(start), radius(marker), rgb(kStart), cv::FILLED, cv::LINE_AA, kShift);
+  cv::circle(picture, fixed(start), radius(marker), kRim, rim, cv::LINE_AA, kShift);
+  const cv::Point destination = fixed(frame.at(marks.destination.x(), marks.destination.y()));
+  const double ring = marks.reach_radius / frame.metres_per_pixel;
+  if (ring > marker) {
+    cv::circle(picture, destination, radius(ring), kRim, rim + 2, cv::LINE_AA, kShift);
+    cv::circle(picture, destination, radius(ring), rgb(kDestination), rim, cv::LINE_AA, kShift);
+  }
+  cv::circle(picture, destination, radius(marker), rgb(kDestination), cv::FILLED, cv::LINE_AA, kShift);
+  cv::circle(picture, destination, radius(marker), kRim, rim, cv::LINE_AA, kShift);
+
+}
+
 }  // namespace
 
 void draw_top_down_map(const World& world, double t, const MapMarks& marks, int width, int height,
@@ -138,12 +170,7 @@ void draw_top_down_map(const World& world, double t, const MapMarks& marks, int 
   for (auto i = standing; i != order.end(); ++i)
     cv::fillConvexPoly(shade, shadow(footprint(world.bodies[*i], poses[*i], frame), top(*i), frame), 255, cv::LINE_AA,
                        kShift);
-  cv::Mat lit, dark;
-  picture.convertTo(lit, CV_32FC3);
-  cv::cvtColor(shade, dark, cv::COLOR_GRAY2RGB);
-  dark.convertTo(dark, CV_32FC3, kShadowDarkness / 255);
-  lit = lit.mul(cv::Scalar::all(1) - dark);
-  lit.convertTo(picture, CV_8UC3);
+  darken(picture, shade);
   for (auto i = standing; i != order.end(); ++i) paint(*i, true);
 
   std::vector<bool> shows(kinds.size(), false);
@@ -153,22 +180,7 @@ void draw_top_down_map(const World& world, double t, const MapMarks& marks, int 
       if (l[col] > 0) shows[l[col] - 1] = true;
   }
 
-  const int marker = std::max(5, cvRound(std::min(width, height) / 70.0));
-  const int rim = std::max(2, marker / 4);
-  const auto radius = [](double px) { return cvRound(px * kSubpixel); };
-  const cv::Point2d start = frame.at(marks.start.x(), marks.start.y());
-  const cv::Point2d facing = start + 2.0 * marker * cv::Point2d(std::sin(marks.start_yaw), -std::cos(marks.start_yaw));
-  cv::line(picture, fixed(start), fixed(facing), kRim, rim, cv::LINE_AA, kShift);
-  cv::circle(picture, fixed(start), radius(marker), rgb(kStart), cv::FILLED, cv::LINE_AA, kShift);
-  cv::circle(picture, fixed(start), radius(marker), kRim, rim, cv::LINE_AA, kShift);
-  const cv::Point destination = fixed(frame.at(marks.destination.x(), marks.destination.y()));
-  const double ring = marks.reach_radius / metres_per_pixel;
-  if (ring > marker) {
-    cv::circle(picture, destination, radius(ring), kRim, rim + 2, cv::LINE_AA, kShift);
-    cv::circle(picture, destination, radius(ring), rgb(kDestination), rim, cv::LINE_AA, kShift);
-  }
-  cv::circle(picture, destination, radius(marker), rgb(kDestination), cv::FILLED, cv::LINE_AA, kShift);
-  cv::circle(picture, destination, radius(marker), kRim, rim, cv::LINE_AA, kShift);
+  draw_marks(marks, frame, picture);
 
   out.image.resize({width, height, 3});
   for (int row = 0; row < height; ++row)

@@ -34,6 +34,12 @@ struct Assignment {
 };
 Assignment parse_assignment(const std::string& text, const std::string& usage);
 
+// A plugin's params from `option KEY=VALUE` assignments (vnhost plugins show's and
+// vn-conform's --set, vn-conform's --env-set), each key one param, checked as
+// params_from_yaml checks a params: map; messages locate a value as "--set KEY".
+Params params_from_assignments(const std::vector<std::string>& assignments, const std::string& option,
+                               const Schema& schema, const std::string& owner, const std::string& help);
+
 // `node` as a value of `type`; false when it is not one. Booleans are true/false only.
 bool value_from_yaml(const YAML::Node& node, ParamType type, ParamValue& out);
 
