@@ -354,36 +354,58 @@ class DepthPilot final : public vn::Agent {
     start_heading_ = wrap(std::atan2(nose.y(), nose.x()) - f[command_ + 2]);
   }
 
+  // One depth image and where it was taken from, as see()'s stages read it.
+  struct View {
+    const vn::DepthImage& depth;
+    const Eigen::Vector3d& position;
+    Eigen::Matrix3d rotation;
+    float far;           // ranges from here on are sky
+    int up_row, up_col;  // the neighbouring pixel that looks most nearly straight up in the world
+    int w() const { return depth.width; }
+    int h() const { return depth.height; }
+    float range(int row, int col) const { return depth.data[static_cast<std::size_t>(row) * depth.width + col]; }
+  };
+
+  // The pixel's ray in the body frame: pinhole with square pixels, centres at half pixels.
+  Eigen::Vector3d ray(const View& v, int row, int col) const {
+    const double right = (2 * (col + 0.5) / v.w() - 1) * tan_half_fov_;
+    const double down = (2 * (row + 0.5) / v.h() - 1) * tan_half_fov_ * v.h() / v.w();
+    return Eigen::Vector3d(1, right, down).normalized();
+  }
+  const Eigen::Vector3d& point(const View& v, int row, int col) const {
+    return points_[static_cast<std::size_t>(row) * v.w() + col];
+  }
+
   // The depth map into the top-down map (the header's "see").
   void see(const vn::DepthImage& depth, const Eigen::Vector3d& position, const Eigen::Quaterniond& q) {
-    const int w = depth.width, h = depth.height;
-    const Eigen::Matrix3d r = q.toRotationMatrix();
-    const float far = depth_max_ * 0.999f;
-    // The pixel's ray in the body frame: pinhole with square pixels, centres at half pixels.
-    auto ray = [&](int row, int col) {
-      const double right = (2 * (col + 0.5) / w - 1) * tan_half_fov_;
-      const double down = (2 * (row + 0.5) / h - 1) * tan_half_fov_ * h / w;
-      return Eigen::Vector3d(1, right, down).normalized();
-    };
-    points_.resize(static_cast<std::size_t>(w) * h);
-    for (int row = 0; row < h; ++row)
-      for (int col = 0; col < w; ++col) {
-        const float range = depth.data[static_cast<std::size_t>(row) * w + col];
-        points_[static_cast<std::size_t>(row) * w + col] =
-            range < far ? Eigen::Vector3d(position + r * (range * ray(row, col))) : Eigen::Vector3d::Constant(kInf);
-      }
-    auto point = [&](int row, int col) -> const Eigen::Vector3d& {
-      return points_[static_cast<std::size_t>(row) * w + col];
-    };
     // The neighbouring pixel that looks most nearly straight up in the world: up is (row −1,
     // col 0) level, and turns with the roll.
     const Eigen::Vector3d up = q.conjugate() * Eigen::Vector3d(0, 0, -1);
     const double up_angle = std::atan2(up.y(), -up.z());  // 0: up the image; positive: toward its right
-    const int up_row = -static_cast<int>(std::lround(std::cos(up_angle) * 1.4)),
-              up_col = static_cast<int>(std::lround(std::sin(up_angle) * 1.4));
-    auto range_at = [&](int row, int col) { return depth.data[static_cast<std::size_t>(row) * w + col]; };
+    const View v{depth,
+                 position,
+                 q.toRotationMatrix(),
+                 depth_max_ * 0.999f,
+                 -static_cast<int>(std::lround(std::cos(up_angle) * 1.4)),
+                 static_cast<int>(std::lround(std::sin(up_angle) * 1.4))};
+    points_.resize(static_cast<std::size_t>(v.w()) * v.h());
+    for (int row = 0; row < v.h(); ++row)
+      for (int col = 0; col < v.w(); ++col) {
+        const float range = v.range(row, col);
+        points_[static_cast<std::size_t>(row) * v.w() + col] =
+            range < v.far ? Eigen::Vector3d(position + v.rotation * (range * ray(v, row, col)))
+                          : Eigen::Vector3d::Constant(kInf);
+      }
+    mark_viewed(v);
+    find_facing(v);
+    find_tops(v);
+    record_surfaces(v);
+  }
+
+  // The cells the drone can see are open near its height.
+  void mark_viewed(const View& v) {
     // Where the drone is, it can be.
-    if (const int c = map_.at(position.x(), position.y()); c >= 0) {
+    if (const int c = map_.at(v.position.x(), v.position.y()); c >= 0) {
       const int i = c / map_.cols, j = c % map_.cols;
       for (int a = std::max(0, i - 1); a <= std::min(map_.rows - 1, i + 1); ++a)
         for (int b = std::max(0, j - 1); b <= std::min(map_.cols - 1, j + 1); ++b) map_.viewed[a * map_.cols + b] = 1;
@@ -391,14 +413,14 @@ class DepthPilot final : public vn::Agent {
     // The cells each ray crosses near the drone's height (view_below under it to
     // view_above over it) before it hits: every other pixel, as neighbouring rays cross the
     // same cells, up to view_range.
-    const double altitude = -position.z(), lowest = std::max(ground_height_, altitude - view_below_),
+    const double altitude = -v.position.z(), lowest = std::max(ground_height_, altitude - view_below_),
                  highest = altitude + view_above_;
-    for (int row = 0; row < h; row += 2)
-      for (int col = 0; col < w; col += 2) {
-        const Eigen::Vector3d d = r * ray(row, col);
-        const double end = std::min<double>(range_at(row, col), view_range_);
+    for (int row = 0; row < v.h(); row += 2)
+      for (int col = 0; col < v.w(); col += 2) {
+        const Eigen::Vector3d d = v.rotation * ray(v, row, col);
+        const double end = std::min<double>(v.range(row, col), view_range_);
         for (double t = 0; t < end - map_.cell; t += 0.5 * map_.cell) {
-          const Eigen::Vector3d p = position + t * d;
+          const Eigen::Vector3d p = v.position + t * d;
           const double height = -p.z();
           if ((height < lowest && d.z() > 0) || (height > highest && d.z() < 0)) break;
           if (height < lowest || height > highest) continue;
@@ -407,30 +429,37 @@ class DepthPilot final : public vn::Agent {
           map_.viewed[c] = 1;
         }
       }
-    // Per pixel: how much the surface faces up (-1) or down (+1), from its normal toward the
-    // camera where the four neighbours lie on it; and the top of the surface it is on, found
-    // by walking up the image (the world's up) while the surface goes on: a silhouette (sky
-    // or a surface much farther just above) or a surface facing up ends it there, the
-    // image's edge or a nearer surface leaves it unknown (NaN).
-    const std::size_t pixels = static_cast<std::size_t>(w) * h;
-    facing_.assign(pixels, 0);
-    for (int row = 1; row + 1 < h; ++row)
-      for (int col = 1; col + 1 < w; ++col) {
-        const float range = range_at(row, col);
-        if (!(range < far)) continue;
+  }
+
+  // Per pixel: how much the surface faces up (-1) or down (+1), from its normal toward the
+  // camera where the four neighbours lie on it.
+  void find_facing(const View& v) {
+    facing_.assign(static_cast<std::size_t>(v.w()) * v.h(), 0);
+    for (int row = 1; row + 1 < v.h(); ++row)
+      for (int col = 1; col + 1 < v.w(); ++col) {
+        const float range = v.range(row, col);
+        if (!(range < v.far)) continue;
         const float jump = 0.5f + 0.1f * range;
-        if (std::abs(range_at(row - 1, col) - range) < jump && std::abs(range_at(row + 1, col) - range) < jump &&
-            std::abs(range_at(row, col - 1) - range) < jump && std::abs(range_at(row, col + 1) - range) < jump) {
-          const Eigen::Vector3d& p = point(row, col);
-          Eigen::Vector3d normal =
-              (point(row, col + 1) - point(row, col - 1)).cross(point(row + 1, col) - point(row - 1, col));
-          if (normal.dot(position - p) < 0) normal = -normal;
+        if (std::abs(v.range(row - 1, col) - range) < jump && std::abs(v.range(row + 1, col) - range) < jump &&
+            std::abs(v.range(row, col - 1) - range) < jump && std::abs(v.range(row, col + 1) - range) < jump) {
+          const Eigen::Vector3d& p = point(v, row, col);
+          Eigen::Vector3d normal = (point(v, row, col + 1) - point(v, row, col - 1))
+                                       .cross(point(v, row + 1, col) - point(v, row - 1, col));
+          if (normal.dot(v.position - p) < 0) normal = -normal;
           if (normal.norm() > 0)
-            facing_[static_cast<std::size_t>(row) * w + col] = static_cast<float>(normal.z() / normal.norm());
+            facing_[static_cast<std::size_t>(row) * v.w() + col] = static_cast<float>(normal.z() / normal.norm());
         }
       }
+  }
+
+  // Per pixel: the top of the surface it is on, found by walking up the image (the world's
+  // up) while the surface goes on: a silhouette (sky or a surface much farther just above)
+  // or a surface facing up ends it there, the image's edge or a nearer surface leaves it
+  // unknown (NaN).
+  void find_tops(const View& v) {
+    const int w = v.w(), h = v.h();
     const float unknown = std::numeric_limits<float>::quiet_NaN(), pending = -kInf;
-    chain_top_.assign(pixels, pending);
+    chain_top_.assign(static_cast<std::size_t>(w) * h, pending);
     std::vector<std::size_t>& walk = walk_;
     for (int row = 0; row < h; ++row)
       for (int col = 0; col < w; ++col) {
@@ -443,17 +472,17 @@ class DepthPilot final : public vn::Agent {
             top = chain_top_[at];
             break;
           }
-          const float range = range_at(r0, c0);
-          if (!(range < far)) break;  // sky: no surface
+          const float range = v.range(r0, c0);
+          if (!(range < v.far)) break;  // sky: no surface
           walk.push_back(at);
-          const float height = static_cast<float>(-point(r0, c0).z());
+          const float height = static_cast<float>(-point(v, r0, c0).z());
           if (facing_[at] < -0.9f) {
             top = height;
             break;
           }
-          const int r1 = r0 + up_row, c1 = c0 + up_col;
+          const int r1 = r0 + v.up_row, c1 = c0 + v.up_col;
           if (r1 < 0 || r1 >= h || c1 < 0 || c1 >= w) break;  // the image's edge
-          const float above = range_at(r1, c1);
+          const float above = v.range(r1, c1);
           if (above > range + 1 + 0.1f * range) {  // a silhouette
             top = height;
             break;
@@ -466,11 +495,17 @@ class DepthPilot final : public vn::Agent {
         if (walk.empty() && chain_top_[static_cast<std::size_t>(row) * w + col] == pending)
           chain_top_[static_cast<std::size_t>(row) * w + col] = unknown;
       }
+  }
+
+  // Each surface pixel into its cell: its tops (capped where its surface's top is known)
+  // and bottoms (floored where open space is under it), and the cell's extent.
+  void record_surfaces(const View& v) {
+    const int w = v.w(), h = v.h();
     for (int row = 0; row < h; ++row)
       for (int col = 0; col < w; ++col) {
-        const float range = range_at(row, col);
-        if (!(range < far)) continue;
-        const Eigen::Vector3d& p = point(row, col);
+        const float range = v.range(row, col);
+        if (!(range < v.far)) continue;
+        const Eigen::Vector3d& p = point(v, row, col);
         const double height = -p.z();
         if (height < ground_height_) continue;
         const int c = map_.at(p.x(), p.y());
@@ -483,9 +518,9 @@ class DepthPilot final : public vn::Agent {
         top = std::max({top, static_cast<float>(height), capped ? chain : -kInf});
         // Floored: the pixel below sees sky or a surface much farther, or the surface faces
         // down (a crown's underside).
-        const int below_row = row - up_row, below_col = col - up_col;
+        const int below_row = row - v.up_row, below_col = col - v.up_col;
         const bool floored = facing > 0.5 || (below_row >= 0 && below_row < h && below_col >= 0 && below_col < w &&
-                                              range_at(below_row, below_col) > range + 1 + 0.1 * range);
+                                              v.range(below_row, below_col) > range + 1 + 0.1 * range);
         float& bottom = floored ? map_.floored[c] : map_.grounded[c];
         bottom = std::min(bottom, static_cast<float>(height));
         Eigen::Vector4f& box = map_.extent[c];
@@ -496,6 +531,13 @@ class DepthPilot final : public vn::Agent {
 
   // Cells' tops, the map the simulated steps keep clear of, and the field (the header's "plan").
   void plan() {
+    find_heights();
+    find_clearances();
+    find_field();
+  }
+
+  // Each cell's top (inf where a surface rises above what is known of it) and bottom.
+  void find_heights() {
     const int rows = map_.rows, cols = map_.cols, n = map_.size();
     top_.assign(n, -kInf);
     bottom_.assign(n, 0.0f);
@@ -517,7 +559,11 @@ class DepthPilot final : public vn::Agent {
         // A cell rises from the ground unless its lowest point has open space under it.
         bottom_[c] = map_.floored[c] < map_.grounded[c] - 0.3f ? map_.floored[c] : 0.0f;
       }
-    // Distance from each cell's centre to the nearest blocking cell's square, within clearance.
+  }
+
+  // Distance from each cell's centre to the nearest blocking cell's square, within clearance.
+  void find_clearances() {
+    const int rows = map_.rows, cols = map_.cols, n = map_.size();
     const float block = static_cast<float>(cruise_altitude_ - vertical_margin_),
                 under = static_cast<float>(cruise_altitude_ + vertical_margin_);
     const double horizon = std::max(clearance_, near_radius_);
@@ -536,7 +582,12 @@ class DepthPilot final : public vn::Agent {
             d = std::min(d, static_cast<float>(std::sqrt(x * x + y * y)));
           }
       }
-    // Dijkstra from the reach circle at cruise altitude.
+  }
+
+  // Dijkstra from the reach circle at cruise altitude: each cell's cost of the way to the
+  // destination, and the cell it goes on to.
+  void find_field() {
+    const int rows = map_.rows, cols = map_.cols, n = map_.size();
     field_.assign(n, kInf);
     parent_.assign(n, -1);
     const double dz = cruise_altitude_ + destination_seen_.z();
