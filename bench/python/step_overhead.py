@@ -55,33 +55,27 @@ def python_step_ms(steps, repetitions):
     return statistics.median(times)
 
 
-def vector_steps_per_s(n, steps, repetitions):
-    vector = viznav.VectorEnv(neighborhood, n)
+def vector_steps_per_s(n, steps, repetitions, batch_size=None):
+    """Steps/s of n envs: step() all of them at once, or with a batch_size, EnvPool's way:
+    recv() the envs done first, send() them their next actions."""
+    vector = viznav.VectorEnv(neighborhood, n, batch_size=batch_size)
     rng = np.random.default_rng(3)
     low, high = vector.single_action_space.low, vector.single_action_space.high
-    vector.reset(seed=0)
-    rates = []
-    for _ in range(repetitions):
-        start = time.perf_counter()
-        for _ in range(steps):
-            vector.step(rng.uniform(low, high, size=(n, low.size)).astype(np.float32))
-        rates.append(n * steps / (time.perf_counter() - start))
-    vector.close()
-    return statistics.median(rates)
+    if batch_size is None:
+        vector.reset(seed=0)
+        calls, step = steps, lambda: vector.step(rng.uniform(low, high, size=(n, low.size)).astype(np.float32))
+    else:
+        vector.async_reset(seed=0)
 
-
-def async_vector_steps_per_s(n, steps, repetitions):
-    """EnvPool's way: recv() the env that is done first, send() it its next action."""
-    vector = viznav.VectorEnv(neighborhood, n, batch_size=1)
-    rng = np.random.default_rng(3)
-    low, high = vector.single_action_space.low, vector.single_action_space.high
-    vector.async_reset(seed=0)
-    rates = []
-    for _ in range(repetitions):
-        start = time.perf_counter()
-        for _ in range(n * steps):
+        def step():
             env_id = vector.recv()[4]["env_id"]
-            vector.send(rng.uniform(low, high, size=(1, low.size)).astype(np.float32), env_id)
+            vector.send(rng.uniform(low, high, size=(env_id.size, low.size)).astype(np.float32), env_id)
+        calls = n * steps // batch_size
+    rates = []
+    for _ in range(repetitions):
+        start = time.perf_counter()
+        for _ in range(calls):
+            step()
         rates.append(n * steps / (time.perf_counter() - start))
     vector.close()
     return statistics.median(rates)
@@ -100,7 +94,7 @@ def main():
     print(f"Python's overhead:            {100 * (py / cpp - 1):+.1f}%  (target <= 5%)")
     one = vector_steps_per_s(1, args.steps, args.repetitions)
     two = vector_steps_per_s(2, args.steps, args.repetitions)
-    two_async = async_vector_steps_per_s(2, args.steps, args.repetitions)
+    two_async = vector_steps_per_s(2, args.steps, args.repetitions, batch_size=1)
     print(f"VectorEnv n=1: {one:.1f} steps/s, n=2: {two:.1f} steps/s: {two / one:.2f}x")
     print(f"VectorEnv n=2, batch_size=1 (send/recv): {two_async:.1f} steps/s: {two_async / one:.2f}x  (target >= 1.7x)")
     print(f"C++, two envs in two threads: {cpp_two:.1f} steps/s: {cpp_two * cpp / 1e3:.2f}x one C++ env")
