@@ -1,22 +1,17 @@
 // Checkpoint and resume: a run killed with SIGKILL part way resumes from its last
 // checkpoint and ends with the rows an uninterrupted run writes, none lost or repeated.
-#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstring>
 #include <fstream>
 #include <set>
-#include <thread>
 
 #include "run_vnhost.hpp"
 
-extern char** environ;
 
 namespace {
 namespace fs = std::filesystem;
@@ -66,26 +61,13 @@ std::vector<std::string> events_without_time(const fs::path& file) {
 // Runs `config` into `killed` and kills it with SIGKILL once it has checkpointed (every
 // `checkpoint_every` episodes) and written 3 or more rows past the checkpoint.
 void kill_past_a_checkpoint(const fs::path& config, const fs::path& killed, std::size_t checkpoint_every) {
-  const std::string out = killed.string();
-  std::vector<std::string> args{VNHOST, "run", config.string(), "--out", out};
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid;
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  ASSERT_EQ(posix_spawn(&pid, VNHOST, &actions, nullptr, argv.data(), environ), 0);
-  bool past_checkpoint = false;
-  for (int i = 0; i < 4000 && !past_checkpoint; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-    past_checkpoint = fs::exists(killed / "checkpoint.bin") &&
-                      lines_of(read_file(killed / "episodes.csv")).size() % checkpoint_every >= 3;
-  }
-  ::kill(pid, SIGKILL);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  posix_spawn_file_actions_destroy(&actions);
+  const auto [past_checkpoint, status] = vn::test::stop_when(
+      {VNHOST, "run", config.string(), "--out", killed.string()}, "",
+      [&] {
+        return fs::exists(killed / "checkpoint.bin") &&
+               lines_of(read_file(killed / "episodes.csv")).size() % checkpoint_every >= 3;
+      },
+      SIGKILL);
   ASSERT_TRUE(past_checkpoint) << "the run never got past a checkpoint";
   ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be killed";
   ASSERT_FALSE(fs::exists(killed / "summary.json"));
@@ -94,29 +76,12 @@ void kill_past_a_checkpoint(const fs::path& config, const fs::path& killed, std:
 // Runs `config` into `out`, sends `signal` once `rows` episodes are written (a second one
 // `again` ms later, if given), and returns the exit status; stdout goes to out.stdout.
 int signal_a_run(const fs::path& config, const fs::path& out, int signal, std::size_t rows = 5, int again = -1) {
-  std::vector<std::string> args{VNHOST, "run", config.string(), "--out", out.string()};
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
   fs::create_directories(out.parent_path());
-  const std::string printed = out.string() + ".stdout";
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, printed.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  pid_t pid;
-  EXPECT_EQ(posix_spawn(&pid, VNHOST, &actions, nullptr, argv.data(), environ), 0);
-  for (int i = 0; i < 4000 && lines_of(read_file(out / "episodes.csv")).size() < rows + 1; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
-  ::kill(pid, signal);
-  if (again >= 0) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(again));
-    ::kill(pid, signal);
-  }
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  posix_spawn_file_actions_destroy(&actions);
-  return status;
+  const auto stopped = vn::test::stop_when(
+      {VNHOST, "run", config.string(), "--out", out.string()}, out.string() + ".stdout",
+      [&] { return lines_of(read_file(out / "episodes.csv")).size() >= rows + 1; }, signal, 4000, again);
+  EXPECT_NE(stopped.status, -1) << "vnhost did not start";
+  return stopped.status;
 }
 
 // Ctrl-C (a real SIGINT) and SIGTERM: the run ends its episode, writes its checkpoint and

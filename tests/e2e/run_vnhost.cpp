@@ -3,23 +3,47 @@
 #include "plugin_test_support.hpp"
 
 #include <gtest/gtest.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
+#include <thread>
+
+extern char** environ;
 
 namespace vn::test {
 namespace fs = std::filesystem;
 
 fs::path test_dir() { return fresh_dir("e2e"); }
 
-std::string read_file(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+Stopped stop_when(std::vector<std::string> args, const fs::path& printed, const std::function<bool()>& ready,
+                  int signal, int polls, int again_ms) {
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  const std::string out = printed.empty() ? "/dev/null" : printed.string();
+  posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  pid_t pid;
+  const bool started = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ) == 0;
+  posix_spawn_file_actions_destroy(&actions);
+  if (!started) return {false, -1};
+  bool was_ready = false;
+  for (int i = 0; i < polls && !(was_ready = ready()); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  ::kill(pid, signal);
+  if (again_ms >= 0) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(again_ms));
+    ::kill(pid, signal);
+  }
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return {was_ready, status};
 }
 
 std::vector<std::string> lines_of(const std::string& text) {

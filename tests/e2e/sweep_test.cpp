@@ -1,9 +1,7 @@
 // vnhost sweep and report as a user runs them: parallel runs into their own folders, a
 // restarted sweep skips what finished, and the same sweep over MPI ranks reports the same.
-#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 
 #include <chrono>
@@ -168,8 +166,6 @@ TEST(Sweep, OverMpiRanksReportsWhatALocalSweepReports) {
   }
 }
 
-// SIGTERM to a sweep alone is passed on to its runs: each stops at its checkpoint, no new
-// one starts, and the sweep exits 143 saying how to go on; the same command then finishes it.
 // A sweep of slow runs (six seconds each, an episode every half second) in `dir`.
 void write_slow_sweep(const fs::path& dir) {
   write_sweep(dir, (dir / "out").string());
@@ -187,14 +183,6 @@ void write_slow_sweep(const fs::path& dir) {
 // episodes, and sends the process `signal`; returns that run's folder and the exit status.
 std::pair<fs::path, int> stop_a_sweep(const fs::path& dir, std::vector<std::string> args, const fs::path& printed,
                                       int signal) {
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, printed.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  pid_t pid;
-  if (posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ) != 0) return {};
   auto first_run = [&]() -> fs::path {
     std::error_code ec;
     for (auto it = fs::recursive_directory_iterator(dir / "out", ec); !ec && it != fs::recursive_directory_iterator();
@@ -204,16 +192,14 @@ std::pair<fs::path, int> stop_a_sweep(const fs::path& dir, std::vector<std::stri
     return {};
   };
   fs::path run;
-  for (int i = 0; i < 10000; ++i) {
-    run = first_run();
-    if (!run.empty() && lines_of(read_file(run / "episodes.csv")).size() >= 3) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
-  ::kill(pid, signal);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  posix_spawn_file_actions_destroy(&actions);
-  return {run, status};
+  const auto stopped = vn::test::stop_when(
+      std::move(args), printed,
+      [&] {
+        run = first_run();
+        return !run.empty() && lines_of(read_file(run / "episodes.csv")).size() >= 3;
+      },
+      signal, 10000);
+  return {run, stopped.status};
 }
 
 // SIGTERM to a sweep alone is passed on to its runs: each stops at its checkpoint, no new

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <functional>
 #include <memory>
 #include <string>
@@ -76,6 +78,12 @@ class RemoveFoldersOfPassedTests : public ::testing::EmptyTestEventListener {
   }
   std::vector<std::filesystem::path> folders;
 };
+
+// A file's bytes as they are on disk ("" when it cannot be read).
+inline std::string read_file(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
 
 // An empty temporary folder named after the running test and `name`.
 inline std::filesystem::path fresh_dir(const std::string& name) {

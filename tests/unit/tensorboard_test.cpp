@@ -17,13 +17,6 @@ using vn::host::keep_events_through_step;
 using vn::host::masked_crc32c;
 using vn::host::scalar_event;
 
-std::string bytes_of(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 TEST(TensorBoard, TheRecordChecksumIsCrc32cMaskedAsTensorFlowMasksIt) {
   // CRC-32C("123456789") is 0xE3069283 (RFC 3720's check value); rotated right by 15 bits
   // and 0xa282ead8 added: 0x2507C60D + 0xA282EAD8 = 0xC78AB0E5.
@@ -55,14 +48,14 @@ TEST(TensorBoard, AResumedRunKeepsTheEventsThroughItsCheckpointAndDropsAHalfWrit
   const std::string third = event_record(scalar_event(3.0, 300, {{"a", 3}}));
   std::ofstream(file, std::ios::binary) << first << second << third.substr(0, third.size() - 3);
   keep_events_through_step(file, 1000);
-  EXPECT_EQ(bytes_of(file), first + second);  // the third was cut short by a kill
+  EXPECT_EQ(vn::test::read_file(file), first + second);  // the third was cut short by a kill
   keep_events_through_step(file, 199);
-  EXPECT_EQ(bytes_of(file), first);
+  EXPECT_EQ(vn::test::read_file(file), first);
   // Cut inside a record's header, or in its length's checksum: the whole records stay.
   for (const std::size_t cut : {std::size_t{5}, std::size_t{13}, second.size() - 1}) {
     std::ofstream(file, std::ios::binary) << first << second.substr(0, cut);
     keep_events_through_step(file, 1000);
-    EXPECT_EQ(bytes_of(file), first) << "cut at " << cut;
+    EXPECT_EQ(vn::test::read_file(file), first) << "cut at " << cut;
   }
 }
 
