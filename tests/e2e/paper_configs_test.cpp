@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
+#include <map>
+
 #include "run_vnhost.hpp"
 
 namespace {
@@ -98,13 +101,15 @@ TEST_P(VisionConfig, TrainsTwoEpisodesAsItIs) {
   const YAML::Node c = YAML::LoadFile((out / "config.yaml").string());
   EXPECT_DOUBLE_EQ(c["env"]["params"]["max_altitude"].as<double>(), 10);
   EXPECT_EQ(c["run"]["train_worlds"].size(), 2u);
-  // Ten 1 s steps, or the finer recipe's twenty of 0.5 s: the same 10 s of flight.
-  const bool fine = GetParam().ends_with("_fine");
-  EXPECT_EQ(c["run"]["max_steps"].as<int>(), fine ? 20 : 10);
-  EXPECT_DOUBLE_EQ(c["env"]["params"]["step_seconds"].as<double>(), fine ? 0.5 : 1.0);
+  // Ten 1 s steps, or the finer recipes' twenty of 0.5 s and forty of 0.25 s: the same 10 s
+  // of flight.
+  const std::map<std::string, double> step = {{"course/neighborhood_fine", 0.5}, {"course/neighborhood_finer", 0.25}};
+  const double seconds = step.contains(GetParam()) ? step.at(GetParam()) : 1.0;
+  EXPECT_DOUBLE_EQ(c["env"]["params"]["step_seconds"].as<double>(), seconds);
+  EXPECT_EQ(c["run"]["max_steps"].as<int>(), static_cast<int>(std::lround(10 / seconds)));
 }
 
 INSTANTIATE_TEST_SUITE_P(Recipes, VisionConfig,
                          ::testing::Values("neighborhood", "city", "course/neighborhood", "course/neighborhood_timed",
-                                           "course/neighborhood_fine", "course/city_timed"),
+                                           "course/neighborhood_fine", "course/neighborhood_finer", "course/city_timed"),
                          test_name);
