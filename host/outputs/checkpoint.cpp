@@ -79,9 +79,15 @@ bool read_checkpoint(const fs::path& run_folder, TrainerState& state, Agent& age
   });
   read_section(in, "agent", name,
                [&](CheckpointReader& s) { plugin_call("the agent", "load()", [&] { agent.load(s.stream()); }); });
-  if (buffer)
+  if (buffer) {
     read_section(in, "buffer", name,
                  [&](CheckpointReader& s) { plugin_call("the buffer", "load()", [&] { buffer->load(s.stream()); }); });
+    // The buffer's is the last section: bytes after it are no part of what was written.
+    if (in.peek() != std::ifstream::traits_type::eof()) {
+      throw Error(name + ": the checkpoint is corrupted (bytes after its last section, 'buffer'); start the run "
+                  "again, or resume from a copy of the run folder");
+    }
+  }
   state = read;
   return true;
 }
