@@ -38,7 +38,7 @@ option(VN_E2E_TESTS "Build the e2e tests and the SDK test" ON)
 if(VN_E2E_TESTS)
 vn_add_test(e2e_tests e2e/run_test.cpp e2e/bad_input_test.cpp e2e/cli_test.cpp e2e/resume_test.cpp
   e2e/sweep_test.cpp e2e/pictures_test.cpp e2e/paper_configs_test.cpp e2e/plugins_show_test.cpp
-  e2e/run_folder_test.cpp e2e/non_finite_test.cpp e2e/run_vnhost.cpp)
+  e2e/run_folder_test.cpp e2e/non_finite_test.cpp e2e/vision_learning_test.cpp e2e/run_vnhost.cpp)
 target_include_directories(e2e_tests PRIVATE e2e)
 target_link_libraries(e2e_tests PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(e2e_tests PRIVATE VNHOST="$<TARGET_FILE:vnhost>" VN_CONFORM="$<TARGET_FILE:vn-conform>")
