@@ -13,7 +13,20 @@ import sys
 
 
 def values(folders: str, key: str) -> list[float]:
-    return [float(json.loads((pathlib.Path(f) / "summary.json").read_text())[key]) for f in folders.split()]
+    """KEY of each folder's summary.json; a folder without one, or a summary without KEY, is
+    one line that says which (a run still under way has no summary.json yet)."""
+    out = []
+    for f in folders.split():
+        summary = pathlib.Path(f) / "summary.json"
+        if not summary.is_file():
+            raise SystemExit(f"welch.py: {summary}: no such file: is {f} a finished run folder?")
+        figures = json.loads(summary.read_text())
+        if key not in figures:
+            raise SystemExit(f"welch.py: {summary} has no '{key}'; it has: {', '.join(sorted(figures))}")
+        out.append(float(figures[key]))
+    if len(out) < 2:
+        raise SystemExit(f"welch.py: '{folders}': a t-test needs at least two runs a side")
+    return out
 
 
 def t_tail(t: float, df: float) -> float:
