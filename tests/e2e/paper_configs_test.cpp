@@ -102,14 +102,21 @@ TEST_P(VisionConfig, TrainsTwoEpisodesAsItIs) {
   EXPECT_DOUBLE_EQ(c["env"]["params"]["max_altitude"].as<double>(), 10);
   EXPECT_EQ(c["run"]["train_worlds"].size(), 2u);
   // Ten 1 s steps, or the finer recipes' twenty of 0.5 s and forty of 0.25 s: the same 10 s
-  // of flight.
-  const std::map<std::string, double> step = {{"course/neighborhood_fine", 0.5}, {"course/neighborhood_finer", 0.25}};
-  const double seconds = step.contains(GetParam()) ? step.at(GetParam()) : 1.0;
-  EXPECT_DOUBLE_EQ(c["env"]["params"]["step_seconds"].as<double>(), seconds);
-  EXPECT_EQ(c["run"]["max_steps"].as<int>(), static_cast<int>(std::lround(10 / seconds)));
+  // of flight; the small settings' 40 m routes fly 6 s of 0.25 s steps.
+  struct Flight {
+    double step_seconds, seconds;
+  };
+  const std::map<std::string, Flight> flights = {{"course/neighborhood_fine", {0.5, 10}},
+                                                 {"course/neighborhood_finer", {0.25, 10}},
+                                                 {"course/neighborhood_small", {0.25, 6}},
+                                                 {"course/city_small", {0.25, 6}}};
+  const Flight flight = flights.contains(GetParam()) ? flights.at(GetParam()) : Flight{1.0, 10};
+  EXPECT_DOUBLE_EQ(c["env"]["params"]["step_seconds"].as<double>(), flight.step_seconds);
+  EXPECT_EQ(c["run"]["max_steps"].as<int>(), static_cast<int>(std::lround(flight.seconds / flight.step_seconds)));
 }
 
 INSTANTIATE_TEST_SUITE_P(Recipes, VisionConfig,
                          ::testing::Values("neighborhood", "city", "course/neighborhood", "course/neighborhood_timed",
-                                           "course/neighborhood_fine", "course/neighborhood_finer", "course/city_timed"),
+                                           "course/neighborhood_fine", "course/neighborhood_finer", "course/city_timed",
+                                           "course/neighborhood_small", "course/city_small"),
                          test_name);
