@@ -73,9 +73,9 @@ void kill_past_a_checkpoint(const fs::path& config, const fs::path& killed, std:
   ASSERT_FALSE(fs::exists(killed / "summary.json"));
 }
 
-// Runs `config` into `out`, sends `signal` once `rows` episodes are written (a second one
-// `again` ms later, if given), and returns the exit status; stdout goes to out.stdout.
-int signal_a_run(const fs::path& config, const fs::path& out, int signal, std::size_t rows = 5, int again = -1) {
+// Runs `config` into `out`, sends `signal` once `rows` episodes are written (with `again`,
+// a second one once the first is handled), and returns the exit status; stdout goes to out.stdout.
+int signal_a_run(const fs::path& config, const fs::path& out, int signal, std::size_t rows = 5, bool again = false) {
   fs::create_directories(out.parent_path());
   const auto stopped = vn::test::stop_when(
       {VNHOST, "run", config.string(), "--out", out.string()}, out.string() + ".stdout",
@@ -118,7 +118,7 @@ TEST(Resume, CtrlCKeepsTheRunAndItsResumeEndsAsAnUninterruptedOne) {
   std::string text = kConfig;
   text.replace(text.find("learn_ms: 0.5"), 13, "learn_ms: 50.");
   std::ofstream(slow) << text;
-  const int twice = signal_a_run(slow, dir / "twice", SIGINT, 1, 100);
+  const int twice = signal_a_run(slow, dir / "twice", SIGINT, 1, true);
   ASSERT_TRUE(WIFSIGNALED(twice)) << "a second Ctrl-C must end the run at once; it exited " << WEXITSTATUS(twice);
   EXPECT_EQ(WTERMSIG(twice), SIGINT);
 }

@@ -11,6 +11,7 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <fstream>
 #include <sstream>
 #include <thread>
 
@@ -21,8 +22,22 @@ namespace fs = std::filesystem;
 
 fs::path test_dir() { return fresh_dir("e2e"); }
 
+namespace {
+
+// Whether process `pid` has a handler installed for `signal` (its SigCgt mask in /proc): a
+// handler installed with SA_RESETHAND is gone once it has run.
+bool catches(pid_t pid, int signal) {
+  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+  for (std::string line; std::getline(status, line);) {
+    if (line.rfind("SigCgt:", 0) == 0) return (std::stoull(line.substr(7), nullptr, 16) >> (signal - 1)) & 1U;
+  }
+  return false;  // gone
+}
+
+}  // namespace
+
 Stopped stop_when(std::vector<std::string> args, const fs::path& printed, const std::function<bool()>& ready,
-                  int signal, int polls, int again_ms) {
+                  int signal, int polls, bool again) {
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -37,8 +52,10 @@ Stopped stop_when(std::vector<std::string> args, const fs::path& printed, const 
   bool was_ready = false;
   for (int i = 0; i < polls && !(was_ready = ready()); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(2));
   ::kill(pid, signal);
-  if (again_ms >= 0) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(again_ms));
+  if (again) {
+    // Two signals sent before the program runs are one pending signal: wait until the first
+    // has reached its handler, however long a loaded machine keeps the program off the CPU.
+    for (int i = 0; i < polls && catches(pid, signal); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
     ::kill(pid, signal);
   }
   int status = 0;

@@ -25,13 +25,14 @@ Outcome run_program(const std::string& program, const std::string& args, const s
 
 // Starts `args` (args[0] a path, or a name on PATH) with its stdout into `printed`
 // (/dev/null when empty), polls `ready` every 2 ms, at most `polls` times, then sends it
-// `signal` (a second time `again_ms` later, when given) and waits for it to end.
+// `signal` (with `again`, a second time once the program's handler has taken the first: a
+// handler installed with SA_RESETHAND, as vnhost's) and waits for it to end.
 struct Stopped {
   bool was_ready;  // ready() came true before the polls ran out
   int status;      // as waitpid gives it; -1: the program did not start
 };
 Stopped stop_when(std::vector<std::string> args, const std::filesystem::path& printed,
-                  const std::function<bool()>& ready, int signal, int polls = 4000, int again_ms = -1);
+                  const std::function<bool()>& ready, int signal, int polls = 4000, bool again = false);
 
 std::vector<std::string> lines_of(const std::string& text);
 std::vector<std::string> split(const std::string& line, char separator);
