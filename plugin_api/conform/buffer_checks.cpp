@@ -5,6 +5,7 @@
 // buffer with a `capacity` parameter is checked at capacity 64 unless --set says otherwise.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -51,44 +52,46 @@ void add_transitions(ReplayBuffer& buffer, int from, int to) {
 // Which transition column j of the batch holds, or -1 when no field says the same.
 int transition_in(const Batch& batch, int j) { return static_cast<int>(std::lround(batch.features(0, j))); }
 
-::testing::AssertionResult holds_transition(const Batch& batch, int j, int k) {
-  const Observation obs = observation_of(k), next = observation_of(k + 1);
-  const Eigen::VectorXf action = action_of(k);
+// Whether column j of (features, rgb, depth) is `o`, as the store keeps it.
+::testing::AssertionResult column_is(const Eigen::MatrixXf& features, const Eigen::MatrixXf& rgb,
+                                     const Eigen::MatrixXf& depth, int j, const Observation& o) {
   const float depth_tolerance = 1e-3f * std::max(1.0f, observation_spec().depth_max);
-  for (Eigen::Index i = 0; i < obs.features.size(); ++i) {
-    if (batch.features(i, j) != obs.features[i]) return ::testing::AssertionFailure() << "feature " << i << " of obs";
-    if (batch.next_features(i, j) != next.features[i]) {
-      return ::testing::AssertionFailure() << "feature " << i << " of next_obs";
+  for (Eigen::Index i = 0; i < o.features.size(); ++i) {
+    if (features(i, j) != o.features[i]) return ::testing::AssertionFailure() << "feature " << i;
+  }
+  for (Eigen::Index i = 0; i < rgb.rows(); ++i) {
+    if (std::abs(rgb(i, j) * 255 - o.rgb.data[static_cast<std::size_t>(i)]) > 0.51f) {
+      return ::testing::AssertionFailure() << "rgb value " << i;
     }
   }
-  for (Eigen::Index i = 0; i < batch.rgb.rows(); ++i) {
-    if (std::abs(batch.rgb(i, j) * 255 - obs.rgb.data[static_cast<std::size_t>(i)]) > 0.51f) {
-      return ::testing::AssertionFailure() << "rgb value " << i << " of obs";
-    }
-    if (std::abs(batch.next_rgb(i, j) * 255 - next.rgb.data[static_cast<std::size_t>(i)]) > 0.51f) {
-      return ::testing::AssertionFailure() << "rgb value " << i << " of next_obs";
+  for (Eigen::Index i = 0; i < depth.rows(); ++i) {
+    if (std::abs(depth(i, j) - o.depth.data[static_cast<std::size_t>(i)]) > depth_tolerance) {
+      return ::testing::AssertionFailure() << "depth value " << i;
     }
   }
-  for (Eigen::Index i = 0; i < batch.depth.rows(); ++i) {
-    if (std::abs(batch.depth(i, j) - obs.depth.data[static_cast<std::size_t>(i)]) > depth_tolerance) {
-      return ::testing::AssertionFailure() << "depth value " << i << " of obs";
-    }
-    if (std::abs(batch.next_depth(i, j) - next.depth.data[static_cast<std::size_t>(i)]) > depth_tolerance) {
-      return ::testing::AssertionFailure() << "depth value " << i << " of next_obs";
-    }
-  }
+  return ::testing::AssertionSuccess();
+}
+
+::testing::AssertionResult holds_transition(const Batch& batch, int j, int k) {
+  if (auto obs = column_is(batch.features, batch.rgb, batch.depth, j, observation_of(k)); !obs) return obs << " of obs";
+  auto next = column_is(batch.next_features, batch.next_rgb, batch.next_depth, j, observation_of(k + 1));
+  if (!next) return next << " of next_obs";
+  const Eigen::VectorXf action = action_of(k);
   for (Eigen::Index i = 0; i < action.size(); ++i) {
     if (batch.actions(i, j) != action[i]) return ::testing::AssertionFailure() << "action " << i;
   }
   if (batch.rewards[j] != 0.5f * static_cast<float>(k)) return ::testing::AssertionFailure() << "reward";
   if (batch.terminated[j] != (k % 5 == 4 ? 1.0f : 0.0f)) return ::testing::AssertionFailure() << "terminated";
+  if (batch.discounts.size() != batch.size() || batch.discounts[j] != 1.0f) {
+    return ::testing::AssertionFailure() << "discount (γ = 1 for one step by default)";
+  }
   return ::testing::AssertionSuccess();
 }
 
 ::testing::AssertionResult batch_shaped(const Batch& b, int n) {
   const ObservationSpec& s = observation_spec();
   if (b.size() != n || b.features.cols() != n || b.actions.cols() != n || b.weights.size() != n ||
-      b.terminated.size() != n || b.indices.size() != static_cast<std::size_t>(n)) {
+      b.terminated.size() != n || b.discounts.size() != n || b.indices.size() != static_cast<std::size_t>(n)) {
     return ::testing::AssertionFailure() << "the batch does not hold " << n << " samples in every field";
   }
   if (b.features.rows() != s.features() || b.rgb.rows() != static_cast<Eigen::Index>(s.rgb.size()) ||
@@ -137,6 +140,46 @@ TEST(Buffer, CapacityHoldsAndTheOldestAreOverwritten) {
     }
   }
   EXPECT_GT(seen.size(), capacity / 2) << "sampling reaches only part of the buffer";
+}
+
+// Returns{3, 0.5}: a sample's reward sums up to three rewards of its episode, halved at
+// each step (exact in floats), and its next_obs is the one after the last of them. Episodes
+// of 5 steps end truncated and terminated in turn; the newest episode is still under way,
+// and the buffer has wrapped around.
+TEST(Buffer, NStepReturnsSumTheRewardsOfTheirEpisode) {
+  auto buffer = make_buffer();
+  ASSERT_LE(buffer->capacity(), 100000u) << "set a small capacity with --set to check wrap-around";
+  const int kept = static_cast<int>(buffer->capacity());
+  const int added = kept + 38 - kept % 5;  // the last 3 begin an episode that goes on
+  for (int k = 0; k < added; ++k) {
+    const bool last = k % 5 == 4, terminated = last && k % 10 == 9;
+    buffer->add({observation_of(k), action_of(k), 0.5f * static_cast<float>(k), observation_of(k + 1), terminated,
+                 last && !terminated});
+  }
+  Rng rng(7);
+  Batch batch;
+  std::set<int> lengths;
+  for (int draw = 0; draw < 40; ++draw) {
+    buffer->sample(32, rng, batch, Returns{3, 0.5f});
+    ASSERT_TRUE(batch_shaped(batch, 32));
+    for (int j = 0; j < batch.size(); ++j) {
+      const int k = transition_in(batch, j);
+      ASSERT_TRUE(k >= added - kept && k < added) << "sampled a transition not held (" << k << ")";
+      const int episode_end = k - k % 5 + 4;  // the index of its episode's last transition
+      const int steps = std::min({3, episode_end - k + 1, added - k});
+      float reward = 0;
+      for (int i = 0; i < steps; ++i) reward += std::ldexp(0.5f * static_cast<float>(k + i), -i);
+      const bool terminated = k + steps - 1 == episode_end && episode_end % 10 == 9;
+      lengths.insert(steps);
+      ASSERT_TRUE(column_is(batch.features, batch.rgb, batch.depth, j, observation_of(k))) << "obs of " << k;
+      ASSERT_TRUE(column_is(batch.next_features, batch.next_rgb, batch.next_depth, j, observation_of(k + steps)))
+          << "the next_obs of transition " << k << "'s " << steps << "-step return is not observation " << k + steps;
+      ASSERT_EQ(batch.rewards[j], reward) << "transition " << k << ": the " << steps << "-step return";
+      ASSERT_EQ(batch.terminated[j], terminated ? 1.0f : 0.0f) << "transition " << k;
+      ASSERT_EQ(batch.discounts[j], std::ldexp(1.0f, -steps)) << "transition " << k << ": γ^" << steps;
+    }
+  }
+  EXPECT_EQ(lengths, (std::set<int>{1, 2, 3})) << "draws should meet returns of every length";
 }
 
 TEST(Buffer, SamplingMoreThanItHoldsIsAnError) {
@@ -225,6 +268,7 @@ TEST(Buffer, SaveLoadGivesIdenticalSamples) {
   EXPECT_EQ(x.depth, y.depth);
   EXPECT_EQ(x.actions, y.actions);
   EXPECT_EQ(x.rewards, y.rewards);
+  EXPECT_EQ(x.discounts, y.discounts);
   EXPECT_EQ(x.weights, y.weights);
   EXPECT_EQ(x.indices, y.indices);
 

@@ -12,12 +12,11 @@ class MemoryBuffer final : public ReplayBuffer {
   MemoryBuffer(const ObservationSpec& spec, bool prioritized) : spec_(spec), prioritized_(prioritized) {}
 
   void add(const Transition& t) override {
-    stored_.push_back({t.obs, t.action, t.reward, t.next_obs, t.terminated});
+    stored_.push_back({t.obs, t.action, t.reward, t.next_obs, t.terminated, t.terminated || t.truncated});
   }
   std::size_t size() const override { return stored_.size(); }
   std::size_t capacity() const override { return stored_.size() + 1000000; }
 
-  void sample(int n, Rng& rng, Batch& out) override;
 
   bool prioritized() const override { return prioritized_; }
   void update_priorities(std::span<const std::int64_t> indices, std::span<const float> td_errors) override {
@@ -34,6 +33,9 @@ class MemoryBuffer final : public ReplayBuffer {
   std::vector<float> sent_errors;
   int updates = 0;
 
+ protected:
+  void draw(int n, const Returns& returns, Rng& rng, Batch& out) override;
+
  private:
   struct Stored {
     Observation obs;
@@ -41,6 +43,7 @@ class MemoryBuffer final : public ReplayBuffer {
     float reward;
     Observation next_obs;
     bool terminated;
+    bool ends;  // the last of its episode: terminated or truncated
   };
   ObservationSpec spec_;
   bool prioritized_;

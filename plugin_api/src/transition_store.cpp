@@ -202,7 +202,10 @@ void TransitionStore::add(const Transition& t) {
   drop_unused_chunks();
 }
 
-void TransitionStore::gather(std::span<const std::int64_t> serials, Batch& out) const {
+void TransitionStore::gather(std::span<const std::int64_t> serials, const Returns& returns, Batch& out) const {
+  if (returns.steps < 1) {
+    throw Error(owner_ + ": an n-step return of " + std::to_string(returns.steps) + " steps; ask for 1 or more");
+  }
   const auto n = static_cast<Eigen::Index>(serials.size());
   const auto features = static_cast<Eigen::Index>(features_);
   out.features.resize(features, n);
@@ -214,7 +217,9 @@ void TransitionStore::gather(std::span<const std::int64_t> serials, Batch& out) 
   out.actions.resize(action_size_, n);
   out.rewards.resize(n);
   out.terminated.resize(n);
+  out.discounts.resize(n);
   out.indices.assign(serials.begin(), serials.end());
+  next_frames_.resize(serials.size());
 
   // Three passes, so the memory system fetches many samples' records, then their frames,
   // at once instead of one miss after another.
@@ -223,13 +228,34 @@ void TransitionStore::gather(std::span<const std::int64_t> serials, Batch& out) 
   float* const to_actions = out.actions.data();
   for (std::size_t k = 0; k < serials.size(); ++k) {
     const std::byte* r = record(slot_of(serials[k]));
-    std::memcpy(&out.rewards[static_cast<Eigen::Index>(k)], r + kRecordReward, sizeof(float));
-    std::memcpy(&out.terminated[static_cast<Eigen::Index>(k)], r + kRecordTerminated, sizeof(float));
     copy_floats(to_actions + k * actions, reinterpret_cast<const float*>(r + kRecordAction), actions);
     std::uint64_t f;
     std::memcpy(&f, r + kRecordFrame, sizeof(f));
+    // The return (Returns): the rewards of the transitions after this one while they
+    // continue its episode, which they do when their obs is this one's next_obs, the frame
+    // after its own (a new episode starts a new frame).
+    float reward, terminated, sum = 0, discount = 1;
+    std::uint64_t last = f;
+    for (int step = 0;;) {
+      std::memcpy(&reward, r + kRecordReward, sizeof(float));
+      std::memcpy(&terminated, r + kRecordTerminated, sizeof(float));
+      sum += discount * reward;
+      discount *= returns.gamma;
+      const std::int64_t next = serials[k] + ++step;
+      if (step == returns.steps || terminated != 0 || next == end_) break;
+      const std::byte* after = record(slot_of(next));
+      std::uint64_t g;
+      std::memcpy(&g, after + kRecordFrame, sizeof(g));
+      if (g != last + 1) break;
+      r = after;
+      last = g;
+    }
+    out.rewards[static_cast<Eigen::Index>(k)] = sum;
+    out.terminated[static_cast<Eigen::Index>(k)] = terminated;
+    out.discounts[static_cast<Eigen::Index>(k)] = discount;
+    next_frames_[k] = last + 1;
     __builtin_prefetch(frame(f));
-    __builtin_prefetch(frame(f + 1));
+    __builtin_prefetch(frame(last + 1));
   }
 
   // Raw pointers and plain loops: per sample, Eigen's column blocks cost more than the
@@ -239,9 +265,9 @@ void TransitionStore::gather(std::span<const std::int64_t> serials, Batch& out) 
   float* const to_depth[2] = {out.depth.data(), out.next_depth.data()};
   float* const to_rgb[2] = {out.rgb.data(), out.next_rgb.data()};
   for (std::size_t k = 0; k < serials.size(); ++k) {
-    const std::uint64_t obs = obs_frame(slot_of(serials[k]));
+    const std::uint64_t frames[2] = {obs_frame(slot_of(serials[k])), next_frames_[k]};
     for (std::size_t next = 0; next < 2; ++next) {
-      const std::byte* f = frame(obs + next);
+      const std::byte* f = frame(frames[next]);
       copy_floats(to_features[next] + k * features_, reinterpret_cast<const float*>(f), features_);
       if (depth_pixels_ > 0) {
         const auto* __restrict depth = reinterpret_cast<const std::uint16_t*>(f + 4 * features_);

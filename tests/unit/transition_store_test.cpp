@@ -25,7 +25,7 @@ std::vector<std::int64_t> held(const vn::TransitionStore& store) {
 void expect_holds_what_was_added(const vn::TransitionStore& store, const EpisodeWriter& writer,
                                  const vn::ObservationSpec& spec) {
   vn::Batch batch;
-  store.gather(held(store), batch);
+  store.gather(held(store), {}, batch);
   ASSERT_EQ(batch.size(), static_cast<int>(store.size()));
   for (int j = 0; j < batch.size(); ++j) {
     const std::int64_t serial = store.first_serial() + j;
@@ -78,7 +78,7 @@ TEST(TransitionStore, AnObsThatIsNotThePreviousNextObsGetsItsOwnFrame) {
   }
   EXPECT_EQ(store.frames(), 10u);
   vn::Batch batch;
-  store.gather(held(store), batch);
+  store.gather(held(store), {}, batch);
   for (int j = 0; j < batch.size(); ++j) {
     const int k = 3 + j;
     EXPECT_EQ(batch.features(0, j), 10 * k);
@@ -90,7 +90,7 @@ TEST(TransitionStore, AnObsThatIsNotThePreviousNextObsGetsItsOwnFrame) {
   vn::Observation obs = vn::test::observation(spec, 71);
   obs.depth.data[0] += 1;
   store.add({obs, action, 8, vn::test::observation(spec, 72), false, false});
-  store.gather(held(store), batch);
+  store.gather(held(store), {}, batch);
   EXPECT_NEAR(batch.depth(0, 4), obs.depth.data[0], vn::test::depth_tolerance(spec));
 }
 
@@ -110,7 +110,7 @@ TEST(TransitionStore, DepthIsWithinHalfAStepOfDepthMaxOver65535AndClamped) {
   const Eigen::VectorXf action = Eigen::VectorXf::Zero(1);
   store.add({obs, action, 0, next, true, false});
   vn::Batch batch;
-  store.gather(held(store), batch);
+  store.gather(held(store), {}, batch);
   const float half_step = 20.0f / 65535 / 2;  // 0.15 mm
   float worst = 0;
   for (int i = 0; i < 64; ++i) worst = std::max(worst, std::abs(batch.depth(i, 0) - obs.depth.data[i]));
@@ -148,8 +148,8 @@ void expect_same(const vn::TransitionStore& a, const vn::TransitionStore& b) {
   ASSERT_EQ(a.first_serial(), b.first_serial());
   EXPECT_EQ(a.frames(), b.frames());
   vn::Batch x, y;
-  a.gather(held(a), x);
-  b.gather(held(b), y);
+  a.gather(held(a), {}, x);
+  b.gather(held(b), {}, y);
   EXPECT_EQ(x.features, y.features);
   EXPECT_EQ(x.next_features, y.next_features);
   EXPECT_EQ(x.rgb, y.rgb);

@@ -59,6 +59,14 @@ Schema actor_critic_schema() {
   return Schema{}
       .integer("batch_size", 256, "transitions per update (Algorithm 2's N)", {.min = 1, .max = 65536})
       .number("gamma", 0.99, "discount factor γ", {.min = 0, .max = 1})
+      // Not in the paper (1: Algorithm 2 line 12's one-step target). n-step returns (Sutton &
+      // Barto 2018, §7.1; 3 in DrQ-v2) carry a reward n decisions back in one update instead
+      // of n, at the price of a bias toward the policy that flew the steps (here also the
+      // guide's ε-steps). vn::Returns says how a buffer sums them.
+      .integer("n_step", 1,
+               "rewards the TD target sums before it bootstraps: r_t + γ·r_{t+1} + … + γ^(n−1)·r_{t+n−1} + "
+               "γ^n·Q′(s_{t+n}), fewer where the episode ends; 1: the paper's r + γ·Q′(s′)",
+               {.min = 1, .max = 1000})
       .number("tau", 0.005, "target update rate τ: θ′ ← τθ + (1 − τ)θ′", {.min = 0, .max = 1})
       .number("actor_lr", 3e-4, "Adam learning rate of the actor", {.min = 0})
       .number("critic_lr", 3e-4, "Adam learning rate of the critics", {.min = 0})
@@ -128,6 +136,7 @@ ActorCritic::ActorCritic(const Params& p, const Context& context, int critics, s
       log_(context.log),
       batch_size_(static_cast<int>(p.integer("batch_size"))),
       gamma_(p.number("gamma")),
+      n_step_(static_cast<int>(p.integer("n_step"))),
       tau_(p.number("tau")),
       low_(context.action.low),
       high_(context.action.high),
@@ -193,7 +202,7 @@ State ActorCritic::state_of(const Eigen::MatrixXf& rgb, const Eigen::MatrixXf& d
 
 bool ActorCritic::sample(ReplayBuffer& buffer, Rng& rng) {
   if (buffer.size() < static_cast<std::size_t>(batch_size_)) return false;  // line 2
-  buffer.sample(batch_size_, rng, batch_);                                  // line 3
+  buffer.sample(batch_size_, rng, batch_, Returns{n_step_, static_cast<float>(gamma_)});  // line 3
   weighted_ = buffer.prioritized();                                         // lines 4-6: batch_.weights
   if (shift_.active()) {
     shift_.apply(batch_.rgb, batch_.depth, rng);
@@ -235,7 +244,7 @@ State ActorCritic::with_action(const State& s, nn::View action, nn::Buffer& into
 
 nn::View ActorCritic::td_target(nn::View next_q) {
   target_.resize(1, next_q.cols()).array() =
-      batch_.rewards.array() + static_cast<float>(gamma_) * (1.0f - batch_.terminated.array()) * next_q.array();
+      batch_.rewards.array() + batch_.discounts.array() * (1.0f - batch_.terminated.array()) * next_q.array();
   return target_.view();
 }
 

@@ -24,7 +24,9 @@
 // 2: Environment::top_down_map (a new virtual, so every env's vtable changed).
 // 3: Environment::select_world (a new virtual: a world per episode).
 // 4: Agent::begin_episode (a new virtual: a policy's per-episode state).
-#define VN_PLUGIN_ABI_VERSION 4
+// 5: ReplayBuffer::draw in place of a virtual sample, with n-step Returns and
+//    Batch::discounts (a new field).
+#define VN_PLUGIN_ABI_VERSION 5
 
 namespace vn {
 

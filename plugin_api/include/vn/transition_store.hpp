@@ -61,10 +61,12 @@ class TransitionStore {
     return end_ - static_cast<std::int64_t>(capacity_ - wrap(slot + capacity_ - next_slot_));
   }
 
-  // Writes the transitions numbered `serials` (all held) into `out`, one column each, and
-  // the serials into out.indices. out.weights is the buffer's to fill. The matrices are
-  // resized only when n or the specs change.
-  void gather(std::span<const std::int64_t> serials, Batch& out) const;
+  // Writes the transitions numbered `serials` (all held) into `out`, one column each, with
+  // the rewards, next observations and discounts of `returns` (an n-step return looks
+  // ahead through the transitions of the sample's episode added after it), and the serials
+  // into out.indices. out.weights is the buffer's to fill. The matrices are resized only
+  // when n or the specs change.
+  void gather(std::span<const std::int64_t> serials, const Returns& returns, Batch& out) const;
 
   // Bytes of memory the store holds (frames, transitions, spare frame memory).
   std::size_t memory_bytes() const;
@@ -133,6 +135,7 @@ class TransitionStore {
   bool last_ended_ = true;     // the last transition added was terminated or truncated
 
   std::vector<std::uint16_t> depth_scratch_;
+  mutable std::vector<std::uint64_t> next_frames_;  // gather's scratch: the frame of each sample's s'
 };
 
 }  // namespace vn

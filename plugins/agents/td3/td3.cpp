@@ -48,7 +48,7 @@ class Td3 final : public ActorCritic {
     const vn::actor_critic::State next_sa = with_action(next_state(), next_action_.view(), next_state_action_);
     next_q_.resize(1, batch_size()) = critic1.target.forward(next_sa).cwiseMin(critic2.target.forward(next_sa));
 
-    // Line 12: q′* = r + γ·(1 − terminated)·q̃′.
+    // Line 12: q′* = r + γ·(1 − terminated)·q̃′ (γ^k and a k-step r with n_step: vn::Returns).
     const nn::View y = td_target(next_q_.view());
 
     // Line 13: q̃1 = Q1(s, a), q̃2 = Q2(s, a).

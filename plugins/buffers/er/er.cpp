@@ -21,7 +21,7 @@ class ExperienceReplay final : public vn::ReplayBuffer {
   std::size_t size() const override { return store_.size(); }
   std::size_t capacity() const override { return store_.capacity(); }
 
-  void sample(int n, vn::Rng& rng, vn::Batch& out) override {
+  void draw(int n, const vn::Returns& returns, vn::Rng& rng, vn::Batch& out) override {
     if (n < 1 || static_cast<std::size_t>(n) > store_.size()) {
       throw vn::Error("er: cannot sample " + std::to_string(n) + " transitions from a buffer of " +
                       std::to_string(store_.size()));
@@ -30,7 +30,7 @@ class ExperienceReplay final : public vn::ReplayBuffer {
     for (std::int64_t& serial : serials_) {
       serial = store_.first_serial() + static_cast<std::int64_t>(rng.below(store_.size()));
     }
-    store_.gather(serials_, out);
+    store_.gather(serials_, returns, out);
     out.weights.setOnes(n);
   }
 

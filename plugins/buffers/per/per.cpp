@@ -66,7 +66,7 @@ class PrioritizedReplay final : public vn::ReplayBuffer {
   std::size_t capacity() const override { return store_.capacity(); }
   bool prioritized() const override { return true; }
 
-  void sample(int n, vn::Rng& rng, vn::Batch& out) override {
+  void draw(int n, const vn::Returns& returns, vn::Rng& rng, vn::Batch& out) override {
     if (n < 1 || static_cast<std::size_t>(n) > store_.size()) {
       throw vn::Error("per: cannot sample " + std::to_string(n) + " transitions from a buffer of " +
                       std::to_string(store_.size()));
@@ -83,7 +83,7 @@ class PrioritizedReplay final : public vn::ReplayBuffer {
       serials_[k] = store_.serial_at(slots_[k]);
       values_[k] = tree_.leaf(slots_[k]);
     }
-    store_.gather(serials_, out);
+    store_.gather(serials_, returns, out);
     vn::per::importance_weights(values_, tree_.min(), static_cast<float>(beta(samples_)), out.weights);
     ++samples_;
   }

@@ -12,7 +12,8 @@ namespace {
 
 using vn::test::error_of;
 
-// Hands out the same batch on every sample(); records the priorities it is sent.
+// Hands out the same batch on every sample(), its discounts γ where the batch has none (a
+// one-step buffer); records the returns it is asked for and the priorities it is sent.
 class FixedBuffer final : public vn::ReplayBuffer {
  public:
   FixedBuffer(vn::Batch batch, bool prioritized, std::size_t size = 1000)
@@ -20,9 +21,11 @@ class FixedBuffer final : public vn::ReplayBuffer {
   void add(const vn::Transition&) override {}
   std::size_t size() const override { return size_; }
   std::size_t capacity() const override { return size_; }
-  void sample(int n, vn::Rng&, vn::Batch& out) override {
+  void draw(int n, const vn::Returns& returns, vn::Rng&, vn::Batch& out) override {
     if (n != batch_.size()) throw vn::Error("FixedBuffer holds batches of " + std::to_string(batch_.size()));
+    asked = returns;
     out = batch_;
+    if (out.discounts.size() == 0) out.discounts.setConstant(n, returns.gamma);
   }
   bool prioritized() const override { return prioritized_; }
   void update_priorities(std::span<const std::int64_t> indices, std::span<const float> td_errors) override {
@@ -34,6 +37,7 @@ class FixedBuffer final : public vn::ReplayBuffer {
   void load(std::istream&) override {}
 
   vn::Batch batch_;
+  vn::Returns asked;
   std::vector<std::int64_t> sent_indices;
   std::vector<float> sent;
   int updates = 0;
@@ -179,6 +183,31 @@ TEST_P(BothAgents, AllTerminalTargetsAreTheRewardsAndPrioritiesTheTdErrors) {
     EXPECT_NEAR(stats[0], mse, 1e-3 * mse);  // one critic: the loss is the mean squared TD error
   else
     EXPECT_GT(stats[0], 1.5 * mse);  // two critics, each with about that loss
+}
+
+// n_step asks the buffer for n-step returns with the agent's γ, and the target bootstraps
+// by each sample's discount: with every discount 0, q′* = r, whatever s′ is.
+TEST_P(BothAgents, NStepAsksForItsReturnsAndBootstrapsByTheirDiscounts) {
+  vn::Rng rng(41);
+  const auto three_steps = [](vn::Params& p) {
+    p.set("n_step", std::int64_t{3});
+    p.set("gamma", 0.9);
+  };
+  vn::Batch batch = random_batch(features_only(), kUnit, rng);
+  batch.discounts.setZero(kBatch);
+  FixedBuffer buffer(batch, false);
+  auto agent = make(GetParam(), features_only(), kUnit, three_steps);
+  const double target_mean = learn(*agent, buffer, 42)[3];
+  EXPECT_EQ(buffer.asked.steps, 3);
+  EXPECT_EQ(buffer.asked.gamma, 0.9f);
+  EXPECT_NEAR(target_mean, batch.rewards.mean(), 1e-5);
+
+  // The default is the paper's one-step target: one reward, bootstrapped by γ.
+  FixedBuffer one_step(random_batch(features_only(), kUnit, rng), false);
+  auto paper = make(GetParam(), features_only());
+  learn(*paper, one_step, 42);
+  EXPECT_EQ(one_step.asked.steps, 1);
+  EXPECT_EQ(one_step.asked.gamma, 0.99f);
 }
 
 // Lines 15 and 17: each sample's squared error is multiplied by its importance weight.

@@ -115,7 +115,9 @@ class ActorCritic : public Agent {
   Logger& log_;
   std::uint64_t saturated_updates_ = 0;  // actor updates in a row with every action at a bound
   int batch_size_;
-  double gamma_, tau_;
+  double gamma_;
+  int n_step_;
+  double tau_;
   Eigen::VectorXf low_, high_;
   Eigen::VectorXf to_unit_;  // 2 / (high − low): env actions to [−1, 1]
   float depth_scale_;        // 1 / depth_max: the depth stream sees [0, 1]
