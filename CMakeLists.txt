@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(VizNav VERSION 0.2.0 DESCRIPTION "Vision-based drone navigation with off-policy deep RL"
+project(VizNav VERSION 0.3.0 DESCRIPTION "Vision-based drone navigation with off-policy deep RL"
         LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)

@@ -214,6 +214,8 @@ void run_command(const RunOptions& options) {
       throw Stopped{signal};
     }
     summary.last_training = training.last.episodes();
+    summary.curriculum = ex.spec.run.curriculum;
+    summary.stage_starts = trainer.curriculum().stage_starts;
     if (training.evaluation) summary.evals = training.evaluation->points();
     if (ex.spec.run.eval_episodes > 0) {
       EpisodeCsv eval_csv(folder / "eval.csv", reward_names(ex));

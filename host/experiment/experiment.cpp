@@ -111,6 +111,19 @@ Experiment build_experiment(ExperimentSpec spec, Logger& log) {
                 "world from a seed (neighborhood, city) with no world_file, or leave train_worlds and eval_worlds "
                 "empty");
   }
+  if (!run.curriculum.empty()) {
+    if (run.train_worlds.empty()) {
+      throw Error(s.where("run.curriculum") +
+                  ": run.curriculum changes the worlds training flies, which needs a world per episode: set "
+                  "run.train_worlds and run.eval_worlds too, e.g. train_worlds: [1, 10000], eval_worlds: [100001, "
+                  "100100]");
+    }
+    if (!plugin_call(env_called(s), "set_difficulty()", [&] { return ex.env->set_difficulty(run.curriculum.front()); })) {
+      throw Error(s.where("run.curriculum") + ": " + env_called(s) +
+                  " has one difficulty (it does not override set_difficulty), so run.curriculum cannot make it "
+                  "easier: use an env that has (neighborhood, city) or leave run.curriculum empty");
+    }
+  }
   ex.agent = build_plugin<Agent>(s.agent, log, derive_seed(run.seed, seed_stream::agent), obs, action);
   // An agent that samples batch_size transitions (td3's and ddpg's Algorithm 2, line 2)
   // learns nothing from its calls before the buffer holds a batch, and learn.csv would show

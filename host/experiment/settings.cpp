@@ -139,6 +139,36 @@ const Declared<RunSettings>& run_settings() {
            "[first, last]: evaluation episode i (run.eval_episodes, and those of run.eval_every) flies world "
            "first + i mod (last - first + 1), so N episodes fly N distinct worlds while N fits; disjoint from "
            "train_worlds, and set with it");
+    // Not in the paper, which trains on the whole task from the first episode. A curriculum
+    // (Bengio et al. 2009; Narvekar et al. 2020) that grows the task with the learner's
+    // success, as route length or start distance in learnt navigation: on a route the
+    // guide's flights rarely finish there is nothing to learn from (docs/results.md).
+    d.custom(
+         [](Schema& s) {
+           s.number_list("curriculum", {},
+                         "the difficulty of each stage of a curriculum, ascending in [0, 1] (what a level makes "
+                         "easier is the env's: the drone envs' routes run from easiest_route at 0 to route_length at "
+                         "1); training starts at the first and moves on when a window of training episodes reaches "
+                         "curriculum_promote; evaluation is at 1; empty: none, the task from the first episode",
+                         {.min = 0, .max = 1});
+         },
+         [](const Params& p, const Config& config, RunSettings& run) {
+           run.curriculum = p.number_list("curriculum");
+           for (std::size_t i = 1; i < run.curriculum.size(); ++i) {
+             if (run.curriculum[i] <= run.curriculum[i - 1]) {
+               throw Error(config.where("run.curriculum") + ": run.curriculum must rise stage by stage, e.g. [0, 0.5, "
+                           "1], but stage " + std::to_string(i + 1) + " is not harder than the one before");
+             }
+           }
+         })
+        .number("curriculum_promote", &R::curriculum_promote, 0.5,
+                "with run.curriculum, the success rate of a window of training episodes (exploration included) "
+                "that moves training to the next stage",
+                {.min = 0, .max = 1})
+        .integer("curriculum_window", &R::curriculum_window, 100,
+                 "with run.curriculum, the training episodes each stage is judged by: window after window until one "
+                 "reaches curriculum_promote",
+                 {.min = 1});
     return d;
   }();
   return declared;

@@ -58,6 +58,9 @@ struct RunSettings {
   bool stop_on_non_finite;        // run.on_non_finite: error (true) or warn
   WorldRange train_worlds;        // a world per training episode, drawn from these
   WorldRange eval_worlds;         // evaluation episode i flies first + i mod count
+  std::vector<double> curriculum;  // the difficulty of each stage, ascending; empty: none, the task throughout
+  double curriculum_promote;       // the success rate of a window of training episodes that moves a stage on
+  std::int64_t curriculum_window;  // training episodes a stage is judged by, window after window
 };
 
 struct ExplorationSettings {

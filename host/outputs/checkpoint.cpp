@@ -12,12 +12,12 @@ namespace vn::host {
 namespace fs = std::filesystem;
 namespace {
 
-// The content version of each of the host's sections.
-constexpr std::uint32_t kSectionVersion = 1;
+// The content version of each of the host's sections; the trainer's 2: with the curriculum.
+constexpr std::uint32_t kSectionVersion = 1, kTrainerVersion = 2;
 
 template <class Save>
-void write_section(std::ostream& out, const char* name, Save save) {
-  CheckpointWriter section(out, name, kSectionVersion);
+void write_section(std::ostream& out, const char* name, Save save, std::uint32_t version = kSectionVersion) {
+  CheckpointWriter section(out, name, version);
   save(section);
   section.finish();
 }
@@ -25,8 +25,9 @@ void write_section(std::ostream& out, const char* name, Save save) {
 // A damaged section is the error, whatever `load` made of its bytes: a flipped byte in a
 // buffer's sizes would otherwise read as a buffer of another shape.
 template <class Load>
-void read_section(std::istream& in, const char* name, const std::string& file, Load load) {
-  CheckpointReader section(in, name, kSectionVersion, file);
+void read_section(std::istream& in, const char* name, const std::string& file, Load load,
+                  std::uint32_t version = kSectionVersion) {
+  CheckpointReader section(in, name, version, file);
   try {
     load(section);
     section.finish();
@@ -49,7 +50,12 @@ void write_checkpoint(const fs::path& run_folder, const TrainerState& state, con
       s.value(t.wall_time_s);
       s.value(state.explore_rng);
       s.value(state.learn_rng);
-    });
+      const CurriculumProgress& c = state.curriculum;
+      s.value(static_cast<std::uint64_t>(c.stage_starts.size()));
+      for (const std::int64_t start : c.stage_starts) s.value(start);
+      s.value(c.window_episodes);
+      s.value(c.window_successes);
+    }, kTrainerVersion);
     write_section(out, "agent",
                   [&](CheckpointWriter& s) { plugin_call("the agent", "save()", [&] { agent.save(s.stream()); }); });
     write_section(out, "buffer",
@@ -76,7 +82,14 @@ bool read_checkpoint(const fs::path& run_folder, TrainerState& state, Agent& age
     t.wall_time_s = s.value<double>();
     read.explore_rng = s.value<Rng::State>();
     read.learn_rng = s.value<Rng::State>();
-  });
+    CurriculumProgress& c = read.curriculum;
+    const auto stages = s.value<std::uint64_t>();
+    if (stages == 0 || stages > 1000000) s.corrupted("a curriculum of " + std::to_string(stages) + " stages");
+    c.stage_starts.resize(stages);
+    for (std::int64_t& start : c.stage_starts) start = s.value<std::int64_t>();
+    c.window_episodes = s.value<std::int64_t>();
+    c.window_successes = s.value<std::int64_t>();
+  }, kTrainerVersion);
   read_section(in, "agent", name,
                [&](CheckpointReader& s) { plugin_call("the agent", "load()", [&] { agent.load(s.stream()); }); });
   if (buffer) {

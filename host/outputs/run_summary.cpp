@@ -60,7 +60,7 @@ void write_run_summary(const std::filesystem::path& file, const RunSummary& r) {
         return std::tie(a.success_rate, a.return_mean) < std::tie(b.success_rate, b.return_mean);
       });
   const TrainingTotals& t = r.totals;
-  const json summary = {
+  json summary = {
       {"run", r.run},
       {"episodes", t.episodes},
       {"total_steps", t.steps},
@@ -86,6 +86,10 @@ void write_run_summary(const std::filesystem::path& file, const RunSummary& r) {
       {"env_signals", r.env_signals},
       {"provenance", to_json(r.provenance)},
   };
+  if (!r.curriculum.empty()) {
+    summary["curriculum_stage_episodes"] = r.stage_starts;
+    summary["curriculum_difficulty"] = r.curriculum[r.stage_starts.size() - 1];
+  }
   write_json(file, summary);
 }
 

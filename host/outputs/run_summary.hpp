@@ -26,6 +26,8 @@ struct RunSummary {
   std::vector<EpisodeResult> eval;           // run.eval_episodes after training
   std::vector<EvalPoint> evals;              // run.eval_every's, during training
   std::vector<std::string> env_signals;      // what the env publishes: a report shows success only where it can be
+  std::vector<double> curriculum;            // run.curriculum's difficulties; empty: none
+  std::vector<std::int64_t> stage_starts;    // with one, the training episode each stage reached began with
   Provenance provenance;
 };
 

@@ -1,5 +1,7 @@
 #include "train/trainer.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -71,7 +73,7 @@ double Trainer::elapsed() const {
 }
 
 TrainerState Trainer::state() const {
-  TrainerState s{totals_, explore_rng_.state(), learn_rng_.state()};
+  TrainerState s{totals_, explore_rng_.state(), learn_rng_.state(), curriculum_};
   s.totals.wall_time_s = elapsed();
   return s;
 }
@@ -81,6 +83,40 @@ void Trainer::restore(const TrainerState& state) {
   elapsed_before_ = state.totals.wall_time_s;
   explore_rng_.set_state(state.explore_rng);
   learn_rng_.set_state(state.learn_rng);
+  curriculum_ = state.curriculum;
+  const std::size_t stages = std::max<std::size_t>(1, ex_.spec.run.curriculum.size());
+  if (curriculum_.stage_starts.size() > stages) {
+    throw Error(fmt::format("the checkpoint's curriculum is at stage {}, and run.curriculum has {}: resume with the "
+                            "run's own curriculum (its config.yaml), or start the run again",
+                            curriculum_.stage_starts.size(), stages));
+  }
+}
+
+// build_experiment made sure the env has difficulties when the run has a curriculum.
+void Trainer::set_difficulty(double level) {
+  if (ex_.spec.run.curriculum.empty()) return;
+  plugin_call(checks_.env(), "set_difficulty()", [&] { ex_.env->set_difficulty(level); });
+}
+
+// A curriculum moves to its next stage after a window of training episodes that reached
+// run.curriculum_promote, and judges window after window until one does.
+void Trainer::judge_curriculum(const EpisodeResult& result) {
+  const RunSettings& run = ex_.spec.run;
+  const std::size_t stage = curriculum_.stage_starts.size() - 1;
+  if (stage + 1 >= run.curriculum.size()) return;  // the last stage holds
+  ++curriculum_.window_episodes;
+  curriculum_.window_successes += result.success;
+  if (curriculum_.window_episodes < run.curriculum_window) return;
+  const double rate =
+      static_cast<double>(curriculum_.window_successes) / static_cast<double>(curriculum_.window_episodes);
+  curriculum_.window_episodes = curriculum_.window_successes = 0;
+  if (rate < run.curriculum_promote) return;
+  curriculum_.stage_starts.push_back(result.episode + 1);
+  set_difficulty(run.curriculum[stage + 1]);
+  ex_.log->info(fmt::format("curriculum: stage {} of {} (difficulty {}) from training episode {}, after {:.0f}% "
+                            "success in episodes {}-{}",
+                            stage + 2, run.curriculum.size(), run.curriculum[stage + 1], result.episode + 1,
+                            100 * rate, result.episode - run.curriculum_window + 1, result.episode));
 }
 
 double Trainer::reward(const Signals& now, const Signals& before, std::vector<double>& term_sums) {
@@ -225,11 +261,12 @@ TrainingTotals Trainer::train(const RunObservers& observers, const std::function
   const RunSettings& run = ex_.spec.run;
   auto more_episodes = [&] { return run.episodes == 0 || totals_.episodes < run.episodes; };
   auto more_steps = [&] { return run.total_steps == 0 || totals_.steps < run.total_steps; };
+  if (!run.curriculum.empty()) set_difficulty(run.curriculum[curriculum_.stage_starts.size() - 1]);
   while (more_episodes() && more_steps() && !(stop && stop())) {  // line 9
     const std::int64_t budget = run.total_steps == 0 ? run.max_steps : run.total_steps - totals_.steps;
     const std::int64_t index = totals_.episodes++;
-    run_episode(index + 1, train_episode_seed(run.seed, index), train_world(run, index), exploration_.epsilon(index),
-                Mode::train, budget, observers);
+    judge_curriculum(run_episode(index + 1, train_episode_seed(run.seed, index), train_world(run, index),
+                                 exploration_.epsilon(index), Mode::train, budget, observers));
   }
   totals_.wall_time_s = elapsed();
   for (RunObserver* o : observers) o->on_training_end();
@@ -243,11 +280,14 @@ std::vector<EpisodeResult> Trainer::evaluate(std::int64_t episodes, const RunObs
   const double training_before = elapsed_before_;
   start_ = std::chrono::steady_clock::now();
   elapsed_before_ = 0;
+  const RunSettings& run = ex_.spec.run;
+  set_difficulty(1);  // the task itself, whatever stage training is at
   std::vector<EpisodeResult> results;
   for (std::int64_t i = 0; i < episodes; ++i) {
     results.push_back(run_episode(i + 1, eval_episode_seed(ex_.spec.run.seed, i), eval_world(ex_.spec.run, i), 0, Mode::evaluate,
                                   ex_.spec.run.max_steps, observers));
   }
+  if (!run.curriculum.empty()) set_difficulty(run.curriculum[curriculum_.stage_starts.size() - 1]);
   start_ = training_start;
   elapsed_before_ = training_before;
   return results;

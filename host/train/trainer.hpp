@@ -41,13 +41,21 @@ struct TrainingTotals {
   double wall_time_s = 0;
 };
 
+// Where a curriculum (run.curriculum) stands: the stage is stage_starts.size() − 1.
+struct CurriculumProgress {
+  std::vector<std::int64_t> stage_starts{1};  // the training episode (1-based) each stage began with
+  std::int64_t window_episodes = 0;           // training episodes of the window under way
+  std::int64_t window_successes = 0;          // ... that reached the destination
+};
+
 // Everything of the training loop a checkpoint needs besides the agent and the buffer:
-// the env needs nothing (each episode's seed is derived from its index), reward terms are
-// reset every episode.
+// the env needs nothing but the curriculum's difficulty (each episode's seed is derived
+// from its index), reward terms are reset every episode.
 struct TrainerState {
   TrainingTotals totals;
   Rng::State explore_rng;
   Rng::State learn_rng;
+  CurriculumProgress curriculum;
 };
 
 // The env seed of training episode `index` (0-based) of a run seeded `run_seed`.
@@ -86,6 +94,9 @@ class Trainer {
   TrainerState state() const;
   void restore(const TrainerState& state);
 
+  // The curriculum's stages so far (run.curriculum; one stage, the task, without one).
+  const CurriculumProgress& curriculum() const { return curriculum_; }
+
  private:
   enum class Mode { train, evaluate };
   EpisodeResult run_episode(std::int64_t episode, std::uint64_t seed, std::optional<std::uint64_t> world,
@@ -96,6 +107,8 @@ class Trainer {
   void act(const Observation& obs, bool explores, bool training);
   double reward(const Signals& now, const Signals& before, std::vector<double>& term_sums);
   double elapsed() const;
+  void set_difficulty(double level);
+  void judge_curriculum(const EpisodeResult& result);
 
   Experiment& ex_;
   Exploration exploration_;
@@ -109,6 +122,7 @@ class Trainer {
   std::ptrdiff_t collided_signal_ = -1;
   std::ptrdiff_t out_of_bounds_signal_ = -1;
   TrainingTotals totals_;
+  CurriculumProgress curriculum_;
   std::chrono::steady_clock::time_point start_;
   double elapsed_before_ = 0;  // wall time of the run before it was resumed
 };

@@ -164,7 +164,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"abi_mismatch",
                 replace(kGood, "agent: {plugin: random}", "agent: {plugin: " + fixtures + "/agent_abi_mismatch.so}"),
                 "",
-                {"built against plugin API 999", "rebuild the plugin against plugin API 4"}},
+                {"built against plugin API 999", "rebuild the plugin against plugin API 5"}},
         BadCase{"wrong_kind",
                 replace(kGood, "agent: {plugin: random}", "agent: {plugin: pendulum}"),
                 "",

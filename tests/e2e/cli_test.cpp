@@ -125,7 +125,7 @@ TEST(Cli, HelpAndVersion) {
   EXPECT_NE(help.out.find("plugins"), std::string::npos);
   const auto version = run_vnhost("--version");
   EXPECT_EQ(version.exit_code, 0);
-  EXPECT_NE(version.out.find("plugin API 4"), std::string::npos) << version.out;
+  EXPECT_NE(version.out.find("plugin API 5"), std::string::npos) << version.out;
   // The version a user cites is the one vnhost prints.
   const std::string citation = vn::test::read_file(VN_SOURCE_DIR "/CITATION.cff");
   const auto at = citation.find("\nversion: ");

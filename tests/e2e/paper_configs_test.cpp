@@ -109,7 +109,8 @@ TEST_P(VisionConfig, TrainsTwoEpisodesAsItIs) {
   const std::map<std::string, Flight> flights = {{"course/neighborhood_fine", {0.5, 10}},
                                                  {"course/neighborhood_finer", {0.25, 10}},
                                                  {"course/neighborhood_small", {0.25, 6}},
-                                                 {"course/city_small", {0.25, 6}}};
+                                                 {"course/city_small", {0.25, 6}},
+                                                 {"course/city_curriculum", {0.5, 10}}};
   const Flight flight = flights.contains(GetParam()) ? flights.at(GetParam()) : Flight{1.0, 10};
   EXPECT_DOUBLE_EQ(c["env"]["params"]["step_seconds"].as<double>(), flight.step_seconds);
   EXPECT_EQ(c["run"]["max_steps"].as<int>(), static_cast<int>(std::lround(flight.seconds / flight.step_seconds)));
@@ -118,5 +119,5 @@ TEST_P(VisionConfig, TrainsTwoEpisodesAsItIs) {
 INSTANTIATE_TEST_SUITE_P(Recipes, VisionConfig,
                          ::testing::Values("neighborhood", "city", "course/neighborhood", "course/neighborhood_timed",
                                            "course/neighborhood_fine", "course/neighborhood_finer", "course/city_timed",
-                                           "course/neighborhood_small", "course/city_small"),
+                                           "course/neighborhood_small", "course/city_small", "course/city_curriculum"),
                          test_name);

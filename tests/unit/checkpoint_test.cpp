@@ -30,6 +30,8 @@ struct Parts {
     state.totals = {.episodes = 7, .steps = 70, .learn_calls = 40, .wall_time_s = 1.5};
     state.explore_rng = vn::Rng(seed).state();
     state.learn_rng = vn::Rng(seed + 1).state();
+    state.curriculum = {.stage_starts = {1, 4, static_cast<std::int64_t>(seed)}, .window_episodes = 2,
+                        .window_successes = 1};
   }
   void add(int transitions) {
     const Eigen::VectorXf a = Eigen::VectorXf::Constant(2, 0.25f);
@@ -116,6 +118,9 @@ TEST(Checkpoint, TheTrainerTheAgentAndTheBufferComeBack) {
   EXPECT_EQ(restored.state.totals.wall_time_s, 1.5);
   EXPECT_EQ(restored.state.explore_rng, saved.state.explore_rng);
   EXPECT_EQ(restored.state.learn_rng, saved.state.learn_rng);
+  EXPECT_EQ(restored.state.curriculum.stage_starts, (std::vector<std::int64_t>{1, 4, 3}));
+  EXPECT_EQ(restored.state.curriculum.window_episodes, 2);
+  EXPECT_EQ(restored.state.curriculum.window_successes, 1);
   Eigen::VectorXf a, b;
   saved.agent->policy(obs, a);
   restored.agent->policy(obs, b);

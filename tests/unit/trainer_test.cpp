@@ -203,4 +203,68 @@ TEST(Trainer, WarnGoesOnPastNonFiniteValues) {
   EXPECT_EQ(train(ex).size(), 4u);
 }
 
+// run.curriculum [0, 0.5, 1] judged every 3 episodes at 50%: the counter reaches its goal
+// (at step 2) up to difficulty 0.5, so stage 2 begins with episode 4, stage 3 with episode 7,
+// and from there no episode arrives; evaluation is at difficulty 1 whatever the stage.
+Config curriculum_config() {
+  Config config = Config::parse(counter_config(), "counter.yaml");
+  for (const char* set : {"env.params.worlds=true", "env.params.difficulties=true", "env.params.terminate_at=2", "env.params.reachable_difficulty=0.5",
+                          "run.episodes=12", "run.train_worlds=[1, 10]", "run.eval_worlds=[11, 20]",
+                          "run.curriculum=[0, 0.5, 1]", "run.curriculum_window=3", "run.curriculum_promote=0.5"}) {
+    config.set(set);
+  }
+  return config;
+}
+
+TEST(Trainer, ACurriculumMovesOnAfterAWindowAtItsPromoteRateAndEvaluatesTheTask) {
+  auto ex = build(curriculum_config());
+  vn::host::Trainer trainer(ex);
+  vn::host::EpisodeLog log;
+  ASSERT_FALSE(trainer.evaluate(1, {})[0].success) << "evaluation flew an easier task than the run's";
+  trainer.train({&log});
+  EXPECT_EQ(trainer.curriculum().stage_starts, (std::vector<std::int64_t>{1, 4, 7}));
+  for (const EpisodeResult& e : log.episodes()) EXPECT_EQ(e.success, e.episode < 7) << "episode " << e.episode;
+  EXPECT_FALSE(trainer.evaluate(1, {})[0].success);
+
+  // A rate below the promote rate holds the stage, window after window.
+  Config strict = curriculum_config();
+  strict.set("env.params.reachable_difficulty=0");
+  auto held = build(strict);
+  vn::host::Trainer stuck(held);
+  stuck.train();
+  EXPECT_EQ(stuck.curriculum().stage_starts, (std::vector<std::int64_t>{1, 4}));
+}
+
+// A run resumed from the state between episodes moves on where an uninterrupted one does.
+TEST(Trainer, ACurriculumResumesWhereItStood) {
+  Config first = curriculum_config();
+  first.set("run.episodes=5");  // within stage 2's first window
+  auto a = build(first);
+  vn::host::Trainer before(a);
+  before.train();
+  const vn::host::TrainerState state = before.state();
+  EXPECT_EQ(state.curriculum.window_episodes, 2);  // episodes 4 and 5
+
+  auto b = build(curriculum_config());
+  vn::host::Trainer after(b);
+  after.restore(state);
+  after.train();
+  EXPECT_EQ(after.curriculum().stage_starts, (std::vector<std::int64_t>{1, 4, 7}));
+}
+
+TEST(Trainer, ACurriculumNeedsWorldsAndAnEnvWithDifficulties) {
+  Config no_worlds = curriculum_config();
+  no_worlds.set("run.train_worlds=[]");
+  no_worlds.set("run.eval_worlds=[]");
+  EXPECT_NE(vn::test::error_of([&] { build(no_worlds); }).find("run.curriculum changes the worlds training flies"),
+            std::string::npos);
+  Config one_difficulty = curriculum_config();
+  one_difficulty.set("env.params.difficulties=false");
+  EXPECT_NE(vn::test::error_of([&] { build(one_difficulty); }).find("has one difficulty"), std::string::npos);
+  Config falling = curriculum_config();
+  falling.set("run.curriculum=[0.5, 0.2]");
+  EXPECT_NE(vn::test::error_of([&] { build(falling); }).find("run.curriculum must rise stage by stage"),
+            std::string::npos);
+}
+
 }  // namespace

@@ -155,6 +155,9 @@ DroneEnv::DroneEnv(const vn::Params& p, const vn::Context& context, WorldSource 
     : name_(std::move(name)),
       generate_(std::move(worlds.generate)),
       world_seed_(static_cast<std::uint64_t>(p.integer("world_seed"))),
+      route_length_(p.number("route_length")),
+      easiest_route_(p.number("easiest_route")),
+      route_(route_length_),
       world_(std::move(worlds.world)),
       physics_(world_),
       drone_(physics_, quadrotor_params(p)),
@@ -271,7 +274,7 @@ bool DroneEnv::select_world(std::uint64_t world_seed) {
   if (world_seed == world_seed_) return true;  // a world is its seed's alone
   world_seed_.reset();  // until the new world is all in place
   try {
-    world_ = generate_(world_seed);
+    world_ = generate_(world_seed, route_);
     physics_.load(world_);
     camera_.load(world_);
     check_route();
@@ -281,6 +284,19 @@ bool DroneEnv::select_world(std::uint64_t world_seed) {
                     "--world-seed " + std::to_string(world_seed) + " pictures it)");
   }
   world_seed_ = world_seed;
+  return true;
+}
+
+bool DroneEnv::set_difficulty(double level) {
+  if (!generate_) return false;
+  if (easiest_route_ > route_length_) {
+    throw vn::Error(name_ + ": easiest_route (" + metres(easiest_route_) + ") is longer than route_length (" +
+                    metres(route_length_) + "), so a curriculum's easy routes would be the hard ones; set "
+                    "easiest_route at most route_length");
+  }
+  const double route = easiest_route_ + level * (route_length_ - easiest_route_);
+  if (route != route_) world_seed_.reset();  // the next select_world draws its world anew
+  route_ = route;
   return true;
 }
 

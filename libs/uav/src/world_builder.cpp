@@ -82,7 +82,15 @@ void check_world_size(const std::string& env, double size, double block, double 
 void add_world_source(vn::Schema& s, const std::string& seed_draws) {
   s.string("world_file", "", "read the world from this YAML file (relative to the working folder); empty: generate it")
       .string("save_world", "", "write the world in use to this YAML file, to edit and read back with world_file")
-      .integer("world_seed", 1, "seed of the generated world: " + seed_draws, {.min = 0});
+      .integer("world_seed", 1, "seed of the generated world: " + seed_draws, {.min = 0})
+      .number("route_length", 100, "distance from start to destination (m); Section 6.1.3", {.min = 1})
+      // Not in the paper, which flies 100 m from the first episode. Routes of 40 m are what
+      // TD3 learns from the camera in both worlds (configs/vision/course/*_small.yaml), where
+      // at 100 m the guide's flights rarely arrive and it learns nothing (docs/results.md).
+      .number("easiest_route", 40,
+              "with a curriculum (run.curriculum), the route length (m) at difficulty 0: difficulty d flies "
+              "easiest_route + d·(route_length − easiest_route), 1 the task",
+              {.min = 1});
 }
 
 WorldSource world_from(const vn::Params& p, vn::Logger& log, WorldGenerator generate) {
@@ -91,7 +99,7 @@ WorldSource world_from(const vn::Params& p, vn::Logger& log, WorldGenerator gene
     source.world = read_world(file);
     log.info("world read from " + file);
   } else {
-    source.world = generate(static_cast<std::uint64_t>(p.integer("world_seed")));
+    source.world = generate(static_cast<std::uint64_t>(p.integer("world_seed")), p.number("route_length"));
     source.generate = std::move(generate);
     log.info("world generated from world_seed " + std::to_string(p.integer("world_seed")));
   }

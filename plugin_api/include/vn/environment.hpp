@@ -61,6 +61,13 @@ class Environment : public Plugin {
   // episode is its (world seed, seed) pair's. False: this env has one world, and ignores it.
   virtual bool select_world(std::uint64_t /*world_seed*/) { return false; }
 
+  // Optional: how hard the task is, for a curriculum (run.curriculum): 1 is the task as
+  // configured, 0 the easiest the env offers, and what changes in between is the env's to
+  // say in its schema (the drone envs shorten the route). It holds from the next
+  // select_world() on, until set again; evaluation is always at 1. False: this env has one
+  // difficulty, and ignores it.
+  virtual bool set_difficulty(double /*level*/) { return false; }
+
   // Optional: the world seen from above at this moment (moving bodies where they are now)
   // with the episode's start and destination, `width` × `height` pixels covering the whole
   // world, for snapshots and flight-path maps. False: this env has no map.

@@ -25,7 +25,7 @@
 // 3: Environment::select_world (a new virtual: a world per episode).
 // 4: Agent::begin_episode (a new virtual: a policy's per-episode state).
 // 5: ReplayBuffer::draw in place of a virtual sample, with n-step Returns and
-//    Batch::discounts (a new field).
+//    Batch::discounts (a new field); Environment::set_difficulty (a new virtual).
 #define VN_PLUGIN_ABI_VERSION 5
 
 namespace vn {

@@ -67,7 +67,6 @@ class City final : public vn::uav::DroneEnv {
         .boolean("vary_traffic", true,
                  "start each episode's cars and pedestrians at a moment of their loops drawn from the episode's "
                  "seed; false: every episode starts them where the world puts them")
-        .number("route_length", d.route_length, "distance from start to destination (m); Section 6.1.3", {.min = 1})
         .number("altitude", d.altitude, "altitude of the start and the destination (m), above the traffic",
                 {.min = 3.5});
     return s;
@@ -77,7 +76,11 @@ class City final : public vn::uav::DroneEnv {
       : DroneEnv(
             p, context,
             vn::uav::world_from(p, context.log,
-                                [layout = layout_of(p)](std::uint64_t seed) { return city::generate(layout, seed); }),
+                                [layout = layout_of(p)](std::uint64_t seed, double route_length) {
+                                  city::Layout l = layout;
+                                  l.route_length = route_length;
+                                  return city::generate(l, seed);
+                                }),
             "city"),
         vary_traffic_(p.boolean("vary_traffic")) {}
 

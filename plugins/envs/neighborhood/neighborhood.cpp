@@ -38,7 +38,6 @@ class Neighborhood final : public vn::uav::DroneEnv {
         .number("road_width", 8, "road width (m)", {.min = 1})
         .number("house_probability", 0.85, "chance that a lot has a house", {.min = 0, .max = 1})
         .number("trees", 3, "mean number of trees per lot", {.min = 0, .max = 20})
-        .number("route_length", 100, "distance from start to destination (m); Section 6.1.3", {.min = 1})
         .number("altitude", 5, "altitude of the start and the destination (m)", {.min = 0.5})
         .number("min_height", 4, "lowest wall height of a house (m); its roof adds 0.5 m", {.min = 1, .max = 100})
         .number("max_height", 9, "highest wall height of a house (m): roofs reach 9.5 m, under the 12 m ceiling",
@@ -55,7 +54,11 @@ class Neighborhood final : public vn::uav::DroneEnv {
       : DroneEnv(p, context,
                  vn::uav::world_from(
                      p, context.log,
-                     [layout = layout_of(p)](std::uint64_t seed) { return neighborhood::generate(layout, seed); }),
+                     [layout = layout_of(p)](std::uint64_t seed, double route_length) {
+                       neighborhood::Layout l = layout;
+                       l.route_length = route_length;
+                       return neighborhood::generate(l, seed);
+                     }),
                  "neighborhood") {}
 };
 

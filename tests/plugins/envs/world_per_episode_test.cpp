@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <fstream>
 
 #include "drone_test_support.hpp"
@@ -56,11 +57,40 @@ TEST_P(WorldPerEpisode, ASelectedWorldIsTheOneItsWorldSeedBuilds) {
   expect_same(first, episode(drawn, 3), "world 7 after world 8");
 }
 
+// A curriculum's difficulty (vn::Environment::set_difficulty) sets the route of the worlds
+// drawn after it: easiest_route (40 m) at 0, route_length (100 m) at 1, in proportion
+// between; back at 1 a world is the one its world_seed builds.
+TEST_P(WorldPerEpisode, ADifficultySetsTheRouteFromEasiestRouteToRouteLength) {
+  Flight f(env_of(GetParam(), 1));
+  const auto route = [&](double level) {
+    EXPECT_TRUE(f.env->set_difficulty(level));
+    EXPECT_TRUE(f.env->select_world(7));
+    f.env->reset(3, f.now);
+    const Eigen::VectorXf& x = f.now.obs.features;  // position_n, _e at 10, 11; destination_n, _e at 13, 14
+    return std::hypot(x[13] - x[10], x[14] - x[11]);
+  };
+  EXPECT_NEAR(route(0), 40, 1e-3);
+  EXPECT_NEAR(route(0.5), 70, 1e-3);
+  EXPECT_NEAR(route(1), 100, 1e-3);
+  EXPECT_NEAR(route(0.25), 55, 1e-3) << "a new difficulty in the world just flown must draw it again";
+  route(1);
+  Flight built(env_of(GetParam(), 7));
+  expect_same(episode(f, 3), episode(built, 3), "world 7 at difficulty 1 against world_seed 7");
+
+  auto backwards = vn::test::make_plugin<vn::Environment>(GetParam(), [](vn::Params& p) {
+    p.set("route_length", 30.0);
+  });
+  EXPECT_NE(vn::test::error_of([&] { backwards->set_difficulty(0); }).find("easiest_route (40.0 m) is longer than "
+                                                                           "route_length (30.0 m)"),
+            std::string::npos);
+}
+
 INSTANTIATE_TEST_SUITE_P(DroneWorlds, WorldPerEpisode, ::testing::Values("neighborhood", "city"));
 
 TEST(WorldPerEpisodeFromAFile, AWorldReadFromAFileHasNoOthers) {
   auto env = vn::test::drone_env("open_field");
   EXPECT_FALSE(env->select_world(2));
+  EXPECT_FALSE(env->set_difficulty(0)) << "a world read from a file has one route";
 }
 
 // Resident memory in bytes.

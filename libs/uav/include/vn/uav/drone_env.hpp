@@ -72,6 +72,10 @@ class DroneEnv : public vn::Environment {
   // Bullet's world object, the drone, the camera's context and meshes are kept (a world
   // costs its generation, its bodies and their upload). False for a world read from a file.
   bool select_world(std::uint64_t world_seed) override;
+
+  // The route of the worlds select_world() generates from then on: easiest_route at 0,
+  // route_length at 1 (the task). False for a world read from a file.
+  bool set_difficulty(double level) override;
   void step(const Eigen::VectorXf& action, vn::EnvStep& out) override;
 
   // The world as it is now, moving bodies included, with this episode's start.
@@ -94,7 +98,9 @@ class DroneEnv : public vn::Environment {
 
   std::string name_;
   WorldGenerator generate_;
-  std::optional<std::uint64_t> world_seed_;  // of world_, when generated and all in place
+  std::optional<std::uint64_t> world_seed_;  // of world_, when generated at route_ and all in place
+  double route_length_, easiest_route_;
+  double route_;  // the route length of the worlds generated: route_length_ but in a curriculum
   World world_;
   Physics physics_;
   Quadrotor drone_;

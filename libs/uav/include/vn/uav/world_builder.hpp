@@ -50,11 +50,13 @@ inline constexpr double kMaxWorldBodies = 100000;
 // 1e9 once made vnhost silent for minutes while it grew past a gigabyte.
 void check_world_size(const std::string& env, double size, double block, double per_block, double moving = 0);
 
-// Declares world_file, save_world and world_seed; `seed_draws` says what the seed decides.
+// Declares world_file, save_world, world_seed, route_length and easiest_route;
+// `seed_draws` says what the seed decides.
 void add_world_source(vn::Schema& s, const std::string& seed_draws);
 
-// A generated world of a seed (its layout's parameters bound in).
-using WorldGenerator = std::function<World(std::uint64_t world_seed)>;
+// A generated world of a seed, its route `route_length` long (the layout's other
+// parameters bound in).
+using WorldGenerator = std::function<World(std::uint64_t world_seed, double route_length)>;
 
 // Where a drone env's worlds come from: the world it starts with and, unless that one is
 // read from a file, the generator that draws another from a seed (DroneEnv::select_world).

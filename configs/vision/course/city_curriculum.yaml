@@ -1,0 +1,21 @@
+# The timed city recipe (city_timed.yaml beside this file) with a curriculum on the route:
+# training flies 40 m routes first, then 70 m, then the task's 100 m, each stage once 100
+# training episodes in a row reach their destination half the time (run.curriculum,
+# docs/config.md "A curriculum"); evaluation always flies 100 m, on 100 held-out cities.
+# On 100 m routes from the first episode the recipe reaches 0%: its blind guide arrives in
+# 7% of the cities, so there are few flights that arrive to learn from; on 40 m routes TD3
+# learns the city from the camera (city_small.yaml: 52, 68, 70%). The control step is the
+# neighbourhood's finer 0.5 s (twenty steps, the same 10 s of flight) and the images the
+# small setting's 32x32, for speed. The paper's reading, the task from the first episode:
+# --set 'run.curriculum=[]'
+base: city_timed.yaml
+run:
+  name: vision_course_curriculum_city
+  max_steps: 20
+  curriculum: [0, 0.5, 1]
+  curriculum_window: 100
+  curriculum_promote: 0.5
+env:
+  params: {step_seconds: 0.5, width: 32, height: 32, easiest_route: 40}
+agent:
+  params: {conv: [[32, 4, 2], [64, 3, 2], [64, 3, 1]], image_shift: 2}
