@@ -252,6 +252,8 @@ EpisodeResult Trainer::run_episode(std::int64_t episode, std::uint64_t seed, std
     }
   }
   end_episode(*now, training, result);
+  // Before the observers: a checkpoint written in on_episode counts this episode's judgement.
+  if (training) judge_curriculum(result);
   for (RunObserver* o : observers) o->on_episode(result);
   return result;
 }
@@ -265,8 +267,8 @@ TrainingTotals Trainer::train(const RunObservers& observers, const std::function
   while (more_episodes() && more_steps() && !(stop && stop())) {  // line 9
     const std::int64_t budget = run.total_steps == 0 ? run.max_steps : run.total_steps - totals_.steps;
     const std::int64_t index = totals_.episodes++;
-    judge_curriculum(run_episode(index + 1, train_episode_seed(run.seed, index), train_world(run, index),
-                                 exploration_.epsilon(index), Mode::train, budget, observers));
+    run_episode(index + 1, train_episode_seed(run.seed, index), train_world(run, index), exploration_.epsilon(index),
+                Mode::train, budget, observers);
   }
   totals_.wall_time_s = elapsed();
   for (RunObserver* o : observers) o->on_training_end();

@@ -235,14 +235,26 @@ TEST(Trainer, ACurriculumMovesOnAfterAWindowAtItsPromoteRateAndEvaluatesTheTask)
   EXPECT_EQ(stuck.curriculum().stage_starts, (std::vector<std::int64_t>{1, 4}));
 }
 
-// A run resumed from the state between episodes moves on where an uninterrupted one does.
+// A run resumed from the state an observer saw after episode 5 (where a checkpoint is
+// written) moves on where an uninterrupted one does.
+struct StateAfter final : vn::host::RunObserver {
+  StateAfter(const vn::host::Trainer& t, std::int64_t episode) : trainer(t), episode(episode) {}
+  void on_episode(const EpisodeResult& e) override {
+    if (e.episode == episode) state = trainer.state();
+  }
+  const vn::host::Trainer& trainer;
+  std::int64_t episode;
+  vn::host::TrainerState state;
+};
+
 TEST(Trainer, ACurriculumResumesWhereItStood) {
-  Config first = curriculum_config();
-  first.set("run.episodes=5");  // within stage 2's first window
-  auto a = build(first);
+  auto a = build(curriculum_config());
   vn::host::Trainer before(a);
-  before.train();
-  const vn::host::TrainerState state = before.state();
+  StateAfter checkpoint(before, 5);  // within stage 2's first window
+  before.train({&checkpoint});
+  const vn::host::TrainerState& state = checkpoint.state;
+  EXPECT_EQ(state.totals.episodes, 5);
+  EXPECT_EQ(state.curriculum.stage_starts, (std::vector<std::int64_t>{1, 4}));
   EXPECT_EQ(state.curriculum.window_episodes, 2);  // episodes 4 and 5
 
   auto b = build(curriculum_config());
