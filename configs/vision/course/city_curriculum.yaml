@@ -1,7 +1,11 @@
 # The timed city recipe (city_timed.yaml beside this file) with a curriculum on the route:
-# training flies 40 m routes first, then 70 m, then the task's 100 m, each stage once 100
-# training episodes in a row reach their destination half the time (run.curriculum,
+# training flies 40 m routes first, then 70 m, then the task's 100 m, each stage once a
+# window of 100 training episodes reaches its destination 40% of the time (run.curriculum,
 # docs/config.md "A curriculum"); evaluation always flies 100 m, on 100 held-out cities.
+# Half the training episodes are the blind guide's (ε ends at 0.5), which arrives in 16% of
+# 40 m cities: 40% asks about 65% of the learner's own flights. At 50% (about 85% of its
+# own) seed 1 took 1500 episodes to leave 40 m and 2800 to leave 70 m, which left 700 at
+# 100 m (docs/results.md, "A curriculum on the route").
 # On 100 m routes from the first episode the recipe reaches 0%: its blind guide arrives in
 # 7% of the cities, so there are few flights that arrive to learn from; on 40 m routes TD3
 # learns the city from the camera (city_small.yaml: 52, 68, 70%). The control step is the
@@ -14,7 +18,7 @@ run:
   max_steps: 20
   curriculum: [0, 0.5, 1]
   curriculum_window: 100
-  curriculum_promote: 0.5
+  curriculum_promote: 0.4
 env:
   params: {step_seconds: 0.5, width: 32, height: 32, easiest_route: 40}
 agent:
