@@ -93,12 +93,12 @@ inline void add_small_transitions(benchmark::State& state, ReplayBuffer& buffer)
   }
 }
 
-// sample(batch_size) from `buffer` into one reused batch.
-inline void sample_batches(benchmark::State& state, ReplayBuffer& buffer, int batch_size) {
+// sample(batch_size) from `buffer` into one reused batch, of `returns`' k-step returns.
+inline void sample_batches(benchmark::State& state, ReplayBuffer& buffer, int batch_size, const Returns& returns = {}) {
   Rng rng(2);
   Batch batch;
   for (auto _ : state) {
-    buffer.sample(batch_size, rng, batch);
+    buffer.sample(batch_size, rng, batch, returns);
     benchmark::DoNotOptimize(batch.rewards.data());
     benchmark::DoNotOptimize(batch.weights.data());
   }

@@ -85,7 +85,7 @@ void Trainer::restore(const TrainerState& state) {
   learn_rng_.set_state(state.learn_rng);
   curriculum_ = state.curriculum;
   const std::size_t stages = std::max<std::size_t>(1, ex_.spec.run.curriculum.size());
-  if (curriculum_.stage_starts.size() > stages) {
+  if (curriculum_.stage() >= stages) {
     throw Error(fmt::format("the checkpoint's curriculum is at stage {}, and run.curriculum has {}: resume with the "
                             "run's own curriculum (its config.yaml), or start the run again",
                             curriculum_.stage_starts.size(), stages));
@@ -102,7 +102,7 @@ void Trainer::set_difficulty(double level) {
 // run.curriculum_promote, and judges window after window until one does.
 void Trainer::judge_curriculum(const EpisodeResult& result) {
   const RunSettings& run = ex_.spec.run;
-  const std::size_t stage = curriculum_.stage_starts.size() - 1;
+  const std::size_t stage = curriculum_.stage();
   if (stage + 1 >= run.curriculum.size()) return;  // the last stage holds
   ++curriculum_.window_episodes;
   curriculum_.window_successes += result.success;
@@ -263,7 +263,7 @@ TrainingTotals Trainer::train(const RunObservers& observers, const std::function
   const RunSettings& run = ex_.spec.run;
   auto more_episodes = [&] { return run.episodes == 0 || totals_.episodes < run.episodes; };
   auto more_steps = [&] { return run.total_steps == 0 || totals_.steps < run.total_steps; };
-  if (!run.curriculum.empty()) set_difficulty(run.curriculum[curriculum_.stage_starts.size() - 1]);
+  set_difficulty(curriculum_.difficulty(run.curriculum));
   while (more_episodes() && more_steps() && !(stop && stop())) {  // line 9
     const std::int64_t budget = run.total_steps == 0 ? run.max_steps : run.total_steps - totals_.steps;
     const std::int64_t index = totals_.episodes++;
@@ -289,7 +289,7 @@ std::vector<EpisodeResult> Trainer::evaluate(std::int64_t episodes, const RunObs
     results.push_back(run_episode(i + 1, eval_episode_seed(ex_.spec.run.seed, i), eval_world(ex_.spec.run, i), 0, Mode::evaluate,
                                   ex_.spec.run.max_steps, observers));
   }
-  if (!run.curriculum.empty()) set_difficulty(run.curriculum[curriculum_.stage_starts.size() - 1]);
+  set_difficulty(curriculum_.difficulty(run.curriculum));
   start_ = training_start;
   elapsed_before_ = training_before;
   return results;

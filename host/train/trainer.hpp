@@ -41,11 +41,15 @@ struct TrainingTotals {
   double wall_time_s = 0;
 };
 
-// Where a curriculum (run.curriculum) stands: the stage is stage_starts.size() − 1.
+// Where a curriculum (run.curriculum) stands.
 struct CurriculumProgress {
   std::vector<std::int64_t> stage_starts{1};  // the training episode (1-based) each stage began with
   std::int64_t window_episodes = 0;           // training episodes of the window under way
   std::int64_t window_successes = 0;          // ... that reached the destination
+
+  std::size_t stage() const { return stage_starts.size() - 1; }
+  // The difficulty training flies now, of a curriculum's stages; without one, 1: the task.
+  double difficulty(const std::vector<double>& stages) const { return stages.empty() ? 1 : stages[stage()]; }
 };
 
 // Everything of the training loop a checkpoint needs besides the agent and the buffer:
