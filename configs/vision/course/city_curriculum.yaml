@@ -12,6 +12,11 @@
 # neighbourhood's finer 0.5 s (twenty steps, the same 10 s of flight) and the images the
 # small setting's 32x32, for speed. The paper's reading, the task from the first episode:
 # --set 'run.curriculum=[]'
+# Courses fly up to 18 m/s, the speed the scripted depth baseline plans for, where the
+# timed recipe's stop at 14: at 14 m/s the learner's arrivals took 17-20 of the 20 steps,
+# and given 30 steps its policy arrived in 73% of validation cities, not 39%: the 10 s, not
+# the way, was what it ran out of (docs/results.md, "The city's 10 s"). The recipe before:
+# --set 'env.params.course_speeds=[8,14]'
 base: city_timed.yaml
 run:
   name: vision_course_curriculum_city
@@ -20,6 +25,6 @@ run:
   curriculum_window: 100
   curriculum_promote: 0.4
 env:
-  params: {step_seconds: 0.5, width: 32, height: 32, easiest_route: 40}
+  params: {step_seconds: 0.5, width: 32, height: 32, easiest_route: 40, course_speeds: [8, 18]}
 agent:
   params: {conv: [[32, 4, 2], [64, 3, 2], [64, 3, 1]], image_shift: 2}
