@@ -286,8 +286,8 @@ std::vector<EpisodeResult> Trainer::evaluate(std::int64_t episodes, const RunObs
   set_difficulty(1);  // the task itself, whatever stage training is at
   std::vector<EpisodeResult> results;
   for (std::int64_t i = 0; i < episodes; ++i) {
-    results.push_back(run_episode(i + 1, eval_episode_seed(ex_.spec.run.seed, i), eval_world(ex_.spec.run, i), 0, Mode::evaluate,
-                                  ex_.spec.run.max_steps, observers));
+    results.push_back(
+        run_episode(i + 1, eval_episode_seed(run.seed, i), eval_world(run, i), 0, Mode::evaluate, run.max_steps, observers));
   }
   set_difficulty(curriculum_.difficulty(run.curriculum));
   start_ = training_start;
