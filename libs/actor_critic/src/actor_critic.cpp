@@ -68,6 +68,16 @@ Schema actor_critic_schema() {
                "γ^n·Q′(s_{t+n}), fewer where the episode ends; 1: the paper's r + γ·Q′(s′)",
                {.min = 1, .max = 1000})
       .number("tau", 0.005, "target update rate τ: θ′ ← τθ + (1 − τ)θ′", {.min = 0, .max = 1})
+      // Not in the paper (online: Algorithm 1 line 9's μ(s|θ^μ)). The target actor θ^μ′ is
+      // the online one's Polyak average over its last ~1/τ updates (lines 24-27), which TD3
+      // keeps for its targets anyway: a policy with less of the last updates' noise in it,
+      // as Polyak-averaged weights are in supervised learning. It is the learner's own, no
+      // other's. Set for a run it flies training's own steps too; set for `vnhost eval` of
+      // a checkpoint it changes only which of the learner's two actors is evaluated.
+      .string("act_with", "online",
+              "the actor policy() flies: online (the paper's μ) or target (its Polyak average θ′, with the "
+              "shared encoder's target)",
+              {"online", "target"})
       .number("actor_lr", 3e-4, "Adam learning rate of the actor", {.min = 0})
       .number("critic_lr", 3e-4, "Adam learning rate of the critics", {.min = 0})
       // Not in the paper nor in sfujim/TD3 (0 is their reading). Without it the paper's image
@@ -138,6 +148,7 @@ ActorCritic::ActorCritic(const Params& p, const Context& context, int critics, s
       gamma_(p.number("gamma")),
       n_step_(static_cast<int>(p.integer("n_step"))),
       tau_(p.number("tau")),
+      act_with_target_(p.string("act_with") == "target"),
       low_(context.action.low),
       high_(context.action.high),
       to_unit_(2.0f / (high_ - low_).array()),
@@ -325,8 +336,8 @@ void ActorCritic::policy(const Observation& obs, Eigen::VectorXf& action) {
     const nn::View features(obs.features.data(), obs.features.size(), 1);
     nn::rebind(s.features, normalizer_ ? normalizer_->apply(features, obs_features_) : features);
   }
-  if (encoder_) encode(encoder_->net, s, obs_encoded_);
-  const nn::View u = actor_->net.forward(s);
+  if (encoder_) encode(act_with_target_ ? encoder_->target : encoder_->net, s, obs_encoded_);
+  const nn::View u = (act_with_target_ ? actor_->target : actor_->net).forward(s);
   action = (low_.array() + (u.col(0).array() + 1.0f) * 0.5f * (high_ - low_).array())
                .cwiseMax(low_.array())
                .cwiseMin(high_.array());

@@ -52,5 +52,5 @@ class Ddpg final : public ActorCritic {
 
 }  // namespace
 
-VN_PLUGIN(Ddpg, "ddpg", "1.0.0",
+VN_PLUGIN(Ddpg, "ddpg", "1.1.0",
           "DDPG as the TD3 paper's \"our DDPG\": one critic, actor and targets updated every step")

@@ -503,6 +503,35 @@ TEST_P(BothAgents, CheckpointsKeepTheSharedEncoderAndFeatureStatistics) {
             std::string::npos);
 }
 
+// act_with: target flies the Polyak average θ′ (encoder included): with τ = 0 it never
+// moves from the initial weights, which the online actor leaves as it learns; with τ = 1
+// it is the online actor after every target update (TD3's come every policy_freq = 2).
+TEST_P(BothAgents, ActingWithTheTargetFliesThePolyakAverage) {
+  vn::Rng rng(31);
+  const vn::ObservationSpec spec = with_images();
+  FixedBuffer buffer(random_batch(spec, kUnit, rng), true);
+  const auto with = [](const char* act_with, double tau) {
+    return [=](vn::Params& p) {
+      p.set("encoder", std::string("shared"));
+      p.set("act_with", std::string(act_with));
+      p.set("tau", tau);
+    };
+  };
+  const vn::Observation obs = probe(spec, 61);
+  auto online = make(GetParam(), spec, kUnit, with("online", 0));
+  auto frozen = make(GetParam(), spec, kUnit, with("target", 0));
+  auto follows = make(GetParam(), spec, kUnit, with("target", 1));
+  const Eigen::VectorXf initial = act(*online, obs);
+  ASSERT_EQ(act(*frozen, obs), initial);  // the targets start as copies
+  for (auto* agent : {online.get(), frozen.get(), follows.get()}) learn(*agent, buffer, 32, 4);
+  EXPECT_GT((act(*online, obs) - initial).cwiseAbs().maxCoeff(), 1e-5);
+  EXPECT_EQ(act(*frozen, obs), initial);
+  auto online_of_follows = make(GetParam(), spec, kUnit, with("online", 1));
+  learn(*online_of_follows, buffer, 32, 4);
+  EXPECT_EQ(act(*follows, obs), act(*online_of_follows, obs));
+  EXPECT_NE(act(*follows, obs), initial);
+}
+
 TEST_P(BothAgents, BadCheckpointsAreErrorsThatSayWhatIsWrong) {
   auto agent = make(GetParam(), features_only());
   std::stringstream saved;

@@ -118,6 +118,7 @@ class ActorCritic : public Agent {
   double gamma_;
   int n_step_;
   double tau_;
+  bool act_with_target_;  // act_with: target
   Eigen::VectorXf low_, high_;
   Eigen::VectorXf to_unit_;  // 2 / (high − low): env actions to [−1, 1]
   float depth_scale_;        // 1 / depth_max: the depth stream sees [0, 1]
