@@ -3,7 +3,7 @@
 #include <numeric>
 #include <vn/error.hpp>
 
-#include "vn/nn/gemm.hpp"
+#include "tiled_product.hpp"
 
 namespace vn::nn {
 
@@ -21,18 +21,21 @@ View ConcatLinear::forward(std::span<const View> xs) {
   if (xs.size() != inputs_.size())
     throw Error("ConcatLinear: got " + std::to_string(xs.size()) + " inputs for " + std::to_string(inputs_.size()));
   MutableView y = y_.resize(outputs_, xs[0].cols());
-  y.colwise() = bias_.value.col(0);
-  for (std::size_t i = 0; i < xs.size(); ++i) {
+  for (std::size_t i = 0; i < xs.size(); ++i) {  // b + W₀·x₀ + W₁·x₁ + …, on Linear's products
     rebind(xs_[i], xs[i]);
-    gemm(y, weights_[i].value, xs[i], true);
+    detail::dense_product(y, view(weights_[i].value), xs[i], false,
+                          i == 0 ? detail::Epilogue{.bias = bias_.value.data()} : detail::Epilogue{.accumulate = true});
   }
   return y_.view();
 }
 
 void ConcatLinear::backward(View dy, bool param_grads, const std::vector<bool>& input_grads) {
   for (std::size_t i = 0; i < inputs_.size(); ++i) {
-    if (param_grads) gemm(weights_[i].grad, dy, xs_[i].transpose());
-    if (input_grads[i]) gemm(dxs_[i].resize(inputs_[i], dy.cols()), weights_[i].value.transpose(), dy);
+    if (param_grads) detail::dense_product(mutable_view(weights_[i].grad), dy, xs_[i], true, {});
+    if (input_grads[i]) {
+      weight_t_.resize(inputs_[i], outputs_) = weights_[i].value.transpose();
+      detail::dense_product(dxs_[i].resize(inputs_[i], dy.cols()), weight_t_.view(), dy, false, {});
+    }
   }
   if (param_grads) bias_.grad = dy.rowwise().sum();
 }

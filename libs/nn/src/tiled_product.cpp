@@ -4,12 +4,17 @@
 
 #include <algorithm>
 
+#include "vn/nn/gemm.hpp"
+
 #if defined(__AVX512F__)
 #include <immintrin.h>
 #endif
 
 namespace vn::nn::detail {
 namespace {
+
+constexpr int kTileRows = 32;     // two 16-float vectors
+constexpr int kTileColumns = 12;  // 24 accumulators of the 32 vector registers
 
 // Eigen's product on the same operands: the fallback, and the reference the tests hold
 // the tile to.
@@ -36,9 +41,6 @@ void eigen_product(const StridedProduct& p, Epilogue e) {
 }
 
 #if defined(__AVX512F__)
-
-constexpr int kTileRows = 32;     // two 16-float vectors
-constexpr int kTileColumns = 12;  // 24 accumulators of the 32 vector registers
 
 // B's two kinds: column(j) points at B(0, j), offset(r) is how far B(r, j) lies from it.
 struct StridedB {
@@ -128,6 +130,30 @@ void product(const StridedProduct& p, Epilogue e) {
   }
 #endif
   eigen_product(p, e);
+}
+
+void dense_product(MutableView c, View a, View b, bool b_transposed, Epilogue e) {
+  const int rows = static_cast<int>(c.rows()), cols = static_cast<int>(c.cols()), depth = static_cast<int>(a.cols());
+  // B(r, j) = b(r, j) = b[r + j·depth], or b(j, r) = b[j + r·cols] when b is Bᵀ.
+  const StridedProduct whole{.rows = rows, .cols = cols, .depth = depth, .a = a.data(), .lda = rows,
+                             .b = b.data(), .b_col = b_transposed ? 1 : depth, .b_row = b_transposed ? cols : 1,
+                             .c = c.data(), .ldc = rows};
+  const double work = double(rows) * double(cols) * double(depth);
+  const int team = work < kParallelProductWork ? 1 : std::min(threads(), cols);
+  if (team <= 1) return product(whole, e);
+  // Blocks of whole register tiles; on the tile a column's sum runs in the same order in
+  // any block, so the split changes no result.
+  const int share = (cols + team - 1) / team;
+  const int step = (share + kTileColumns - 1) / kTileColumns * kTileColumns;
+  parallel_for(team, [&](int i, int) {
+    const int first = i * step, count = std::min(step, cols - first);
+    if (count <= 0) return;
+    StridedProduct part = whole;
+    part.cols = count;
+    part.b += first * whole.b_col;
+    part.c += long(first) * whole.ldc;
+    product(part, e);
+  });
 }
 
 bool tiled_product_runs(int rows) {

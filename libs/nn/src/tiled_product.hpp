@@ -1,5 +1,5 @@
-// The conv layer's three products, C = A·B over strided operands, computed by a register
-// tile of our own rather than Eigen's general product.
+// The conv and dense layers' products, C = A·B over strided operands, computed by a
+// register tile of our own rather than Eigen's general product.
 //
 // Why: a conv layer's products have one short side, the 32 or 64 output channels, and
 // Eigen's kernel (48-row tiles, with both operands packed first) reaches 40-60% of this
@@ -8,11 +8,14 @@
 // vector loads and B's entries are broadcast where they lie, so neither operand is packed:
 // the part of B a tile reads (depth × 12 floats) and A's 32 rows stay in the L1 and L2
 // caches. Measured on the paper network's shapes: 1.3-2.3× Eigen's speed (the note of
-// issue 13 has the figures).
+// issue 13 has the figures); on the MLP's 256-wide layers a TD3 update takes a fifth less
+// (bench_agents' Sfujim rows, 3.1 → 2.4 ms).
 //
 // Without AVX-512, or when the rows are not a multiple of 32, it is Eigen's product on the
 // same operands.
 #pragma once
+
+#include "vn/nn/matrix.hpp"
 
 namespace vn::nn::detail {
 
@@ -56,5 +59,11 @@ struct GatheredProduct {
 
 bool tiled_product_runs(int rows);
 void product(const GatheredProduct& p, Epilogue e);
+
+// A fully connected layer's products on the tile, C = A·B or C = A·Bᵀ (b_transposed) for
+// contiguous column-major operands, split across threads by columns where gemm() would
+// split (kParallelProductWork). Its forward W·x and weight gradient dy·xᵀ read A down its
+// columns as the tile wants; its input gradient Wᵀ·dy needs Wᵀ stored (as Conv2d keeps it).
+void dense_product(MutableView c, View a, View b, bool b_transposed, Epilogue e);
 
 }  // namespace vn::nn::detail

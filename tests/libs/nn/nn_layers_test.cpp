@@ -66,9 +66,11 @@ TEST_P(LinearCases, ForwardIsWxPlusBAndGradientsMatchFiniteDifferences) {
   expect_exact_gradients(layer, x, rng);
 }
 
-// A narrow layer and one as wide as a conv layer's channels, over a batch and inputs that
-// are no multiple of the register tile's 12 columns (were the layer to use tiled_product).
-INSTANTIATE_TEST_SUITE_P(Sizes, LinearCases, ::testing::Values(LinearCase{5, 3, 4}, LinearCase{40, 64, 7}),
+// A narrow layer (Eigen's products inside the tile's code), one whose 64 outputs take the
+// register tile forward and for its weights, and one whose 64 inputs take it for the input
+// gradient too, over batches and inputs that are no multiple of the tile's 12 columns.
+INSTANTIATE_TEST_SUITE_P(Sizes, LinearCases,
+                         ::testing::Values(LinearCase{5, 3, 4}, LinearCase{40, 64, 7}, LinearCase{64, 32, 13}),
                          [](const ::testing::TestParamInfo<LinearCase>& info) {
                            return std::to_string(info.param.inputs) + "_to_" + std::to_string(info.param.outputs);
                          });

@@ -32,7 +32,7 @@ class ConcatLinear {
   std::vector<Parameter> weights_;
   Parameter bias_;
   std::vector<View> xs_;
-  Buffer y_;
+  Buffer y_, weight_t_;  // weight_t_: a block's Wᵀ, for its input gradient
   std::vector<Buffer> dxs_;
 };
 

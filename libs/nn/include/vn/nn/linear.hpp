@@ -21,7 +21,7 @@ class Linear final : public Layer {
   int inputs_, outputs_;
   Parameter weight_, bias_;
   View x_{nullptr, 0, 0};
-  Buffer y_, dx_;
+  Buffer y_, dx_, weight_t_;
 };
 
 }  // namespace vn::nn

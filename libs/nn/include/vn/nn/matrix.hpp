@@ -12,6 +12,7 @@ using View = Eigen::Map<const Matrix>;  // contiguous, column-major, read-only
 using MutableView = Eigen::Map<Matrix>;
 
 inline View view(const Matrix& m) { return View(m.data(), m.rows(), m.cols()); }
+inline MutableView mutable_view(Matrix& m) { return MutableView(m.data(), m.rows(), m.cols()); }
 
 // Points `v` at other data. Assigning to a Map copies coefficients; rebinding it takes
 // placement new, as Eigen's documentation shows ("Changing the mapped array").
