@@ -62,10 +62,6 @@ ComponentSpec read_plugin(const Config& config, const PluginFinder& finder, Kind
   return {component.key_path, component.plugin, &plugin, std::move(params)};
 }
 
-ComponentSpec read_plugin(const Config& config, const PluginFinder& finder, Kind kind, const std::string& section) {
-  return read_plugin(config, finder, kind, read_component(config, section));
-}
-
 // Reads rewards:, finds each term's plugin, and names each term's column: an identifier,
 // and one of its kind.
 std::vector<RewardSpec> read_reward_terms(const Config& config, const PluginFinder& finder) {
@@ -148,7 +144,7 @@ ExperimentSpec read_spec(const Config& config, Sections sections) {
     spec.buffer = read_plugin(config, finder, Kind::buffer, buffer);
     if (guide) spec.guide = read_plugin(config, finder, Kind::agent, *guide);
   } else if (sections != Sections::rewards) {
-    spec.env = read_plugin(config, finder, Kind::env, "env");
+    spec.env = read_plugin(config, finder, Kind::env, read_component(config, "env"));
   }
   if (sections != Sections::env) spec.rewards = read_reward_terms(config, finder);
   if (whole) one_discount(config, spec);
