@@ -22,4 +22,17 @@ add_library(vn_hosting STATIC src/loader.cpp src/params_yaml.cpp)
 add_library(VizNav::hosting ALIAS vn_hosting)
 target_link_libraries(vn_hosting PUBLIC vn_plugin_api yaml-cpp Boost::filesystem ${CMAKE_DL_LIBS})
 
+# The program that loads a plugin in a process of its own before the host loads it (loader.cpp,
+# probe_load), in lib/viznav beside the plugins folder, in the build tree as installed. The
+# hosting library looks for it there from the binary it is linked into, or else where it was
+# installed.
+set(VN_LOAD_PROBE_DIR lib/viznav)
+add_executable(vn-load-probe load_probe/main.cpp)
+target_link_libraries(vn-load-probe PRIVATE ${CMAKE_DL_LIBS})
+set_target_properties(vn-load-probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${VN_LOAD_PROBE_DIR})
+install(TARGETS vn-load-probe RUNTIME DESTINATION ${VN_LOAD_PROBE_DIR})
+target_compile_definitions(vn_hosting PRIVATE
+  VN_LOAD_PROBE_INSTALLED_DIR="${CMAKE_INSTALL_PREFIX}/${VN_LOAD_PROBE_DIR}")
+add_dependencies(vn_hosting vn-load-probe)
+
 add_subdirectory(conform)

@@ -1,6 +1,7 @@
 #include <dlfcn.h>
 #include <elf.h>
 #include <fcntl.h>
+#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -109,41 +110,43 @@ void check_not_truncated(const fs::path& file) {
   need(header.e_shoff, std::uint64_t{header.e_shnum} * header.e_shentsize, "section headers");
 }
 
-std::size_t thread_count() {
-  std::error_code ec;
-  std::size_t n = 0;
-  for (auto it = fs::directory_iterator("/proc/self/task", ec); !ec && it != fs::directory_iterator();
-       it.increment(ec)) {
-    ++n;
-  }
-  return n;
+// vn-load-probe, the program that probes a plugin's load: installed in lib/viznav beside the
+// plugins folder, and looked up from the binary this code is linked into, in the layouts the
+// build and install trees give it: <bin>/vnhost, vn-conform and the tests;
+// build/python/viznav/_viznav.so; <prefix>/lib/python3.X/dist-packages/viznav/_viznav.so.
+// Another host built against the installed SDK finds it where the SDK was installed.
+const fs::path& load_probe_program() {
+  static const fs::path program = [] {
+    const fs::path here = boost::dll::this_line_location().parent_path().string();
+    for (const char* up : {"../lib/viznav", "../../lib/viznav", "../../../viznav", VN_LOAD_PROBE_INSTALLED_DIR}) {
+      const fs::path candidate = (here / up / "vn-load-probe").lexically_normal();
+      if (std::error_code ec; fs::is_regular_file(candidate, ec)) return candidate;
+    }
+    return fs::path();
+  }();
+  return program;
 }
 
 // A plugin's static initialisers run inside dlopen, and an exception one throws cannot leave
 // it: the process ends in std::terminate whatever catches surround the call. So the file is
-// loaded first by a child process, and one that ends its child is refused in one line. Only
-// while this process has one thread (vnhost, vn-conform as they load their plugins): the fork
-// of a threaded process (a Python interpreter) could inherit another thread's locks, and
-// there the plugin loads unprobed.
+// loaded first by another process, vn-load-probe, and one that ends it is refused in one line.
+// The probe is spawned, not forked: posix_spawn is safe in a process with threads (a Python
+// interpreter; vnhost once OpenBLAS, which OpenCV links, has started its thread pool), where
+// a forked child could inherit another thread's locks. Without the program (a bare copy of
+// vnhost) the plugin loads unprobed.
 void probe_load(const fs::path& file) {
-  if (thread_count() != 1) return;
-  const pid_t pid = ::fork();
-  if (pid < 0) return;  // no probe: the load itself goes on
-  if (pid == 0) {
-    if (const int null = ::open("/dev/null", O_WRONLY); null >= 0) {
-      ::dup2(null, STDOUT_FILENO);
-      ::dup2(null, STDERR_FILENO);
-    }
-    // Whether the exception ends the process inside dlopen or comes out of it depends on
-    // the unwinder's path through the loader; the child never goes back to the caller.
-    constexpr int kThrew = 113;
-    try {
-      ::dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
-    } catch (...) {
-      ::_exit(kThrew);
-    }
-    ::_exit(0);
-  }
+  const fs::path& program = load_probe_program();
+  if (program.empty()) return;
+  posix_spawn_file_actions_t quiet;
+  if (::posix_spawn_file_actions_init(&quiet) != 0) return;
+  ::posix_spawn_file_actions_addopen(&quiet, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  ::posix_spawn_file_actions_addopen(&quiet, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  std::string program_arg = program.string(), file_arg = file.string();
+  char* argv[] = {program_arg.data(), file_arg.data(), nullptr};
+  pid_t pid = 0;
+  const int spawned = ::posix_spawn(&pid, program_arg.c_str(), &quiet, nullptr, argv, environ);
+  ::posix_spawn_file_actions_destroy(&quiet);
+  if (spawned != 0) return;  // no probe: the load itself goes on
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0) {
     if (errno != EINTR) return;

@@ -164,3 +164,12 @@ def test_an_out_of_tree_env_plugin_by_its_path_or_its_folder():
         assert [s[1] for s in steps] == [1.0, 2.0, 3.0]
         assert [bool(s[2]) for s in steps] == [False, False, True]
         assert steps[-1][0][0] == 3.0
+
+
+def test_a_plugin_whose_global_object_throws_is_refused_and_python_goes_on():
+    # The interpreter may have threads (NumPy's BLAS pool): the loader's probe is spawned, not
+    # forked, so it runs there too, and the exception never reaches dlopen in this process.
+    fixtures = pathlib.Path(os.environ.get("VN_FIXTURE_DIR", pathlib.Path(__file__).parents[2] / "build/test_fixtures"))
+    with pytest.raises(viznav.Error, match=r"agent_throws_when_loaded.so: the plugin's global objects throw"):
+        viznav.make(str(fixtures / "throwing" / "agent_throws_when_loaded.so"))
+    assert viznav.make("pendulum").reset(seed=1)[0].shape == (3,)

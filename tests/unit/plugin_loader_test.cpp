@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <condition_variable>
 #include <cstdlib>
+#include <mutex>
+#include <thread>
 
 #include "plugin_test_support.hpp"
 
@@ -76,6 +79,31 @@ TEST(PluginLoader, PluginPathAndVnPluginPathComeBeforeTheShippedFolder) {
 
   const auto with_fixtures = PluginFinder::standard({VN_FIXTURE_DIR});
   EXPECT_EQ(with_fixtures.find(Kind::env, "counter").descriptor->name, std::string("counter"));
+}
+
+// The probe that refuses such a file runs in a process of its own, also where this process
+// has other threads (a Python interpreter, OpenBLAS's pool): the exception would otherwise
+// come out of dlopen, or end this test binary in std::terminate.
+TEST(PluginLoader, AFileWhoseGlobalObjectThrowsIsRefusedWhileOtherThreadsRun) {
+  std::mutex mutex;
+  std::condition_variable done;
+  bool finished = false;
+  std::thread other([&] {
+    std::unique_lock lock(mutex);
+    done.wait(lock, [&] { return finished; });
+  });
+  const std::string message =
+      error_of([] { vn::load_plugin(std::string(VN_FIXTURE_DIR) + "/throwing/agent_throws_when_loaded.so"); });
+  {
+    std::lock_guard lock(mutex);
+    finished = true;
+  }
+  done.notify_one();
+  other.join();
+  EXPECT_NE(message.find("agent_throws_when_loaded.so: the plugin's global objects throw or abort as it loads"),
+            std::string::npos)
+      << message;
+  EXPECT_NE(message.find("it was not loaded"), std::string::npos) << message;
 }
 
 TEST(PluginLoader, ObjectsKeepTheirLibraryAndWork) {
