@@ -52,9 +52,10 @@ struct PlotCommandOptions {
   int smooth = 10;
   std::string x = "episodes";  // or steps: the curves at equal environment steps
   std::vector<std::string> labels;  // the legend, one per run; default: the shortest distinct ends of their paths
+  std::string band = "min_max";     // of a curve of several runs (a shared label): min_max, std or none
 };
 
-// vnhost plot RUN_DIR...: one learning curve per run.
+// vnhost plot RUN_DIR...: one learning curve per run, or per label several runs share (their mean and band).
 void plot_command(const PlotCommandOptions& options);
 
 struct SnapshotOptions {

@@ -100,7 +100,8 @@ struct PlotCommand {
   vn::host::PlotCommandOptions options;
   CLI::App* cmd;
 
-  explicit PlotCommand(CLI::App& app) : cmd(app.add_subcommand("plot", "learning curves of runs, one line per run")) {
+  explicit PlotCommand(CLI::App& app)
+      : cmd(app.add_subcommand("plot", "learning curves of runs, one line per run or per label the runs share")) {
     cmd->add_option("runs", options.runs, "run folders")->required();
     cmd->add_option("-o,--out", options.out, "PNG file (default: learning_curves.png)");
     cmd->add_option("--metric", options.metric,
@@ -109,7 +110,11 @@ struct PlotCommand {
                     "eval_collision_rate, ...; run.eval_every)");
     cmd->add_option("--label", options.labels,
                     "the legend of each run, in order (repeatable; default: the shortest distinct ends of the "
-                    "run folders' paths)");
+                    "run folders' paths); runs with the same label are one curve, their mean with a band");
+    cmd->add_option("--band", options.band,
+                    "the band of a curve of several runs: min_max (default: from the lowest run to the highest), "
+                    "std (the mean ± one standard deviation across them) or none")
+        ->check(CLI::IsMember({"min_max", "std", "none"}));
     cmd->add_option("--smooth", options.smooth, "moving-average window in episodes (default 10)")
         ->check(CLI::Range(1, 1000000));
     cmd->add_option("--x", options.x, "the axis: episodes (default) or steps, the runs at equal environment steps")

@@ -1,4 +1,4 @@
-// vnhost plot: learning curves of runs, one per run folder.
+// vnhost plot: learning curves of runs, one per run folder or per label the runs share.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -108,15 +108,18 @@ void plot_command(const PlotCommandOptions& options) {
                 std::to_string(options.runs.size()) + " runs; give one per run, in order");
   }
   const std::vector<std::string> labels = options.labels.empty() ? distinct_labels(options.runs) : options.labels;
+  // Runs that share a label are one curve, as the paper's Figures 8-12 draw seeds: their
+  // mean, and the band of their spread (--band).
   std::vector<Curve> curves;
+  std::map<std::string, std::size_t> curve_of;
   bool evaluation = false;
   for (std::size_t r = 0; r < options.runs.size(); ++r) {
     const fs::path& run = options.runs[r];
     const auto rows = read_episodes(run / "episodes.csv");
-    Curve curve{labels[r], {}, {}};
     const Metric metric = metric_of(run, options.metric);
     evaluation = metric.held;
-    std::vector<double> y, steps;
+    std::vector<double> y, steps, spread;
+    std::vector<std::size_t> marks;
     double taken = 0, last = NAN, last_spread = NAN;
     for (const auto& e : rows) {
       steps.push_back(taken += static_cast<double>(e.steps));
@@ -125,25 +128,31 @@ void plot_command(const PlotCommandOptions& options) {
         // A dot where it was measured, held to the next; eval_return with its std as the band.
         if (it != metric.values.end()) {
           last = it->second;
-          curve.marks.push_back(y.size());
+          marks.push_back(y.size());
         }
         if (const auto s = metric.spread.find(e.episode); s != metric.spread.end()) last_spread = s->second;
-        if (!metric.spread.empty()) curve.spread.push_back(last_spread);
+        if (!metric.spread.empty()) spread.push_back(last_spread);
         y.push_back(last);
       } else {
         y.push_back(it == metric.values.end() ? NAN : it->second);
       }
     }
+    const auto [at, first] = curve_of.try_emplace(labels[r], curves.size());
+    if (first) curves.push_back(Curve{labels[r], {}, {}, std::nullopt, std::move(marks), std::move(spread)});
+    Curve& curve = curves[at->second];
+    // A curve of several runs has the band of their spread, not one evaluation's std.
+    if (!first) curve.spread.clear();
     curve.runs.push_back(std::move(y));
     curve.steps.push_back(std::move(steps));
-    curves.push_back(std::move(curve));
   }
   PlotOptions plot;
   plot.y_label = options.metric == "discounted_return" ? "discounted return" : options.metric;
   plot.title = "learning curves";
   // Evaluations are not smoothed: each is already a mean over its episodes.
   plot.smooth = evaluation ? 1 : options.smooth;
-  plot.band = PlotOptions::Band::none;
+  plot.band = options.band == "std"    ? PlotOptions::Band::std
+              : options.band == "none" ? PlotOptions::Band::none
+                                       : PlotOptions::Band::min_max;
   if (options.x == "steps") {
     plot.x_step = resample_to_steps(curves, plot.smooth, 500);
     plot.smooth = 1;

@@ -2,12 +2,15 @@
 // looked at the way a reader would: where each curve's colour is, whether the band shows.
 #include "figures/plot.hpp"
 
+#include "cli/commands.hpp"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <opencv2/imgcodecs.hpp>
 #include <set>
@@ -454,6 +457,59 @@ TEST(DistinctLabels, TheFewestTrailingPartsThatTellTheRunsApart) {
   EXPECT_EQ(distinct_labels({"x/s/run", "y/s/run", "quick"}),
             (std::vector<std::string>{"x/s/run", "y/s/run", "quick"}));
   EXPECT_EQ(distinct_labels({"same", "same"}), (std::vector<std::string>{"same", "same"}));
+}
+
+
+// vnhost plot from run folders: runs that share a --label are one curve, the mean of their
+// evaluations with the band between them; a run of its own label is a line of its own.
+TEST_F(Plot, RunsThatShareALabelAreOneCurveTheirMeanWithABand) {
+  auto run_folder = [&](const std::string& name, double success) {
+    const fs::path run = dir_ / name;
+    fs::create_directories(run);
+    std::ofstream episodes(run / "episodes.csv");
+    episodes << "episode,steps,return,discounted_return,success,collided,epsilon,wall_time_s,world_seed\n";
+    for (int e = 1; e <= 40; ++e) episodes << e << ",10,0,0,0,0,0,0.1," << e << "\n";
+    std::ofstream evals(run / "eval_during_training.csv");
+    evals << "step,episode,return_mean,return_std,success_rate,collision_rate,out_of_bounds_rate,world_seed\n";
+    for (int e = 10; e <= 40; e += 10) evals << e * 10 << "," << e << ",0,0," << success << ",0,0,1-20\n";
+    return run;
+  };
+  const std::vector<fs::path> runs{run_folder("a_s1", 0.2), run_folder("a_s2", 0.6), run_folder("b_s1", 0.9)};
+  auto plot = [&](std::vector<std::string> labels) {
+    vn::host::PlotCommandOptions o;
+    o.runs = runs;
+    o.metric = "eval_success";
+    o.labels = std::move(labels);
+    o.out = dir_ / "runs.png";
+    vn::host::plot_command(o);
+    return cv::imread(o.out.string(), cv::IMREAD_COLOR);
+  };
+  const Rgb first = vn::host::curve_colour(0), second = vn::host::curve_colour(1), third = vn::host::curve_colour(2);
+  const cv::Mat apart = plot({"s1", "s2", "b"});
+  const int at_02 = densest_row(apart, first).y, at_06 = densest_row(apart, second).y;
+  const int at_09 = densest_row(apart, third).y;
+  ASSERT_GT(at_02, at_06 + 40) << "0.2 lies below 0.6";
+
+  const cv::Mat grouped = plot({"a", "a", "b"});
+  const Row mean = densest_row(grouped, first);
+  EXPECT_NEAR(mean.y, (at_02 + at_06) / 2.0, 3) << "the line is the mean of 0.2 and 0.6";
+  EXPECT_GT(tints_in_row(grouped, at_06 + 5, first), grouped.cols / 3) << "the band reaches 0.6";
+  EXPECT_GT(tints_in_row(grouped, at_02 - 5, first), grouped.cols / 3) << "the band reaches 0.2";
+  EXPECT_LT(tints_in_row(grouped, at_06 - 10, first), 5) << "and stops there";
+  EXPECT_NEAR(densest_row(grouped, second).y, at_09, 2) << "b is the second curve, a line of its own";
+  EXPECT_LT(pixels_of(grouped, third), 20) << "two curves, not three";
+
+  const cv::Mat no_band = [&] {
+    vn::host::PlotCommandOptions o;
+    o.runs = runs;
+    o.metric = "eval_success";
+    o.labels = {"a", "a", "b"};
+    o.band = "none";
+    o.out = dir_ / "no_band.png";
+    vn::host::plot_command(o);
+    return cv::imread(o.out.string(), cv::IMREAD_COLOR);
+  }();
+  EXPECT_LT(tints_in_row(no_band, at_06 + 5, first), 5) << "--band none";
 }
 
 }  // namespace
