@@ -8,6 +8,9 @@ import pytest
 
 import viznav
 
+# The test fixtures' plugins (tests/fixtures), as CTest names them or in the default build tree.
+FIXTURES = pathlib.Path(os.environ.get("VN_FIXTURE_DIR", pathlib.Path(__file__).parents[2] / "build/test_fixtures"))
+
 
 def test_pendulum_steps_with_its_own_reward_which_is_the_textbook_cost():
     env = viznav.make("pendulum", max_episode_steps=50)
@@ -156,9 +159,8 @@ def test_the_quickstarts_guide_from_python_reaches_the_destination(source):
 
 def test_an_out_of_tree_env_plugin_by_its_path_or_its_folder():
     # tests/fixtures/counter_env.cpp: the feature and the reward signal are the step count.
-    fixtures = pathlib.Path(os.environ.get("VN_FIXTURE_DIR", pathlib.Path(__file__).parents[2] / "build/test_fixtures"))
-    for env in (viznav.make(str(fixtures / "env_counter.so"), terminate_at=3),
-                viznav.make("counter", plugin_path=[fixtures], terminate_at=3)):
+    for env in (viznav.make(str(FIXTURES / "env_counter.so"), terminate_at=3),
+                viznav.make("counter", plugin_path=[FIXTURES], terminate_at=3)):
         obs, _ = env.reset(seed=1)
         steps = [env.step([0.0]) for _ in range(3)]
         assert [s[1] for s in steps] == [1.0, 2.0, 3.0]
@@ -169,7 +171,6 @@ def test_an_out_of_tree_env_plugin_by_its_path_or_its_folder():
 def test_a_plugin_whose_global_object_throws_is_refused_and_python_goes_on():
     # The interpreter may have threads (NumPy's BLAS pool): the loader's probe is spawned, not
     # forked, so it runs there too, and the exception never reaches dlopen in this process.
-    fixtures = pathlib.Path(os.environ.get("VN_FIXTURE_DIR", pathlib.Path(__file__).parents[2] / "build/test_fixtures"))
     with pytest.raises(viznav.Error, match=r"agent_throws_when_loaded.so: the plugin's global objects throw"):
-        viznav.make(str(fixtures / "throwing" / "agent_throws_when_loaded.so"))
+        viznav.make(str(FIXTURES / "throwing" / "agent_throws_when_loaded.so"))
     assert viznav.make("pendulum").reset(seed=1)[0].shape == (3,)

@@ -475,11 +475,12 @@ TEST_F(Plot, RunsThatShareALabelAreOneCurveTheirMeanWithABand) {
     return run;
   };
   const std::vector<fs::path> runs{run_folder("a_s1", 0.2), run_folder("a_s2", 0.6), run_folder("b_s1", 0.9)};
-  auto plot = [&](std::vector<std::string> labels) {
+  auto plot = [&](std::vector<std::string> labels, const std::string& band = "min_max") {
     vn::host::PlotCommandOptions o;
     o.runs = runs;
     o.metric = "eval_success";
     o.labels = std::move(labels);
+    o.band = band;
     o.out = dir_ / "runs.png";
     vn::host::plot_command(o);
     return cv::imread(o.out.string(), cv::IMREAD_COLOR);
@@ -499,16 +500,7 @@ TEST_F(Plot, RunsThatShareALabelAreOneCurveTheirMeanWithABand) {
   EXPECT_NEAR(densest_row(grouped, second).y, at_09, 2) << "b is the second curve, a line of its own";
   EXPECT_LT(pixels_of(grouped, third), 20) << "two curves, not three";
 
-  const cv::Mat no_band = [&] {
-    vn::host::PlotCommandOptions o;
-    o.runs = runs;
-    o.metric = "eval_success";
-    o.labels = {"a", "a", "b"};
-    o.band = "none";
-    o.out = dir_ / "no_band.png";
-    vn::host::plot_command(o);
-    return cv::imread(o.out.string(), cv::IMREAD_COLOR);
-  }();
+  const cv::Mat no_band = plot({"a", "a", "b"}, "none");
   EXPECT_LT(tints_in_row(no_band, at_06 + 5, first), 5) << "--band none";
 }
 
