@@ -3,6 +3,10 @@
 
     scripts/welch.py KEY 'A_RUN ...' 'B_RUN ...'
 
+Each folder is a run folder (its summary.json) or the --out folder of a `vnhost eval` (its
+eval.json, whose figures read as the summary's eval_* keys: eval_success_rate is its
+success_rate), so held-out evaluations of runs screened on validation worlds compare too.
+
 Prints mean A, mean B, t, Welch-Satterthwaite degrees of freedom and the two-sided p-value
 (the t distribution's tail integrated numerically: the standard library has no t CDF).
 """
@@ -13,14 +17,19 @@ import sys
 
 
 def values(folders: str, key: str) -> list[float]:
-    """KEY of each folder's summary.json; a folder without one, or a summary without KEY, is
-    one line that says which (a run still under way has no summary.json yet)."""
+    """KEY of each folder's summary.json (or eval.json); a folder without either, or a
+    summary without KEY, is one line that says which (a run still under way has no
+    summary.json yet)."""
     out = []
     for f in folders.split():
         summary = pathlib.Path(f) / "summary.json"
-        if not summary.is_file():
+        evaluation = pathlib.Path(f) / "eval.json"
+        if summary.is_file():
+            figures = json.loads(summary.read_text())
+        elif evaluation.is_file():
+            figures = {"eval_" + k: v for k, v in json.loads(evaluation.read_text()).items()}
+        else:
             raise SystemExit(f"welch.py: {summary}: no such file: is {f} a finished run folder?")
-        figures = json.loads(summary.read_text())
         if key not in figures:
             raise SystemExit(f"welch.py: {summary} has no '{key}'; it has: {', '.join(sorted(figures))}")
         out.append(float(figures[key]))
