@@ -260,10 +260,11 @@ TEST(Td3, ZeroImportanceWeightsLeaveTheCriticsAsTheyWere) {
   EXPECT_NE(ones.sent, before);
 }
 
-TEST(Td3, UpdatesTheActorEveryPolicyFreqCriticUpdates) {
+// TD3's delay (Algorithm 2's d); DDPG takes it too, the TD3 paper's "DDPG + DP" ablation.
+TEST_P(BothAgents, UpdatesTheActorEveryPolicyFreqCriticUpdates) {
   vn::Rng rng(11);
   FixedBuffer buffer(random_batch(features_only(), kUnit, rng), false);
-  auto agent = make("td3", features_only(), kUnit, [](vn::Params& p) { p.set("policy_freq", std::int64_t{3}); });
+  auto agent = make(GetParam(), features_only(), kUnit, [](vn::Params& p) { p.set("policy_freq", std::int64_t{3}); });
   const vn::Observation obs = probe(features_only(), 12);
   const Eigen::VectorXf start = act(*agent, obs);
   vn::Rng learn_rng(13);
@@ -302,11 +303,10 @@ TEST_P(BothAgents, ActorSaturationIsTheShareOfTheBatchsActionsAtTheirBounds) {
   vn::Rng rng(31);
   const vn::Batch batch = random_batch(features_only(), kUnit, rng);
   FixedBuffer buffer(batch, false);
-  const bool td3 = GetParam() == "td3";
-  auto agent = make(GetParam(), features_only(), kUnit, [td3](vn::Params& p) {
+  auto agent = make(GetParam(), features_only(), kUnit, [](vn::Params& p) {
     p.set("actor_lr", 0.02);
     p.set("preactivation_penalty", 0.0);
-    if (td3) p.set("policy_freq", std::int64_t{1});
+    p.set("policy_freq", std::int64_t{1});
   });
   const auto saturation = [&] {
     int at_bounds = 0;
@@ -337,13 +337,12 @@ TEST_P(BothAgents, ActorSaturationIsTheShareOfTheBatchsActionsAtTheirBounds) {
 TEST_P(BothAgents, AnActorStuckAtItsBoundsIsWarnedOfOnce) {
   vn::Rng rng(33);
   FixedBuffer buffer(random_batch(features_only(), kUnit, rng), false);
-  const bool td3 = GetParam() == "td3";
   vn::test::RecordingLogger log;
   auto agent = vn::test::make_plugin<vn::Agent>(
-      GetParam(), small([td3](vn::Params& p) {
+      GetParam(), small([](vn::Params& p) {
         p.set("actor_lr", 0.05);
         p.set("preactivation_penalty", 0.0);
-        if (td3) p.set("policy_freq", std::int64_t{1});
+        p.set("policy_freq", std::int64_t{1});
       }),
       features_only(), kUnit, 1, log);
   vn::Rng learn_rng(34);
