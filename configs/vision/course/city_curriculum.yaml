@@ -17,6 +17,13 @@
 # and given 30 steps its policy arrived in 73% of validation cities, not 39%: the 10 s, not
 # the way, was what it ran out of (docs/results.md, "The city's 10 s"). The recipe before:
 # --set 'env.params.course_speeds=[8,14]'
+# TD3 updates its actor and targets every step (Algorithm 2's d = 1), where the paper's d = 2
+# waits for every second critic update: in 5000 episodes the city's learner is short of
+# updates, not of critic accuracy (every seed was still rising at the end), and DDPG, which
+# updates its actor every step, was above TD3 at each of five seeds. Chosen on the validation
+# cities (47, 51, 46% at seeds 1-3 against 44, 47, 45%); on the held-out cities d = 1 reaches
+# 50.8% over seeds 1-5 where d = 2 reached 43.4% (docs/results.md, "TD3's actor every step").
+# The paper's d: --set agent.params.policy_freq=2
 base: city_timed.yaml
 run:
   name: vision_course_curriculum_city
@@ -27,4 +34,4 @@ run:
 env:
   params: {step_seconds: 0.5, width: 32, height: 32, easiest_route: 40, course_speeds: [8, 18]}
 agent:
-  params: {conv: [[32, 4, 2], [64, 3, 2], [64, 3, 1]], image_shift: 2}
+  params: {conv: [[32, 4, 2], [64, 3, 2], [64, 3, 1]], image_shift: 2, policy_freq: 1}
