@@ -10,7 +10,8 @@ namespace {
 
 // 2: actor_saturation_ kept, so a resumed run reports what an uninterrupted one does.
 // 3: the feature statistics of normalize_features, the shared encoder.
-constexpr std::uint32_t kCheckpointVersion = 3;
+// 4: the feature statistics in double, as learn() keeps them (3 rounded them to float).
+constexpr std::uint32_t kCheckpointVersion = 4;
 // |tanh| from which an actor output counts as saturated: tanh′ = 1 − tanh² < 0.02.
 constexpr float kSaturated = 0.99f;
 // Actor updates in a row with every action saturated before the agent says so.

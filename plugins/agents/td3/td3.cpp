@@ -80,4 +80,4 @@ class Td3 final : public ActorCritic {
 
 }  // namespace
 
-VN_PLUGIN(Td3, "td3", "1.1.0", "TD3: twin critics, target policy smoothing, delayed actor updates (Algorithm 2)")
+VN_PLUGIN(Td3, "td3", "1.2.0", "TD3: twin critics, target policy smoothing, delayed actor updates (Algorithm 2)")

@@ -502,6 +502,34 @@ TEST_P(BothAgents, CheckpointsKeepTheSharedEncoderAndFeatureStatistics) {
             std::string::npos);
 }
 
+// The feature statistics come back as learn() left them, to the bit: a checkpoint that
+// rounded them to float gave a reloaded agent scales one ulp off in some features, so
+// `vnhost eval` of a run's checkpoint, and a resumed run, drifted from the run itself.
+// Many features of the drone's magnitudes (tens to hundreds) make such a feature certain.
+TEST_P(BothAgents, FeatureStatisticsSurviveACheckpointBitForBit) {
+  vn::ObservationSpec spec;
+  for (int i = 0; i < 64; ++i) spec.feature_names.push_back("f" + std::to_string(i));
+  vn::Rng rng(35);
+  vn::Batch batch = random_batch(spec, kUnit, rng);
+  for (Eigen::Index i = 0; i < batch.features.rows(); ++i) {
+    batch.features.row(i) = (batch.features.row(i).array() * (1.0f + 7.0f * static_cast<float>(i)) + 30.0f).matrix();
+  }
+  FixedBuffer buffer(std::move(batch), false);
+  const auto normalized = [](vn::Params& p) { p.set("normalize_features", true); };
+  auto agent = make(GetParam(), spec, kUnit, normalized);
+  learn(*agent, buffer, 36, 7);
+  std::stringstream saved;
+  agent->save(saved);
+  auto restored = make(GetParam(), spec, kUnit, normalized, 99);
+  restored->load(saved);
+  for (std::uint64_t k = 0; k < 8; ++k) {
+    vn::Observation obs = probe(spec, 70 + k);
+    obs.features = obs.features * 200.0f;
+    ASSERT_EQ(act(*restored, obs), act(*agent, obs)) << "probe " << k;
+  }
+  EXPECT_EQ(learn(*agent, buffer, 37, 2), learn(*restored, buffer, 37, 2));
+}
+
 // act_with: target flies the Polyak average θ′ (encoder included): with τ = 0 it never
 // moves from the initial weights, which the online actor leaves as it learns; with τ = 1
 // it is the online actor after every target update (TD3's come every policy_freq = 2).

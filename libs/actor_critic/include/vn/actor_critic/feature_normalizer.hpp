@@ -11,6 +11,9 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
+#include <string>
+#include <vn/error.hpp>
 #include <vn/nn/matrix.hpp>
 #include <vn/nn/serialize.hpp>
 
@@ -49,18 +52,27 @@ class FeatureNormalizer {
     return into.view();
   }
 
+  // The statistics as they are, in double: rounded to float (as checkpoints of version 3
+  // held them), a reloaded scale could differ from the one in memory in its last bit, and a
+  // resumed run or `vnhost eval` of a checkpoint drifted from the run that wrote it.
   void save(nn::StateWriter& w) const {
     w.put(count_);
-    w.put(nn::Matrix(mean_.cast<float>()));
-    w.put(nn::Matrix(m2_.cast<float>()));
+    w.put(static_cast<std::uint64_t>(mean_.size()));
+    for (Eigen::Index i = 0; i < mean_.size(); ++i) {
+      w.put(mean_[i]);
+      w.put(m2_[i]);
+    }
   }
   void load(nn::StateReader& r) {
     count_ = r.f64();
-    nn::Matrix mean(mean_.size(), 1), m2(m2_.size(), 1);
-    r.get(mean);
-    r.get(m2);
-    mean_ = mean.cast<double>();
-    m2_ = m2.cast<double>();
+    if (const std::uint64_t n = r.u64(); n != static_cast<std::uint64_t>(mean_.size())) {
+      throw Error("the checkpoint's feature statistics are of " + std::to_string(n) + " features; this agent has " +
+                  std::to_string(mean_.size()) + ": it was saved for another env");
+    }
+    for (Eigen::Index i = 0; i < mean_.size(); ++i) {
+      mean_[i] = r.f64();
+      m2_[i] = r.f64();
+    }
     if (count_ > 0) refresh();
   }
 
