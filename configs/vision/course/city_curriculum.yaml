@@ -22,7 +22,7 @@
 # updates, not of critic accuracy (every seed was still rising at the end), and DDPG, which
 # updates its actor every step, was above TD3 at each of five seeds. Chosen on the validation
 # cities (47, 51, 46% at seeds 1-3 against 44, 47, 45%); on the held-out cities d = 1 reaches
-# 50.8% over seeds 1-5 where d = 2 reached 43.4% (docs/results.md, "TD3's actor every step").
+# 51.0% over seeds 1-5 where d = 2 reached 43.4% (docs/results.md, "The city recipe at the bar").
 # The paper's d: --set agent.params.policy_freq=2
 base: city_timed.yaml
 run:
