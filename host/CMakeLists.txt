@@ -19,6 +19,7 @@ add_library(vnhost_core STATIC
   cli/plot_command.cpp cli/snapshot_command.cpp cli/trajectories_command.cpp
   cli/plugins_command.cpp cli/plugin_contract.cpp
   experiment/config.cpp experiment/settings.cpp experiment/spec.cpp experiment/experiment.cpp
+  experiment/frame_stack.cpp
   train/trainer.cpp train/exploration.cpp train/stop_request.cpp train/finite_checks.cpp
   outputs/run_files.cpp outputs/run_summary.cpp outputs/provenance.cpp outputs/console.cpp
   outputs/checkpoint.cpp outputs/periodic_checkpoint.cpp outputs/evaluation_during_training.cpp

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include "experiment/frame_stack.hpp"
 #include "experiment/seed_streams.hpp"
 
 namespace vn::host {
@@ -99,7 +100,8 @@ Experiment build_experiment(ExperimentSpec spec, Logger& log) {
   const RunSettings& run = s.run;
 
   ex.env = build_env(s, log);
-  const ObservationSpec& obs = ex.env->observation_spec();
+  ex.observed = stacked_spec(ex.env->observation_spec(), static_cast<int>(run.frame_stack));
+  const ObservationSpec& obs = ex.observed;
   const ActionSpec& action = ex.env->action_spec();
   if (action.low.size() != action.size() || action.high.size() != action.size() ||
       !(action.low.array() < action.high.array()).all()) {
@@ -138,7 +140,7 @@ Experiment build_experiment(ExperimentSpec spec, Logger& log) {
   }
   ex.buffer = build_plugin<ReplayBuffer>(s.buffer, log, derive_seed(run.seed, seed_stream::buffer), obs, action);
   if (s.guide) ex.guide = build_plugin<Agent>(*s.guide, log, derive_seed(run.seed, seed_stream::guide), obs, action);
-  ex.rewards = make_rewards(s, ex.env->signal_names(), env_called(s), obs, action, log);
+  ex.rewards = make_rewards(s, ex.env->signal_names(), env_called(s), ex.env->observation_spec(), action, log);
   return ex;
 }
 

@@ -22,6 +22,7 @@ struct WeightedTerm {
 struct Experiment {
   ExperimentSpec spec;  // the config as read: settings, plugins, params, reward terms
   std::shared_ptr<Environment> env;
+  ObservationSpec observed;  // what the agent, guide and buffer are built for: the env's, stacked by run.frame_stack
   std::shared_ptr<Agent> agent;
   std::shared_ptr<Agent> guide;  // exploration.guide: acts on ε-steps instead of uniform actions; may be null
   std::shared_ptr<ReplayBuffer> buffer;
@@ -35,7 +36,8 @@ std::vector<std::pair<std::string, const LoadedPlugin*>> plugins_by_role(const E
 // The reward terms' names in the config's order: episodes.csv's r_<name> columns.
 std::vector<std::string> reward_names(const Experiment& ex);
 
-// Builds the spec's plugins in the order the data flows: env (whose specs the rest needs),
+// Builds the spec's plugins in the order the data flows: env (whose specs the rest needs;
+// the agent, buffer and guide see its observations as run.frame_stack stacks them),
 // agent, buffer, guide, reward terms (bound to the env's signals). `log` receives the
 // plugins' messages.
 Experiment build_experiment(ExperimentSpec spec, Logger& log);

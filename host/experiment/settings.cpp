@@ -96,6 +96,12 @@ const Declared<RunSettings>& run_settings() {
                 "through (sfujim/TD3, SB3); terminal, the end of the task, worth nothing after (pair it with the "
                 "env's observe_step, so that the policy knows the time left)",
                 {"bootstrap", "terminal"}, "terminal")
+        // Not in the paper (1: Eq. 5's one frame). See experiment/frame_stack.hpp.
+        .integer("frame_stack", &R::frame_stack, 1,
+                 "the agent, its guide and the buffer observe the env's last N camera frames, stacked along the "
+                 "channels (oldest first; an episode starts with its first frame N times) with the newest "
+                 "features; 1: the env's observation as it is",
+                 {.min = 1, .max = 16})
         .integer("learn_start", &R::learn_start, 256, "transitions in the buffer before agent.learn() is called",
                  {.min = 1})
         // Stable-Baselines3's names and meaning; 1 and 1 are Algorithm 1's one update per step.

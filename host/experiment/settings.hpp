@@ -45,6 +45,7 @@ struct RunSettings {
   std::int64_t total_steps;  // 0: no limit
   std::int64_t max_steps;    // per episode (truncation)
   bool time_limit_ends_task;  // run.time_limit: terminal (stored as terminated), else bootstrap
+  std::int64_t frame_stack;  // the env's last N camera frames make one observation of the agent's
   std::int64_t learn_start;  // buffer size before learn() is called
   std::int64_t train_freq;      // learn every train_freq training steps
   std::int64_t gradient_steps;  // learn() calls each time

@@ -60,12 +60,24 @@ Trainer::Trainer(Experiment& experiment)
       checks_(experiment),
       explore_rng_(derive_seed(experiment.spec.run.seed, seed_stream::explore)),
       learn_rng_(derive_seed(experiment.spec.run.seed, seed_stream::learn)),
+      stack_(experiment.env->observation_spec(), static_cast<int>(experiment.spec.run.frame_stack)),
       action_(experiment.env->action_spec().size()),
       stats_(experiment.agent->stat_names().size()),
       reached_signal_(position(experiment.env->signal_names(), "reached")),
       collided_signal_(position(experiment.env->signal_names(), "collided")),
       out_of_bounds_signal_(position(experiment.env->signal_names(), "out_of_bounds")) {
   for (EnvStep& step : steps_) experiment.env->prepare_step(step);
+  if (stack_.active()) {
+    for (Observation& view : seen_) view.resize(stack_.spec());
+  }
+}
+
+// What the agent, the guide and the buffer see of an env step: its observation, or with
+// frames stacked the stack it tops, in seen_[slot].
+const Observation& Trainer::observed(const EnvStep& step, std::size_t slot) {
+  if (!stack_.active()) return step.obs;
+  stack_.push(step.obs, seen_[slot]);
+  return seen_[slot];
 }
 
 double Trainer::elapsed() const {
@@ -211,6 +223,9 @@ EpisodeResult Trainer::run_episode(std::int64_t episode, std::uint64_t seed, std
   EnvStep* next = &steps_[1];
   checks_.at(episode, 0, !training);
   begin_episode(seed, world, training, *now);
+  stack_.reset();
+  std::size_t slot = 0;
+  const Observation* seen = &observed(*now, slot);
   for (RunObserver* o : observers) o->on_step(episode, 0, *now, false);
 
   const std::int64_t limit = std::min(run.max_steps, step_budget);
@@ -224,7 +239,7 @@ EpisodeResult Trainer::run_episode(std::int64_t episode, std::uint64_t seed, std
   double discount = 1;
   for (std::int64_t t = 1;; ++t) {
     checks_.at(episode, t, !training);
-    act(now->obs, explores(), training);  // lines 14-16
+    act(*seen, explores(), training);  // lines 14-16
 
     poison(*next);
     plugin_call(checks_.env(), "step()", [&] { ex_.env->step(action_, *next); });  // lines 17-18
@@ -234,18 +249,21 @@ EpisodeResult Trainer::run_episode(std::int64_t episode, std::uint64_t seed, std
     result.discounted_return += discount * r;
     discount *= run.discount;
 
+    const Observation* seen_next = &observed(*next, 1 - slot);
     const bool terminated = next->terminated;
     const bool truncated = !terminated && t >= limit;
     for (RunObserver* o : observers) o->on_step(episode, t, *next, terminated || truncated);
     if (training) {
       const bool ends = terminated || (truncated && run.time_limit_ends_task);  // run.time_limit
       plugin_call(checks_.buffer(), "add()", [&] {                             // line 20
-        ex_.buffer->add({now->obs, action_, static_cast<float>(r), next->obs, ends, truncated && !ends});
+        ex_.buffer->add({*seen, action_, static_cast<float>(r), *seen_next, ends, truncated && !ends});
       });
       ++totals_.steps;
       learn(result);
     }
     std::swap(now, next);  // line 21
+    seen = seen_next;
+    slot = 1 - slot;
     if (terminated || truncated) {
       result.steps = t;
       break;

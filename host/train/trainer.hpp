@@ -10,6 +10,7 @@
 #include <vn/plugin.hpp>
 
 #include "experiment/experiment.hpp"
+#include "experiment/frame_stack.hpp"
 #include "train/exploration.hpp"
 #include "train/finite_checks.hpp"
 #include "train/run_observer.hpp"
@@ -109,6 +110,7 @@ class Trainer {
   void learn(EpisodeResult& result);
   void end_episode(const EnvStep& last, bool training, EpisodeResult& result) const;
   void act(const Observation& obs, bool explores, bool training);
+  const Observation& observed(const EnvStep& step, std::size_t slot);
   double reward(const Signals& now, const Signals& before, std::vector<double>& term_sums);
   double elapsed() const;
   void set_difficulty(double level);
@@ -120,6 +122,8 @@ class Trainer {
   Rng explore_rng_;
   Rng learn_rng_;
   EnvStep steps_[2];
+  FrameStack stack_;     // run.frame_stack
+  Observation seen_[2];  // with frames stacked, the agent's views of steps_
   Eigen::VectorXf action_;
   std::vector<double> stats_;
   std::ptrdiff_t reached_signal_ = -1;

@@ -735,8 +735,10 @@ class Policy {
  public:
   Policy(const std::string& config_or_run, const std::vector<std::string>& sets, const std::string& role, bool trained)
       : ex_(host::build_experiment(host::load_config(config_or_run, sets), python_log())),
-        action_(ex_.env->action_spec().size()) {
+        action_(ex_.env->action_spec().size()),
+        stack_(ex_.env->observation_spec(), static_cast<int>(ex_.spec.run.frame_stack)) {
     obs_.resize(ex_.env->observation_spec());
+    seen_.resize(stack_.spec());
     if (role == "exploration.guide") {
       if (!ex_.guide) throw Error(config_or_run + " has no exploration.guide");
       agent_ = ex_.guide;
@@ -760,12 +762,17 @@ class Policy {
     from_python(obs, ex_.env->observation_spec(), obs_);
     {
       py::gil_scoped_release free;
-      agent_->policy(obs_, action_);
+      // With run.frame_stack the agent reads the env's last frames, as in training.
+      if (stack_.active()) stack_.push(obs_, seen_);
+      agent_->policy(stack_.active() ? seen_ : obs_, action_);
     }
     return array_of(action_.data(), {action_.size()});
   }
 
-  void begin_episode(std::uint64_t seed) { agent_->begin_episode(seed); }
+  void begin_episode(std::uint64_t seed) {
+    stack_.reset();
+    agent_->begin_episode(seed);
+  }
   std::int64_t episodes() const { return episodes_; }
   const std::string& agent() const { return name_; }
 
@@ -775,6 +782,8 @@ class Policy {
   std::string name_;
   Observation obs_;
   Eigen::VectorXf action_;
+  host::FrameStack stack_;
+  Observation seen_;  // obs_ with the frames before it, with run.frame_stack
   std::int64_t episodes_ = 0;
 };
 

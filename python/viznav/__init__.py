@@ -209,7 +209,8 @@ def load_policy(run_folder, set=()):
     """A vnhost run's trained agent (TD3, DDPG, ...) from its folder's config.yaml and
     checkpoint.bin, as a callable ``policy(obs) -> action``: the deterministic actor,
     computed in C++. ``policy.begin_episode(seed)`` starts an episode for agents with a
-    per-episode state."""
+    per-episode state, and for runs that stack frames (``run.frame_stack``) the stack: call
+    it at every reset."""
     if isinstance(set, str):
         set = [set]
     return _viznav.Policy(os.fspath(run_folder), list(set), "agent", True)

@@ -19,6 +19,11 @@ CASES = {
     "neighborhood": ("configs/vision/neighborhood.yaml", ["run.episodes=1", "run.learn_start=1000",
                                                           "run.eval_every=0", "run.eval_episodes=1",
                                                           "run.trajectories=0"], 3),
+    # The same with three frames stacked (run.frame_stack): the policy keeps the stack, and
+    # begin_episode restarts it, as the training loop does at every reset.
+    "neighborhood_stacked": ("configs/vision/neighborhood.yaml", ["run.episodes=1", "run.learn_start=1000",
+                                                                  "run.eval_every=0", "run.eval_episodes=1",
+                                                                  "run.trajectories=0", "run.frame_stack=3"], 3),
 }
 
 
@@ -43,6 +48,7 @@ def test_an_episode_from_python_equals_vnhost_eval_to_the_last_bit(trained):
     returns = []
     for i in range(episodes):
         obs, info = env.reset(options={"vnhost_episode": ("eval", i)})
+        policy.begin_episode(i)  # TD3's and DDPG's actors are deterministic: the seed is unused
         total, terms, steps = 0.0, {n: 0.0 for n in env.reward_names}, 0
         while True:
             obs, reward, terminated, truncated, info = env.step(policy(obs))

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "plugin_test_support.hpp"
@@ -277,6 +278,43 @@ TEST(Trainer, ACurriculumNeedsWorldsAndAnEnvWithDifficulties) {
   falling.set("run.curriculum=[0.5, 0.2]");
   EXPECT_NE(vn::test::error_of([&] { build(falling); }).find("run.curriculum must rise stage by stage"),
             std::string::npos);
+}
+
+// run.frame_stack 3 on the counter's one-row camera: what the buffer stores of step s is the
+// frames of steps s-2, s-1, s (oldest first, channels of a pixel together), an episode
+// starting from its first frame three times; the features are the newest frame's.
+TEST(Trainer, StackedFramesReachTheBufferOldestFirstAndRestartEachEpisode) {
+  Config config = Config::parse(counter_config(), "counter.yaml");
+  config.set("env.params.image_width=2");
+  EXPECT_EQ(build(config).observed.rgb.channels, 3);  // frame_stack 1: the env's own
+  config.set("run.frame_stack=3");
+  auto ex = build(config);
+  ASSERT_EQ(ex.observed.rgb.channels, 9);
+  ASSERT_EQ(ex.observed.depth.channels, 3);
+  train(ex);
+  vn::Rng rng(1);
+  vn::Batch batch;
+  ex.buffer->sample(20, rng, batch);
+  ASSERT_EQ(batch.rgb.rows(), 2 * 9);
+  for (int j = 0; j < batch.size(); ++j) {
+    for (const bool next : {false, true}) {
+      const int s = static_cast<int>(next ? batch.next_features(0, j) : batch.features(0, j));
+      const Eigen::MatrixXf& rgb = next ? batch.next_rgb : batch.rgb;
+      const Eigen::MatrixXf& depth = next ? batch.next_depth : batch.depth;
+      for (int p = 0; p < 2; ++p) {
+        for (int f = 0; f < 3; ++f) {
+          const int step = std::max(s - 2 + f, 0);  // each episode restarts at t = 0
+          // The store keeps depth in steps of depth_max / 65535 (100 m here).
+          EXPECT_NEAR(depth(p * 3 + f, j), static_cast<float>(step) + 0.25f * static_cast<float>(p), 100.0 / 65535)
+              << "step " << s << ", pixel " << p << ", frame " << f;
+          for (int c = 0; c < 3; ++c) {
+            EXPECT_EQ(rgb((p * 3 + f) * 3 + c, j), vn::rgb_unit(static_cast<std::uint8_t>((16 * step + 4 * p + c) % 256)))
+                << "step " << s << ", pixel " << p << ", frame " << f << ", channel " << c;
+          }
+        }
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -276,6 +276,10 @@ class DepthPilot final : public vn::Agent {
           "depth_pilot: the env observes no depth map; it steers by it (env params images: true, "
           "depth: true)");
     }
+    if (obs.depth.channels != 1) {
+      throw vn::Error("depth_pilot: the depth map it is given has " + std::to_string(obs.depth.channels) +
+                      " channels, and it reads one frame: leave run.frame_stack at 1 for it");
+    }
     const auto at = [&](const std::string& name) { return vn::pilots::feature(context, "depth_pilot", name); };
     angular_ = at("angular_velocity_n");
     linear_acceleration_ = at("linear_acceleration_n");

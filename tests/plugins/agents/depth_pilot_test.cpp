@@ -34,6 +34,13 @@ TEST(DepthPilot, SaysWhatItNeedsToSee) {
   const std::string message =
       vn::test::error_of([&] { vn::host::build_experiment(config, vn::test::null_logger()); });
   EXPECT_NE(message.find("depth"), std::string::npos) << message;
+  // It maps one depth frame at a time: stacked frames (run.frame_stack) are refused by name.
+  Config stacked = Config::load(VN_SOURCE_DIR "/configs/vision/baselines/depth_pilot_neighborhood.yaml");
+  stacked.set("run.frame_stack=2");
+  const std::string refused =
+      vn::test::error_of([&] { vn::host::build_experiment(stacked, vn::test::null_logger()); });
+  EXPECT_NE(refused.find("has 2 channels, and it reads one frame: leave run.frame_stack at 1"), std::string::npos)
+      << refused;
 }
 
 }  // namespace
