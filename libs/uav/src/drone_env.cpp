@@ -118,7 +118,8 @@ vn::Schema DroneEnv::schema() {
               {.min = 0})
       .number("max_altitude", 10, "above this altitude (m) the episode ends out of bounds; Section 6.1.3", {.min = 0})
       .number("start_jitter", 0,
-              "start drawn from the episode seed within this horizontal radius (m) of the world's start; 0: fixed",
+              "start drawn from the episode seed within this horizontal radius (m) of the world's start, 3 m "
+              "clear of every body as the world's start is; 0: fixed",
               {.min = 0})
       // The paper's action (Eq. 7) and state (Eq. 5) are the defaults. Under them the state
       // is not Markov: the command the next delta is added to is not observed, nor is the
@@ -301,21 +302,34 @@ bool DroneEnv::set_difficulty(double level) {
 }
 
 void DroneEnv::reset(std::uint64_t seed, vn::EnvStep& out) {
-  Eigen::Vector3d start = world_.start;
-  if (start_jitter_ > 0) {
-    vn::Rng rng(seed);
-    const double r = start_jitter_ * std::sqrt(rng.uniform()), a = rng.uniform(0, 2 * std::numbers::pi);
-    start += Eigen::Vector3d(r * std::cos(a), r * std::sin(a), 0);
-  }
-  physics_.restart(traffic_start(seed));
-  start_ = start;
-  drone_.place(start, world_.start_yaw);
+  physics_.restart(traffic_start(seed));  // the moving bodies out of the Bullet world until the first step
+  start_ = start_jitter_ > 0 ? jittered_start(seed) : world_.start;
+  drone_.place(start_, world_.start_yaw);
   command_ = {0, 0, 0, drone_.hover_throttle()};
   steps_ = 0;
   collided_ = out_of_bounds_ = reached_ = ended_ = false;
   acceleration_.setZero();
-  remaining_ = prev_remaining_ = (world_.destination - start).norm();
+  remaining_ = prev_remaining_ = (world_.destination - start_).norm();
   observe(out);
+}
+
+// A start drawn uniformly over the disc of start_jitter round the world's start, among the
+// points kRouteClearance clear of every static body, as the world's own start is: a point
+// drawn inside a tree's crown or against a wall ends the episode in a collision at its first
+// step, whatever the agent does (2-5 of every 100 of the vision benchmark's evaluation flights
+// did, docs/results.md).
+// Drawn again up to kTries times from the seed's stream, then the world's start.
+Eigen::Vector3d DroneEnv::jittered_start(std::uint64_t seed) const {
+  constexpr int kTries = 100;
+  vn::Rng rng(seed);
+  for (int attempt = 0; attempt < kTries; ++attempt) {
+    const double r = start_jitter_ * std::sqrt(rng.uniform()), a = rng.uniform(0, 2 * std::numbers::pi);
+    const Eigen::Vector3d start = world_.start + Eigen::Vector3d(r * std::cos(a), r * std::sin(a), 0);
+    // After restart() the Bullet world holds the static bodies alone (and the drone, which
+    // clear() does not see); a car is the traffic's to avoid, once the episode runs.
+    if (physics_.clear(start, kRouteClearance)) return start;
+  }
+  return world_.start;
 }
 
 void DroneEnv::step(const Eigen::VectorXf& action, vn::EnvStep& out) {

@@ -162,6 +162,38 @@ TEST(DroneFlight, FlyingIntoAWallSetsCollidedAndEndsTheEpisode) {
   EXPECT_DOUBLE_EQ(f.position().x(), 0);
 }
 
+// start_jitter draws starts over its disc, but only those 3 m clear of every body, as the
+// world's own start is (kRouteClearance): with a crown of radius 1 m 5 m east of the start,
+// a point drawn within 1.33 m of its centre (the crown and the drone's half span) would
+// collide at the first step whatever the agent does, in about 3% of episodes.
+TEST(DroneFlight, AJitteredStartIsClearOfEveryBodyAndStillSpreadOverItsDisc) {
+  Flight f(drone_env("tree_by_start", [](vn::Params& p) { p.set("start_jitter", 5.0); }));
+  const Eigen::Vector2d crown(0, 5);
+  int too_near = 0, collided = 0, east = 0;
+  double farthest = 0, spread = 0;
+  constexpr int kEpisodes = 300;
+  for (std::uint64_t seed = 1; seed <= kEpisodes; ++seed) {
+    f.env->reset(seed, f.now);
+    const Eigen::Vector2d start = f.position().head<2>();
+    ASSERT_LE(start.norm(), 5 + 1e-4) << "seed " << seed;
+    too_near += (start - crown).norm() - 1 < 3 - 1e-3;
+    ASSERT_NEAR(f.altitude(), 5, 1e-4);
+    farthest = std::max(farthest, start.norm());
+    spread += start.norm() / kEpisodes;
+    east += start.y() > 0;
+    f.step(0, 0, 0, 0);  // one second of hover
+    collided += f.signal("collided") == 1;
+  }
+  EXPECT_EQ(too_near, 0) << "starts within 3 m of the crown, of " << kEpisodes;
+  EXPECT_EQ(collided, 0) << "episodes that collided in their first second of hover, of " << kEpisodes;
+  // Uniform over the disc of 5 m outside the crown's 4 m (74% of it): a mean distance from
+  // the start of 3.28 m (3.33 over the whole disc) and 32% of the starts east of it, on the
+  // crown's side (both by Monte Carlo over 200,000 points).
+  EXPECT_GT(farthest, 4.8);
+  EXPECT_NEAR(spread, 3.28, 0.25);
+  EXPECT_NEAR(east, 0.32 * kEpisodes, 25) << "starts east of the world's start, of " << kEpisodes;
+}
+
 TEST(DroneFlight, AMovingBodyThatHitsTheDroneIsACollision) {
   Flight f(drone_env("car_through_start"));
   f.hold(3);

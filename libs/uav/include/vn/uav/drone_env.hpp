@@ -91,6 +91,7 @@ class DroneEnv : public vn::Environment {
  private:
   void make_action_spec();
   void check_route() const;
+  Eigen::Vector3d jittered_start(std::uint64_t seed) const;
   Command course_command(const Eigen::Vector3d& course) const;
   void obstacle_profile(std::span<const float> range, const Eigen::Vector3d& position, const Eigen::Quaterniond& q,
                         Eigen::Ref<Eigen::VectorXf> out) const;
