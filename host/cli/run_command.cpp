@@ -126,7 +126,7 @@ struct Training {
       observers.push_back(&learn.emplace(folder / "learn.csv", ex.agent->stat_names(), resumed));
     if (ex.spec.run.eval_every > 0) {
       observers.push_back(
-          &evaluation.emplace(trainer, ex.spec.run, folder / "eval_during_training.csv", std::move(earlier.evals), log));
+          &evaluation.emplace(trainer, *ex.agent, ex.spec.run, folder, std::move(earlier.evals), log));
     }
     if (ex.spec.run.tensorboard) {
       const fs::path events = folder / kEventFileName;

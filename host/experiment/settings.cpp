@@ -116,6 +116,12 @@ const Declared<RunSettings>& run_settings() {
                  "every N training episodes, run.eval_episodes deterministic episodes into "
                  "eval_during_training.csv (best and last in summary.json); 0: none",
                  {.min = 0})
+        // SB3's EvalCallback(best_model_save_path): the final policy is not always the best
+        // one a run had, and what the run is judged by is chosen on its evaluation worlds.
+        .boolean("keep_best", &R::keep_best, false,
+                 "at each evaluation during training that beats every earlier one (the highest success, then "
+                 "return), the policy into best/checkpoint.bin of the run folder (vnhost eval RUN --checkpoint "
+                 "RUN/best flies it); needs run.eval_every")
         .number("discount", &R::discount, 0.99, "gamma of the discounted_return column (Eq. 1)", {.min = 0, .max = 1})
         .integer("checkpoint_every", &R::checkpoint_every, 100,
                  "episodes between checkpoints (agent, buffer, counters) in the run folder; 0: only at the end",
@@ -270,6 +276,11 @@ RunSettings read_run(const Config& config, const Params& p) {
     throw Error(config.where("run.eval_every") +
                 ": run.eval_every evaluates run.eval_episodes episodes, which is 0: "
                 "set run.eval_episodes too");
+  }
+  if (run.keep_best && run.eval_every == 0) {
+    throw Error(config.where("run.keep_best") +
+                ": run.keep_best keeps the best of the evaluations during training, and run.eval_every is 0: "
+                "set run.eval_every too (e.g. 500) and run.eval_worlds to validation worlds");
   }
   check_folder_name(config, "run.name", run.name);
   if (run.episodes == 0 && run.total_steps == 0) {

@@ -51,6 +51,7 @@ struct RunSettings {
   std::int64_t gradient_steps;  // learn() calls each time
   std::int64_t eval_episodes;
   std::int64_t eval_every;  // training episodes between evaluations during training; 0: none
+  bool keep_best;           // the best-evaluated policy in best/checkpoint.bin (SB3's best_model)
   double discount;                // γ of the discounted_return column (Eq. 1)
   std::int64_t checkpoint_every;  // episodes; 0: only at the end
   std::int64_t trajectories;      // the last N training episodes' flight paths kept; 0: none

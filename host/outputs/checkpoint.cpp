@@ -39,9 +39,12 @@ void read_section(std::istream& in, const char* name, const std::string& file, L
 
 }  // namespace
 
-void write_checkpoint(const fs::path& run_folder, const TrainerState& state, const Agent& agent,
-                      const ReplayBuffer& buffer) {
-  write_atomically(run_folder / "checkpoint.bin", [&](std::ostream& out) {
+namespace {
+
+// The sections in their order; no buffer: a policy alone (write_policy).
+void write_sections(const fs::path& folder, const TrainerState& state, const Agent& agent,
+                    const ReplayBuffer* buffer) {
+  write_atomically(folder / "checkpoint.bin", [&](std::ostream& out) {
     write_section(out, "trainer", [&](CheckpointWriter& s) {
       const TrainingTotals& t = state.totals;
       s.value(t.episodes);
@@ -58,9 +61,37 @@ void write_checkpoint(const fs::path& run_folder, const TrainerState& state, con
     }, kTrainerVersion);
     write_section(out, "agent",
                   [&](CheckpointWriter& s) { plugin_call("the agent", "save()", [&] { agent.save(s.stream()); }); });
+    // A policy alone ends with an empty "policy" section where a run's buffer would be, so
+    // that a resume from it is told so and a file cut before its buffer is still truncated.
+    if (!buffer) return write_section(out, "policy", [](CheckpointWriter&) {});
     write_section(out, "buffer",
-                  [&](CheckpointWriter& s) { plugin_call("the buffer", "save()", [&] { buffer.save(s.stream()); }); });
+                  [&](CheckpointWriter& s) { plugin_call("the buffer", "save()", [&] { buffer->save(s.stream()); }); });
   });
+}
+
+// Whether the section at `at` is write_policy's "policy" mark.
+bool holds_policy_mark(std::istream& in, std::streampos at) {
+  in.clear();
+  in.seekg(at);
+  try {
+    CheckpointReader mark(in, "policy", kSectionVersion);
+    mark.finish();
+    return true;
+  } catch (const Error&) {
+    return false;
+  }
+}
+
+}  // namespace
+
+void write_checkpoint(const fs::path& run_folder, const TrainerState& state, const Agent& agent,
+                      const ReplayBuffer& buffer) {
+  write_sections(run_folder, state, agent, &buffer);
+}
+
+void write_policy(const fs::path& folder, const TrainerState& state, const Agent& agent) {
+  fs::create_directories(folder);
+  write_sections(folder, state, agent, nullptr);
 }
 
 bool read_checkpoint(const fs::path& run_folder, TrainerState& state, Agent& agent, ReplayBuffer* buffer) {
@@ -93,8 +124,16 @@ bool read_checkpoint(const fs::path& run_folder, TrainerState& state, Agent& age
   read_section(in, "agent", name,
                [&](CheckpointReader& s) { plugin_call("the agent", "load()", [&] { agent.load(s.stream()); }); });
   if (buffer) {
-    read_section(in, "buffer", name,
-                 [&](CheckpointReader& s) { plugin_call("the buffer", "load()", [&] { buffer->load(s.stream()); }); });
+    const auto buffer_at = in.tellg();
+    try {
+      read_section(in, "buffer", name, [&](CheckpointReader& s) {
+        plugin_call("the buffer", "load()", [&] { buffer->load(s.stream()); });
+      });
+    } catch (const Error&) {
+      if (!holds_policy_mark(in, buffer_at)) throw;
+      throw Error(name + " holds a policy alone, no replay buffer (run.keep_best's best/): fly it with vnhost eval "
+                  "RUN --checkpoint " + run_folder.string() + ", and resume a run from its own folder");
+    }
     // The buffer's is the last section: bytes after it are no part of what was written.
     if (in.peek() != std::ifstream::traits_type::eof()) {
       throw Error(name + ": the checkpoint is corrupted (bytes after its last section, 'buffer'); start the run "

@@ -20,6 +20,11 @@ namespace vn::host {
 void write_checkpoint(const std::filesystem::path& run_folder, const TrainerState& state, const Agent& agent,
                       const ReplayBuffer& buffer);
 
+// The trainer's and the agent's sections and an empty "policy" one, into FOLDER/checkpoint.bin
+// (made if need be): the policy that vnhost eval flies, without the buffer a resumed run needs
+// (run.keep_best); read_checkpoint with a buffer refuses it in one line that says so.
+void write_policy(const std::filesystem::path& folder, const TrainerState& state, const Agent& agent);
+
 // False when the folder has no checkpoint; otherwise restores the state, the agent and,
 // unless `buffer` is null (evaluation needs none), the buffer, or throws.
 bool read_checkpoint(const std::filesystem::path& run_folder, TrainerState& state, Agent& agent, ReplayBuffer* buffer);

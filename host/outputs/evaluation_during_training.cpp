@@ -1,7 +1,10 @@
 #include "outputs/evaluation_during_training.hpp"
 
 #include <fmt/format.h>
+#include <algorithm>
+#include <tuple>
 
+#include "outputs/checkpoint.hpp"
 #include "outputs/run_summary.hpp"
 
 namespace vn::host {
@@ -16,26 +19,33 @@ std::string worlds_flown(const RunSettings& run) {
 
 }  // namespace
 
-EvaluationDuringTraining::EvaluationDuringTraining(Trainer& trainer, const RunSettings& run,
-                                                   const std::filesystem::path& csv, std::vector<EvalPoint> earlier,
+EvaluationDuringTraining::EvaluationDuringTraining(Trainer& trainer, const Agent& agent, const RunSettings& run,
+                                                   const std::filesystem::path& folder, std::vector<EvalPoint> earlier,
                                                    Logger& log)
     : trainer_(trainer),
+      agent_(agent),
+      best_(run.keep_best ? std::optional(folder / "best") : std::nullopt),
       every_(run.eval_every),
       episodes_(run.eval_episodes),
       worlds_(worlds_flown(run)),
-      csv_(csv, !earlier.empty()),
+      csv_(folder / "eval_during_training.csv", !earlier.empty()),
       points_(std::move(earlier)),
       log_(log) {}
 
 void EvaluationDuringTraining::on_episode(const EpisodeResult& e) {
   if (e.episode % every_ != 0) return;
   const EpisodeStats s = episode_stats(trainer_.evaluate(episodes_));
+  const bool best = std::all_of(points_.begin(), points_.end(), [&](const EvalPoint& p) {
+    return std::tie(p.success_rate, p.return_mean) < std::tie(s.success_rate, s.return_mean);
+  });
   points_.push_back(
       {e.total_steps, e.episode, s.return_mean, s.return_std, s.success_rate, s.collision_rate, s.out_of_bounds_rate,
        worlds_});
   csv_.write(points_.back());
-  log_.info(fmt::format("episode {}: evaluated {} episodes: return {:.2f} ± {:.2f}, success {:.0f}%", e.episode,
-                        episodes_, s.return_mean, s.return_std, 100 * s.success_rate));
+  if (best && best_) write_policy(*best_, trainer_.state(), agent_);
+  log_.info(fmt::format("episode {}: evaluated {} episodes: return {:.2f} ± {:.2f}, success {:.0f}%{}", e.episode,
+                        episodes_, s.return_mean, s.return_std, 100 * s.success_rate,
+                        best && best_ ? ", the best so far: its policy in best/" : ""));
 }
 
 }  // namespace vn::host

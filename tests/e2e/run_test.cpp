@@ -249,6 +249,45 @@ TEST(PendulumRun, EvaluationDuringTrainingLeavesTrainingAsItWas) {
   EXPECT_NE(refused.err.find("set run.eval_episodes too"), std::string::npos) << refused.err;
 }
 
+// run.keep_best: best/checkpoint.bin holds the policy of the best evaluation during training
+// (the highest success, then return; pendulum has no success), which vnhost eval flies back
+// to that row's return over the same seeds; training is as it was without it.
+TEST(PendulumRun, KeepBestKeepsThePolicyOfTheBestEvaluation) {
+  const fs::path dir = vn::test::test_dir() / "keep_best";
+  const std::string run = "run " VN_SOURCE_DIR
+                          "/configs/pendulum_td3.yaml --set run.total_steps=0 --set run.episodes=6 "
+                          "--set run.learn_start=200 --set run.eval_episodes=2 --set run.eval_every=1 --out ";
+  ASSERT_EQ(run_vnhost(run + (dir / "plain").string()).exit_code, 0);
+  const auto kept = run_vnhost(run + (dir / "kept").string() + " --set run.keep_best=true");
+  ASSERT_EQ(kept.exit_code, 0) << kept.err;
+  EXPECT_EQ(read_file(dir / "plain/learn.csv"), read_file(dir / "kept/learn.csv"));
+  EXPECT_FALSE(fs::exists(dir / "plain/best"));
+  const auto evals = lines_of(read_file(dir / "kept/eval_during_training.csv"));
+  ASSERT_EQ(evals.size(), 7u);
+  double best = -1e9, last = 0;
+  int best_episode = 0;
+  for (std::size_t i = 1; i < evals.size(); ++i) {
+    last = std::stod(split(evals[i], ',')[2]);
+    if (last > best) best = last, best_episode = std::stoi(split(evals[i], ',')[1]);
+  }
+  const auto flown = run_vnhost("eval " + (dir / "kept").string() + " --checkpoint " + (dir / "kept/best").string() +
+                                " --episodes 2 --out " + (dir / "flown").string());
+  ASSERT_EQ(flown.exit_code, 0) << flown.err;
+  const YAML::Node json = YAML::LoadFile((dir / "flown/eval.json").string());
+  EXPECT_EQ(json["trained_episodes"].as<int>(), best_episode);
+  EXPECT_NEAR(json["return_mean"].as<double>(), best, 1e-3);
+  // The best is not the last here: the file is the best's, not the run's end.
+  EXPECT_GT(std::abs(best - last), 1.0) << "best " << best << " at " << best_episode << ", last " << last;
+  EXPECT_NE(kept.out.find("the best so far: its policy in best/"), std::string::npos) << kept.out;
+
+  const auto refused = run_vnhost(run + (dir / "refused").string() + " --set run.eval_every=0 --set run.keep_best=true");
+  EXPECT_NE(refused.exit_code, 0);
+  EXPECT_NE(refused.err.find("run.keep_best keeps the best of the evaluations during training, and run.eval_every is 0"),
+            std::string::npos)
+      << refused.err;
+  EXPECT_FALSE(fs::exists(dir / "refused"));
+}
+
 // docs/config.md's rule for relative paths: what makes up the experiment (base) is read
 // from the config's folder, what the run writes (run.output) lands where vnhost runs; and a
 // run's config.yaml runs again from anywhere.

@@ -135,6 +135,32 @@ TEST(Checkpoint, TheTrainerTheAgentAndTheBufferComeBack) {
   EXPECT_EQ(x.next_depth, y.next_depth);
 }
 
+// write_policy (run.keep_best's best/): the trainer and the agent come back for vnhost eval,
+// and a resume, which needs the buffer, is refused in one line that says what the file is.
+TEST(Checkpoint, APolicyAloneEvaluatesAndRefusesAResume) {
+  const fs::path dir = vn::test::fresh_dir("checkpoint") / "best";
+  Parts saved(3);
+  saved.add(12);
+  vn::host::write_policy(dir, saved.state, *saved.agent);
+  const auto sections = sections_of(read_file(dir / "checkpoint.bin"));
+  ASSERT_EQ(sections.size(), 3u);
+  EXPECT_EQ(sections[2].name, "policy");
+  Parts restored(9);
+  ASSERT_TRUE(vn::host::read_checkpoint(dir, restored.state, *restored.agent, nullptr));
+  EXPECT_EQ(restored.state.totals.episodes, 7);
+  const vn::Observation obs = vn::test::observation(saved.spec, 0);
+  Eigen::VectorXf a, b;
+  saved.agent->policy(obs, a);
+  restored.agent->policy(obs, b);
+  EXPECT_EQ(a, b);
+  Parts resumed(5);
+  EXPECT_EQ(reading_error(dir, resumed),
+            (dir / "checkpoint.bin").string() +
+                " holds a policy alone, no replay buffer (run.keep_best's best/): fly it with vnhost eval RUN "
+                "--checkpoint " + dir.string() + ", and resume a run from its own folder");
+  EXPECT_EQ(resumed.buffer->size(), 0u);
+}
+
 TEST(Checkpoint, AFileCutAtOrInsideASectionSaysWhere) {
   const Written w;
   const auto& [dir, file, bytes, sections] = w;
