@@ -107,6 +107,7 @@ TEST_P(VisionConfig, TrainsTwoEpisodesAsItIs) {
     double step_seconds, seconds;
   };
   const std::map<std::string, Flight> flights = {{"course/neighborhood_fine", {0.5, 10}},
+                                                 {"course/neighborhood_guide_fades", {0.5, 10}},
                                                  {"course/neighborhood_finer", {0.25, 10}},
                                                  {"course/neighborhood_small", {0.25, 6}},
                                                  {"course/city_small", {0.25, 6}},
@@ -118,6 +119,7 @@ TEST_P(VisionConfig, TrainsTwoEpisodesAsItIs) {
 
 INSTANTIATE_TEST_SUITE_P(Recipes, VisionConfig,
                          ::testing::Values("neighborhood", "city", "course/neighborhood", "course/neighborhood_timed",
-                                           "course/neighborhood_fine", "course/neighborhood_finer", "course/city_timed",
-                                           "course/neighborhood_small", "course/city_small", "course/city_curriculum"),
+                                           "course/neighborhood_fine", "course/neighborhood_guide_fades",
+                                           "course/neighborhood_finer", "course/city_timed", "course/neighborhood_small",
+                                           "course/city_small", "course/city_curriculum"),
                          test_name);
