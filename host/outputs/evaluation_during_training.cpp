@@ -1,8 +1,8 @@
 #include "outputs/evaluation_during_training.hpp"
 
 #include <fmt/format.h>
+
 #include <algorithm>
-#include <tuple>
 
 #include "outputs/checkpoint.hpp"
 #include "outputs/run_summary.hpp"
@@ -35,13 +35,12 @@ EvaluationDuringTraining::EvaluationDuringTraining(Trainer& trainer, const Agent
 void EvaluationDuringTraining::on_episode(const EpisodeResult& e) {
   if (e.episode % every_ != 0) return;
   const EpisodeStats s = episode_stats(trainer_.evaluate(episodes_));
-  const bool best = std::all_of(points_.begin(), points_.end(), [&](const EvalPoint& p) {
-    return std::tie(p.success_rate, p.return_mean) < std::tie(s.success_rate, s.return_mean);
-  });
-  points_.push_back(
-      {e.total_steps, e.episode, s.return_mean, s.return_std, s.success_rate, s.collision_rate, s.out_of_bounds_rate,
-       worlds_});
-  csv_.write(points_.back());
+  const EvalPoint point{e.total_steps,  e.episode,        s.return_mean,        s.return_std,
+                        s.success_rate, s.collision_rate, s.out_of_bounds_rate, worlds_};
+  const bool best =
+      std::all_of(points_.begin(), points_.end(), [&](const EvalPoint& p) { return ranks_below(p, point); });
+  points_.push_back(point);
+  csv_.write(point);
   if (best && best_) write_policy(*best_, trainer_.state(), agent_);
   log_.info(fmt::format("episode {}: evaluated {} episodes: return {:.2f} ± {:.2f}, success {:.0f}%{}", e.episode,
                         episodes_, s.return_mean, s.return_std, 100 * s.success_rate,

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -105,6 +106,12 @@ struct EvalPoint {
   std::string world_seed;  // the worlds its episodes flew, "first-last" (run.eval_worlds); empty: the env's own
 };
 
+// The order of evaluations, one for summary.json's best_eval_* and run.keep_best's best/:
+// the higher success first, then the higher return. True where `a` ranks below `b`.
+inline bool ranks_below(const EvalPoint& a, const EvalPoint& b) {
+  return std::tie(a.success_rate, a.return_mean) < std::tie(b.success_rate, b.return_mean);
+}
+
 // eval_during_training.csv: a row per evaluation during training. The header:
 //   step,episode,return_mean,return_std,success_rate,collision_rate,out_of_bounds_rate,world_seed
 class EvalDuringTrainingCsv {
@@ -123,6 +130,5 @@ std::vector<EvalPoint> read_evals_during_training(const std::filesystem::path& f
 // The rows of an episodes.csv (or eval.csv) written by EpisodeCsv; throws on a file that
 // is not one.
 std::vector<EpisodeResult> read_episodes(const std::filesystem::path& file);
-
 
 }  // namespace vn::host

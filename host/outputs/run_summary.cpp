@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
-#include <tuple>
 
 namespace vn::host {
 namespace {
@@ -52,13 +51,10 @@ EpisodeStats episode_stats(const std::vector<EpisodeResult>& episodes) {
 void write_run_summary(const std::filesystem::path& file, const RunSummary& r) {
   const EpisodeStats last = episode_stats(r.last_training);
   const EpisodeStats evaluated = episode_stats(r.eval);
-  // The best evaluation during training: the highest success, then the highest return.
+  // The best evaluation during training (the first of equals, as run.keep_best keeps it).
   const EvalPoint none{0, 0, NAN, NAN, NAN, NAN, NAN};
   const EvalPoint& latest = r.evals.empty() ? none : r.evals.back();
-  const EvalPoint& best =
-      r.evals.empty() ? none : *std::max_element(r.evals.begin(), r.evals.end(), [](const auto& a, const auto& b) {
-        return std::tie(a.success_rate, a.return_mean) < std::tie(b.success_rate, b.return_mean);
-      });
+  const EvalPoint& best = r.evals.empty() ? none : *std::max_element(r.evals.begin(), r.evals.end(), ranks_below);
   const TrainingTotals& t = r.totals;
   json summary = {
       {"run", r.run},
