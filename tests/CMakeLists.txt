@@ -23,6 +23,23 @@ function(vn_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${folder})
 endfunction()
 
+# vn_start_first(TEST SECONDS...): these gtest tests of this folder start before the rest.
+# ctest -j starts tests in descending COST, known on a fresh build only from here (later
+# runs keep their own measures in Testing/Temporary/CTestCostData.txt); without it ctest
+# starts them in the order declared, and the eight-minute vision test ran last, alone on
+# one core, for the minutes the other had nothing left to do. SECONDS: as measured here;
+# a name no test has is ignored (ctest says nothing), so rename it here with the test.
+function(vn_start_first)
+  set(script "")
+  while(ARGN)
+    list(POP_FRONT ARGN test seconds)
+    string(APPEND script "set_tests_properties([==[${test}]==] PROPERTIES COST ${seconds})\n")
+  endwhile()
+  set(file ${CMAKE_CURRENT_BINARY_DIR}/start_first.cmake)
+  file(WRITE ${file} "${script}")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${file})
+endfunction()
+
 # The SDK and the host.
 vn_add_test(unit_tests
   unit/rng_test.cpp unit/params_test.cpp unit/config_test.cpp unit/exploration_test.cpp
@@ -43,6 +60,8 @@ target_include_directories(e2e_tests PRIVATE e2e)
 target_link_libraries(e2e_tests PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(e2e_tests PRIVATE VNHOST="$<TARGET_FILE:vnhost>" VN_CONFORM="$<TARGET_FILE:vn-conform>")
 add_dependencies(e2e_tests vnhost vn-conform)
+vn_start_first(VisionLearning.TD3OnTheCameraFliesRoundTheHouseInTheWayOnUnseenWorlds 490
+               Quickstart.TheDroneLearnsToReachTheDestination 136)
 endif()
 
 # The conformance suite on every shipped plugin and on broken ones.

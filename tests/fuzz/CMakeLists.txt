@@ -22,7 +22,9 @@ function(vn_add_fuzz_target name)
            COMMAND fuzz_${name} --seconds ${VN_FUZZ_SECONDS} --crash-dir ${CMAKE_CURRENT_BINARY_DIR} ${arg_ARGS}
                    ${CMAKE_CURRENT_SOURCE_DIR}/${name} ${arg_CORPUS})
   math(EXPR timeout "${VN_FUZZ_SECONDS} + 300")
-  set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz TIMEOUT ${timeout})
+  # COST: the seconds of mutation, so that ctest -j starts the fuzz tests first
+  # (vn_start_first in tests/CMakeLists.txt says why).
+  set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz TIMEOUT ${timeout} COST ${VN_FUZZ_SECONDS})
 endfunction()
 
 vn_add_fuzz_target(config LIBS vnhost_core ARGS --dict ${CMAKE_CURRENT_SOURCE_DIR}/config.dict)
