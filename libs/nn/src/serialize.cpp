@@ -52,7 +52,8 @@ void StateReader::get(Matrix& m) {
   if (rows != m.rows() || cols != m.cols()) {
     throw Error(name_ + ": the checkpoint holds a " + shape(rows, cols) + " matrix where this agent has " +
                 shape(m.rows(), m.cols()) +
-                ": it was saved with another architecture or env; load it with the params and env it was trained with");
+                ": it was saved with another architecture or observation; load it with the params, env and "
+                "run.frame_stack it was trained with");
   }
   take(m.data(), static_cast<std::size_t>(m.size()) * sizeof(float));
 }

@@ -500,6 +500,16 @@ TEST_P(BothAgents, CheckpointsKeepTheSharedEncoderAndFeatureStatistics) {
               p.set("normalize_features", false);
             }).find("written with normalize_features true"),
             std::string::npos);
+  // Read by an agent that sees two frames stacked (run.frame_stack 2 doubles the channels):
+  // the message names the host's setting too, which the agent's params do not hold.
+  vn::ObservationSpec stacked = spec;
+  stacked.rgb.channels *= 2;
+  stacked.depth.channels *= 2;
+  std::stringstream in(saved.str());
+  EXPECT_NE(error_of([&] {
+              make(GetParam(), stacked, kUnit, recipe)->load(in);
+            }).find("load it with the params, env and run.frame_stack it was trained with"),
+            std::string::npos);
 }
 
 // The feature statistics come back as learn() left them, to the bit: a checkpoint that
