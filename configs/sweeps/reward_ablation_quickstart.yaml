@@ -3,7 +3,8 @@
 # with the full reward and with each term left out in turn; three seeds each. (The same on the
 # paper's config, reward_ablation.yaml, learns nothing with any reward, so it cannot say.)
 # The learnable recipe's fifth term, progress, is left out too; time_step is in the reward
-# with weight 0 there, so leaving it out changes nothing: the variant shows the spread alone.
+# with weight 0 there, so it gets no variant (leaving it out gave the full reward's runs,
+# bit for bit).
 name: reward_ablation_quickstart
 config: ../quickstart.yaml
 seeds: [1, 2, 3]

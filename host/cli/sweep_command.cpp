@@ -36,6 +36,10 @@ void sweep_command(const SweepOptions& options) {
     write_manifest(sweep);
     fmt::print("sweep {}: {} variant(s) × {} seed(s) = {} runs, {} finished already; {} at a time\n", sweep.name,
                sweep.variants.size(), sweep.seeds.size(), sweep.runs.size(), sweep.runs.size() - todo.size(), jobs);
+    if (!sweep.weightless_terms.empty()) {
+      fmt::print("ablate: rewards: no variant leaves out {}: weight 0, it adds nothing to the reward\n",
+                 fmt::join(sweep.weightless_terms, ", "));
+    }
     std::fflush(stdout);
     failed = run_locally(todo, jobs, threads);
     if (const int signal = stop_signal(); signal != 0) {

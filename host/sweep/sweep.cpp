@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <fstream>
 #include <vn/error.hpp>
 #include <vn/params_yaml.hpp>
@@ -123,8 +124,18 @@ std::vector<Variant> expand_grid(const Config& config, std::vector<Variant> vari
   return variants;
 }
 
-// Reward ablation: the full reward, then each term left out, for every grid variant.
-std::vector<Variant> ablate_rewards(const Config& config, const std::vector<Variant>& variants) {
+// A term of weight 0 adds nothing to the reward: leaving it out would repeat the full
+// reward's runs bit for bit (the quickstart's time_step did, docs/results.md), hours of a
+// vision recipe's runs that can show nothing but the spread of the seeds.
+bool weighs_nothing(const YAML::Node& term) {
+  double weight = 1;
+  return term["weight"] && YAML::convert<double>::decode(term["weight"], weight) && weight == 0;
+}
+
+// Reward ablation: the full reward, then each term of some weight left out, for every grid
+// variant; the names of the weightless terms go to `weightless`.
+std::vector<Variant> ablate_rewards(const Config& config, const std::vector<Variant>& variants,
+                                    std::vector<std::string>& weightless) {
   std::vector<Variant> expanded;
   for (const auto& v : variants) {
     Config resolved = Config::load(v.config);
@@ -137,12 +148,16 @@ std::vector<Variant> ablate_rewards(const Config& config, const std::vector<Vari
     const std::string prefix = v.name.empty() ? "" : v.name + ",";
     expanded.push_back({prefix + "full_reward", v.config, v.sets});
     for (std::size_t i = 0; i < rewards.size(); ++i) {
+      const YAML::Node term = rewards[i];
+      const std::string name = term["name"] ? term["name"].Scalar() : fs::path(term["plugin"].Scalar()).stem().string();
+      if (weighs_nothing(term)) {
+        if (std::find(weightless.begin(), weightless.end(), name) == weightless.end()) weightless.push_back(name);
+        continue;
+      }
       YAML::Node without(YAML::NodeType::Sequence);
       for (std::size_t j = 0; j < rewards.size(); ++j) {
         if (j != i) without.push_back(rewards[j]);
       }
-      const YAML::Node term = rewards[i];
-      const std::string name = term["name"] ? term["name"].Scalar() : fs::path(term["plugin"].Scalar()).stem().string();
       Variant ablated{prefix + "no_" + name, v.config, v.sets};
       ablated.sets.push_back("rewards=" + flow(without));
       expanded.push_back(std::move(ablated));
@@ -224,7 +239,7 @@ Sweep plan_sweep(const fs::path& file) {
   Sweep sweep = read_settings(config, p, file);
   const Variant base{"", (config.directory() / p.string("config")).lexically_normal(), fixed_sets(config)};
   std::vector<Variant> variants = expand_grid(config, {base});
-  if (p.string("ablate") == "rewards") variants = ablate_rewards(config, variants);
+  if (p.string("ablate") == "rewards") variants = ablate_rewards(config, variants, sweep.weightless_terms);
   sweep.compare = read_compare(config);
   add_runs(sweep, variants);
   check_runs(sweep, file);

@@ -9,6 +9,7 @@
 //   grid:                          # key paths as --set takes them; every combination is a variant
 //     buffer.plugin: [er, per]     # (the key `config` is a list of experiment files instead)
 //   ablate: rewards                # also one variant per reward term, with that term removed
+//                                  # (none for a term of weight 0: it would repeat the full reward)
 //   report: {last_episodes: 100, smooth: 10, band: min_max}
 //   compare: {buffer: [per, er]}   # the report sets each per variant against its er twin
 #pragma once
@@ -49,6 +50,7 @@ struct Sweep {
   std::vector<SweepRun> runs;         // variant-major, then seed
   ReportSettings report;
   std::vector<ComparePair> compare;
+  std::vector<std::string> weightless_terms;  // ablate: rewards: the terms of weight 0, which get no variant
 };
 
 // Expands a sweep file into its runs. Errors name the file, line and key.

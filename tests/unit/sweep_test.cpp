@@ -69,6 +69,21 @@ TEST_F(SweepFiles, AblationAddsOneVariantPerTermWithExactlyThatTermRemoved) {
   EXPECT_EQ(no_env[2], "rewards=[{plugin: env_reward, name: shaped, weight: 0.5}]");
 }
 
+// A term weighted 0 (here by the sweep's set:) gets no variant, since leaving it out changes
+// nothing; the sweep names it. Weighted 0.0 or 0 alike; a negative weight is a weight.
+TEST_F(SweepFiles, AblationGivesATermOfWeightZeroNoVariant) {
+  const Sweep s =
+      vn::host::plan_sweep(write("config: experiment.yaml\nablate: rewards\nset: {rewards.1.weight: 0.0}\n"));
+  EXPECT_EQ(s.variants, (std::vector<std::string>{"full_reward", "no_env_reward"}));
+  EXPECT_EQ(s.weightless_terms, (std::vector<std::string>{"shaped"}));
+  EXPECT_EQ(s.runs[1].sets.back(), "run.seed=1");
+  EXPECT_EQ(s.runs[1].sets[1], "rewards=[{plugin: env_reward, name: shaped, weight: 0.0}]");
+  const Sweep negative =
+      vn::host::plan_sweep(write("config: experiment.yaml\nablate: rewards\nset: {rewards.1.weight: -1}\n"));
+  EXPECT_EQ(negative.variants, (std::vector<std::string>{"full_reward", "no_env_reward", "no_shaped"}));
+  EXPECT_TRUE(negative.weightless_terms.empty());
+}
+
 TEST_F(SweepFiles, MistakesAreNamed) {
   EXPECT_NE(vn::test::error_of([&] {
               vn::host::plan_sweep(write("config: experiment.yaml\nseed: [1]\n"));
