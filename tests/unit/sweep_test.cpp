@@ -319,6 +319,15 @@ TEST(ShippedSweeps, TheRewardAblationDropsEachPaperTermInTurn) {
   EXPECT_EQ(s.runs.size(), 15u);
 }
 
+// On the vision recipe, whose orientation and time-step terms weigh 0: three variants of
+// the reward besides the full one, not five.
+TEST(ShippedSweeps, TheVisionRewardAblationLeavesOutTheTermsThatWeigh) {
+  const Sweep s = vn::host::plan_sweep(VN_SOURCE_DIR "/configs/sweeps/reward_ablation_vision.yaml");
+  EXPECT_EQ(s.variants, (std::vector<std::string>{"full_reward", "no_collision", "no_distance", "no_progress"}));
+  EXPECT_EQ(s.weightless_terms, (std::vector<std::string>{"orientation", "time_step"}));
+  EXPECT_EQ(s.runs.size(), 12u);
+}
+
 // The paper's comparisons on the learnable recipe: 16 settings × 3 seeds, each pair of a
 // claim found (8 pairs per compared key), every run the recipe's 1500 episodes.
 TEST(ShippedSweeps, ThePaperResultsSweepPairsEachClaimsSettings) {
