@@ -106,7 +106,7 @@ std::vector<const SweepRun*> run_locally(const std::vector<const SweepRun*>& tod
   watch_for_stop_signals(true);
   std::vector<const SweepRun*> failed;
   std::map<pid_t, const SweepRun*> running;
-  std::size_t next = 0;
+  std::size_t next = 0, stopped = 0;
   bool passed_on = false;
   const auto start = std::chrono::steady_clock::now();
   while ((next < todo.size() && stop_signal() == 0) || !running.empty()) {
@@ -123,15 +123,27 @@ std::vector<const SweepRun*> run_locally(const std::vector<const SweepRun*>& tod
     if (done < 0 && errno != EINTR) break;
     auto it = running.find(done);
     if (it == running.end()) continue;
-    if (exit_code(status) != 0) failed.push_back(it->second);
+    // A run the stop signal reached exits with 128 + it once its checkpoint is on disk: it
+    // stopped, as asked, and has not failed.
+    const int code = exit_code(status);
+    if (stop_signal() != 0 && code == 128 + stop_signal()) {
+      ++stopped;
+    } else if (code != 0) {
+      failed.push_back(it->second);
+    }
     running.erase(it);
     // Progress: the runs ended of this sweep's, and an ETA from their pace.
-    const std::size_t ended = next - running.size();
+    const std::size_t ended = next - running.size() - stopped;
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const std::string eta =
-        ended < todo.size() ? fmt::format(", ETA {:.0f} s", seconds / ended * (todo.size() - ended)) : "";
-    fmt::print("sweep: {}/{} runs done{}{}\n", ended, todo.size(),
-               failed.empty() ? "" : fmt::format(" ({} failed)", failed.size()), eta);
+    const std::string eta = ended > 0 && ended < todo.size() && stop_signal() == 0
+                                ? fmt::format(", ETA {:.0f} s", seconds / ended * (todo.size() - ended))
+                                : "";
+    fmt::print("sweep: {}/{} runs done{}{}{}\n", ended, todo.size(),
+               failed.empty() ? "" : fmt::format(" ({} failed)", failed.size()),
+               stopped == 0
+                   ? ""
+                   : fmt::format(", {} stopped at {}", stopped, stopped == 1 ? "its checkpoint" : "their checkpoints"),
+               eta);
     std::fflush(stdout);
   }
   return failed;

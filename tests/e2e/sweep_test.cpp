@@ -218,6 +218,10 @@ TEST(Sweep, ASigtermStopsTheRunsAtTheirCheckpointsAndTheSweepGoesOnLater) {
                                     (dir / "sweep.yaml").string()),
             std::string::npos)
       << read_file(printed);
+  // The stopped run is not a failed one (it was, in the progress line, once).
+  EXPECT_NE(read_file(printed).find("sweep: 0/4 runs done, 1 stopped at its checkpoint\n"), std::string::npos)
+      << read_file(printed);
+  EXPECT_EQ(read_file(printed).find("failed"), std::string::npos) << read_file(printed);
   EXPECT_TRUE(fs::exists(run / "checkpoint.bin"));
   EXPECT_FALSE(fs::exists(run / "summary.json")) << "the run stopped before its end";
   EXPECT_LT(lines_of(read_file(run / "episodes.csv")).size(), 13u);
