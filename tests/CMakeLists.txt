@@ -28,16 +28,23 @@ endfunction()
 # runs keep their own measures in Testing/Temporary/CTestCostData.txt); without it ctest
 # starts them in the order declared, and the eight-minute vision test ran last, alone on
 # one core, for the minutes the other had nothing left to do. SECONDS: as measured here;
-# a name no test has is ignored (ctest says nothing), so rename it here with the test.
+# ctest says nothing of a name no test has, so a test here fails on one: rename it with the test.
 function(vn_start_first)
   set(script "")
+  set(names "")
   while(ARGN)
     list(POP_FRONT ARGN test seconds)
     string(APPEND script "set_tests_properties([==[${test}]==] PROPERTIES COST ${seconds})\n")
+    list(APPEND names ${test})
   endwhile()
   set(file ${CMAKE_CURRENT_BINARY_DIR}/start_first.cmake)
   file(WRITE ${file} "${script}")
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${file})
+  list(JOIN names "," names)
+  add_test(NAME tests.start_first_are_tests
+           COMMAND ${CMAKE_COMMAND} -DCTEST=${CMAKE_CTEST_COMMAND} -DTESTS=${names}
+                   -P ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/start_first_are_tests.cmake
+           WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 endfunction()
 
 # The SDK and the host.

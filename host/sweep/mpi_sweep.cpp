@@ -37,11 +37,12 @@ std::vector<const SweepRun*> run_with_mpi(const std::vector<const SweepRun*>& to
   if (rank == 0) {
     // A worker's message is its last run's result: [index, exit code], index -1 at first.
     int next = 0, stopped = 0;
+    SweepProgress progress(todo.size());
     while (stopped < size - 1) {
       int result[2];
       MPI_Status status;
       MPI_Recv(result, 2, MPI_INT, MPI_ANY_SOURCE, kTagReady, MPI_COMM_WORLD, &status);
-      if (result[0] >= 0 && result[1] != 0) failed.push_back(todo[static_cast<std::size_t>(result[0])]);
+      if (result[0] >= 0 && progress.ended(result[1])) failed.push_back(todo[static_cast<std::size_t>(result[0])]);
       int deal = next < static_cast<int>(todo.size()) ? next++ : kStop;
       if (deal == kStop) ++stopped;
       MPI_Send(&deal, 1, MPI_INT, status.MPI_SOURCE, kTagRun, MPI_COMM_WORLD);

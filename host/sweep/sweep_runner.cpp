@@ -100,15 +100,38 @@ int run_child(const SweepRun& run, int threads) {
   return exit_code(status);
 }
 
+SweepProgress::SweepProgress(std::size_t runs) : runs_(runs), start_(std::chrono::steady_clock::now()) {}
+
+bool SweepProgress::ended(int exit_code, int stop_signal) {
+  const bool stopped_as_asked = stop_signal != 0 && exit_code == 128 + stop_signal;
+  if (stopped_as_asked) {
+    ++stopped_;
+  } else {
+    ++ended_;
+    if (exit_code != 0) ++failed_;
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const std::string eta = ended_ > 0 && ended_ < runs_ && stop_signal == 0
+                              ? fmt::format(", ETA {:.0f} s", seconds / ended_ * (runs_ - ended_))
+                              : "";
+  fmt::print("sweep: {}/{} runs done{}{}{}\n", ended_, runs_, failed_ == 0 ? "" : fmt::format(" ({} failed)", failed_),
+             stopped_ == 0
+                 ? ""
+                 : fmt::format(", {} stopped at {}", stopped_, stopped_ == 1 ? "its checkpoint" : "their checkpoints"),
+             eta);
+  std::fflush(stdout);
+  return !stopped_as_asked && exit_code != 0;
+}
+
 std::vector<const SweepRun*> run_locally(const std::vector<const SweepRun*>& todo, int jobs, int threads) {
   // Ctrl-C reaches the runs from the terminal; a SIGTERM to the sweep alone is passed on.
   // Each run then stops after its episode with its checkpoint, and no new run starts.
   watch_for_stop_signals(true);
   std::vector<const SweepRun*> failed;
   std::map<pid_t, const SweepRun*> running;
-  std::size_t next = 0, stopped = 0;
+  std::size_t next = 0;
   bool passed_on = false;
-  const auto start = std::chrono::steady_clock::now();
+  SweepProgress progress(todo.size());
   while ((next < todo.size() && stop_signal() == 0) || !running.empty()) {
     while (next < todo.size() && stop_signal() == 0 && static_cast<int>(running.size()) < jobs) {
       running[spawn(*todo[next], threads)] = todo[next];
@@ -123,28 +146,8 @@ std::vector<const SweepRun*> run_locally(const std::vector<const SweepRun*>& tod
     if (done < 0 && errno != EINTR) break;
     auto it = running.find(done);
     if (it == running.end()) continue;
-    // A run the stop signal reached exits with 128 + it once its checkpoint is on disk: it
-    // stopped, as asked, and has not failed.
-    const int code = exit_code(status);
-    if (stop_signal() != 0 && code == 128 + stop_signal()) {
-      ++stopped;
-    } else if (code != 0) {
-      failed.push_back(it->second);
-    }
+    if (progress.ended(exit_code(status), stop_signal())) failed.push_back(it->second);
     running.erase(it);
-    // Progress: the runs ended of this sweep's, and an ETA from their pace.
-    const std::size_t ended = next - running.size() - stopped;
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const std::string eta = ended > 0 && ended < todo.size() && stop_signal() == 0
-                                ? fmt::format(", ETA {:.0f} s", seconds / ended * (todo.size() - ended))
-                                : "";
-    fmt::print("sweep: {}/{} runs done{}{}{}\n", ended, todo.size(),
-               failed.empty() ? "" : fmt::format(" ({} failed)", failed.size()),
-               stopped == 0
-                   ? ""
-                   : fmt::format(", {} stopped at {}", stopped, stopped == 1 ? "its checkpoint" : "their checkpoints"),
-               eta);
-    std::fflush(stdout);
   }
   return failed;
 }

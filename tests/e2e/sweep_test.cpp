@@ -160,6 +160,10 @@ TEST(Sweep, OverMpiRanksReportsWhatALocalSweepReports) {
   const std::string command = "mpirun --allow-run-as-root --oversubscribe -n 3 " VNHOST " sweep " +
                               (dir / "mpi.yaml").string() + " > " + (dir / "mpi.out").string() + " 2>&1";
   ASSERT_EQ(std::system(command.c_str()), 0) << read_file(dir / "mpi.out");
+  // Rank 0 prints the progress, as a local sweep does.
+  const std::string printed = read_file(dir / "mpi.out");
+  EXPECT_NE(printed.find("sweep: 1/4 runs done, ETA "), std::string::npos) << printed;
+  EXPECT_NE(printed.find("sweep: 4/4 runs done\n"), std::string::npos) << printed;
   EXPECT_EQ(summary_without_time(dir / "mpi/small/summary.csv"), summary_without_time(dir / "local/small/summary.csv"));
   for (const char* run : {"exploration.noise_sigma=0.0/seed_1", "exploration.noise_sigma=0.3/seed_2"}) {
     EXPECT_EQ(returns_of(dir / "mpi/small" / run), returns_of(dir / "local/small" / run)) << run;
