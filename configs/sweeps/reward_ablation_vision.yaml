@@ -5,7 +5,8 @@
 # time-step (Eq. 11) terms 0 (../vision/course/neighborhood.yaml says why), so they get no
 # variant: the runs leave out the collision (Eq. 8), distance (Eq. 9) and progress terms.
 # Its final evaluations fly the validation neighbourhoods; docs/results.md flies each final
-# policy on the held-out ones too. Checkpoints every 100 episodes: a stopped sweep goes on
+# policy on the held-out ones too, and gives the variant without distance, whose three seeds
+# split, seeds 4 and 5 as well. Checkpoints every 100 episodes: a stopped sweep goes on
 # where each run stopped.
 name: reward_ablation_vision
 config: ../vision/course/neighborhood_guide_fades.yaml
